@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.22)
+project(replan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(REPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Dependencies: Debian packages only (scripts/install-deps.sh installs them).
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Version recorded with every result: project version plus the git commit, when known.
+set(REPLAN_VERSION_STRING "${PROJECT_VERSION}")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE REPLAN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET RESULT_VARIABLE git_result)
+  if(git_result EQUAL 0 AND REPLAN_GIT_COMMIT)
+    set(REPLAN_VERSION_STRING "${PROJECT_VERSION}+${REPLAN_GIT_COMMIT}")
+  endif()
+endif()
+
+add_library(replan_warnings INTERFACE)
+target_compile_options(replan_warnings INTERFACE -Wall -Wextra -Werror)
+# g++ 12 reports -Wrestrict falsely inside libstdc++ for `"text" + std::string` at -O2 and
+# above (GCC bug 105651, fixed in g++ 13); it flags no code of ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(replan_warnings INTERFACE -Wno-restrict)
+endif()
+if(REPLAN_SANITIZE)
+  target_compile_options(replan_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(replan_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(replan
+  src/replan/core/atomic_file.cpp
+  src/replan/environments/builtin_worlds.cpp
+  src/replan/environments/free_space.cpp
+  src/replan/environments/sensed_view.cpp
+  src/replan/environments/world_file.cpp
+  src/replan/planners/catalog.cpp
+  src/replan/incremental/simulation.cpp
+  src/replan/incremental/summary.cpp
+  src/replan/incremental/records_json.cpp
+  src/replan/incremental/trace_svg.cpp
+)
+add_library(replan::replan ALIAS replan)
+target_include_directories(replan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json replan_warnings
+                      PRIVATE tomlplusplus::tomlplusplus)
+set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
+  COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
+
+add_executable(replan_cli src/replan/cli/main.cpp src/replan/cli/args.cpp)
+set_target_properties(replan_cli PROPERTIES OUTPUT_NAME replan)
+target_link_libraries(replan_cli PRIVATE replan::replan)
+
+if(REPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(REPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,31 @@
+# The two commands of the README, and a few helpers. Each installs what it needs first.
+JOBS ?= $(shell nproc)
+
+.PHONY: run test test-asan bench deps build clean
+
+deps:
+	bash scripts/install-deps.sh
+
+build: deps
+	cmake --preset release >/dev/null
+	cmake --build --preset release -j $(JOBS)
+
+# The main job: the default experiment and a readable report in results/.
+run: build
+	bash scripts/run-default.sh build/release/replan results
+
+# Build and run every test.
+test: build
+	ctest --preset release -j $(JOBS)
+
+# The same tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+test-asan: deps
+	cmake --preset asan >/dev/null
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+bench: build
+	build/release/bench/replan_bench
+
+clean:
+	rm -rf build

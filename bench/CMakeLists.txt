@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(replan_bench ${REPLAN_BENCH_SOURCES})
+target_link_libraries(replan_bench PRIVATE replan::replan benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian packages replan builds and tests with. Idempotent: when every
+# package is already present it does nothing (no apt-get update, no network).
+set -euo pipefail
+
+packages=(
+  build-essential        # g++ 12, make
+  cmake                  # build system (>= 3.22 for presets)
+  libgtest-dev           # unit tests
+  libbenchmark-dev       # microbenchmarks
+  libtomlplusplus-dev    # world files (TOML)
+  nlohmann-json3-dev     # trace and summary files (JSON)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,96 @@
+#include "replan/cli/args.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "replan/core/error.hpp"
+
+namespace replan::cli {
+
+Args::Args(const std::string& command, const std::vector<std::string>& argv,
+           const std::set<std::string>& options, const std::set<std::string>& flags,
+           const std::set<std::string>& repeatable)
+    : command_(command) {
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (a.rfind("--", 0) != 0) {
+      positional_.push_back(a);
+      continue;
+    }
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const bool is_flag = flags.count(name) > 0;
+    if (!is_flag && !options.count(name))
+      throw Error(command_ + ": unknown option '--" + name + "' (see 'replan " + command_ +
+                  " --help')");
+    if (is_flag) {
+      if (inline_value) throw Error(command_ + ": option '--" + name + "' takes no value");
+      value = "1";
+    } else if (!inline_value) {
+      if (i + 1 >= argv.size()) throw Error(command_ + ": option '--" + name + "' needs a value");
+      value = argv[++i];
+    }
+    auto& slot = values_[name];
+    if (!slot.empty() && !repeatable.count(name))
+      throw Error(command_ + ": option '--" + name + "' given more than once");
+    slot.push_back(value);
+  }
+}
+
+bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+
+std::optional<std::string> Args::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second.back();
+}
+
+std::string Args::require(const std::string& name) const {
+  auto v = get(name);
+  if (!v) throw Error(command_ + ": option '--" + name + "' is required");
+  return *v;
+}
+
+std::vector<std::string> Args::all(const std::string& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+double Args::number(const std::string& name, double fallback) const {
+  auto v = get(name);
+  return v ? parse_number(*v, "option '--" + name + "'") : fallback;
+}
+
+std::uint64_t Args::unsigned_integer(const std::string& name, std::uint64_t fallback) const {
+  auto v = get(name);
+  return v ? parse_unsigned(*v, "option '--" + name + "'") : fallback;
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    throw Error(what + ": '" + text + "' is not a number");
+  if (std::isnan(v)) throw Error(what + ": '" + text + "' is not a number");
+  return v;
+}
+
+std::uint64_t parse_unsigned(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  if (text.empty() || text[0] == '-' || text[0] == '+')
+    throw Error(what + ": '" + text + "' is not a non-negative integer");
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno == ERANGE)
+    throw Error(what + ": '" + text + "' is not a non-negative integer");
+  return v;
+}
+
+}  // namespace replan::cli

@@ -1,0 +1,213 @@
+// The replan command-line tool: `replan run` simulates incremental planning runs, `replan
+// world` exports and checks world files. Every user error ends in one line on stderr,
+// "replan: error: ...", and exit status 2.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "replan/cli/args.hpp"
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/environments/builtin_worlds.hpp"
+#include "replan/environments/world_file.hpp"
+#include "replan/incremental/records_json.hpp"
+#include "replan/incremental/trace_svg.hpp"
+
+namespace replan::cli {
+namespace {
+
+std::string worlds_help() {
+  return "  wall-gap            a wall across X with one 0.04 gap at y = 0; sensor range 0.075\n"
+         "  double-enclosure    start and goal in enclosures open away from each other; 0.05\n"
+         "  random-rectangles   20 random rectangles, identified by --world-seed; 0.1\n"
+         "  FILE.toml           any world file (see README: World files)\n";
+}
+
+std::string planners_help() {
+  std::ostringstream s;
+  for (const auto& p : planner_catalog()) {
+    s << "  " << p.name << "  (" << p.display_name << "): " << p.summary << "\n";
+    for (const auto& q : p.params)
+      s << "      " << q.name << " = " << q.default_value << "  " << q.doc << "\n";
+  }
+  return s.str();
+}
+
+const char* kMainHelp =
+    "replan: real-time incremental motion planning by independent replanning.\n\n"
+    "usage:\n"
+    "  replan run --world W --planner P [options]   simulate incremental planning runs\n"
+    "  replan world export --world W [--world-seed N] [--out FILE]   write a world file\n"
+    "  replan world check FILE                      validate a world file\n"
+    "  replan --version\n\n"
+    "'replan run --help' lists the options.\n\n";
+
+const char* kRunHelp =
+    "usage: replan run --world W --planner P [options]\n\n"
+    "Simulates the seed paper's incremental loop: plan from the robot's position with what it\n"
+    "has sensed, follow the path to the edge of the sensed disc, sense, plan again.\n\n"
+    "options:\n"
+    "  --world W          built-in world name or world file (required)\n"
+    "  --world-seed N     seed of a random-rectangles world (default 1)\n"
+    "  --planner P        planner name (required)\n"
+    "  --param NAME=VALUE planner parameter (repeatable)\n"
+    "  --budget SECONDS   planning budget per query (default 0.001)\n"
+    "  --runs N           number of runs (default 1)\n"
+    "  --seed S           master seed; run k uses a seed derived from S and k (default 1)\n"
+    "  --max-queries N    a run that needs more queries fails (default 1000)\n"
+    "  --sensor-range R   override the world's sensor range\n"
+    "  --tau SECONDS      retrospective horizon in robot time (default: infinite)\n"
+    "  --robot-speed V    robot speed, units per second of robot time (default 1)\n"
+    "  --trace FILE       write every run's queries as JSON\n"
+    "  --summary FILE     write the summary as a JSON object\n"
+    "  --svg FILE         draw the first run as SVG\n"
+    "  --quiet            print only the summary line\n\n";
+
+World load_world(const std::string& spec, std::uint64_t world_seed) {
+  if (is_builtin_world(spec)) return make_builtin_world(spec, world_seed);
+  if (spec.find('.') == std::string::npos && spec.find('/') == std::string::npos)
+    throw Error("unknown world '" + spec +
+                "' (built-in: wall-gap, double-enclosure, random-rectangles; or a .toml file)");
+  return load_world_file(spec);
+}
+
+ParamValues parse_params(const std::vector<std::string>& items) {
+  ParamValues v;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error("run: option '--param': '" + item + "' is not NAME=VALUE");
+    const std::string name = item.substr(0, eq);
+    v[name] = parse_number(item.substr(eq + 1), "option '--param " + name + "'");
+  }
+  return v;
+}
+
+std::string format_summary(const RunSetConfig& c, const Summary& s) {
+  auto num = [](double v, const char* unit) {
+    if (!std::isfinite(v)) return std::string("inf");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4g%s", v, unit);
+    return std::string(buf);
+  };
+  std::ostringstream o;
+  o << c.world.name << (c.world.seed ? " #" + std::to_string(c.world.seed) : "") << " | "
+    << find_planner(c.planner).display_name << " | budget " << num(c.options.budget, " s")
+    << " | " << s.runs << " runs | success " << num(100.0 * s.success_rate, "%")
+    << " | median path length " << num(s.median_path_length, "")
+    << " | median solution time " << num(s.median_solution_time, " s")
+    << " | median queries " << num(s.median_queries, "")
+    << " | median query time " << num(s.median_query_time * 1e3, " ms")
+    << " | max overrun " << num(s.max_overrun * 1e3, " ms");
+  return o.str();
+}
+
+int run_command(const std::vector<std::string>& argv) {
+  Args a("run", argv,
+         {"world", "world-seed", "planner", "param", "budget", "runs", "seed", "max-queries",
+          "sensor-range", "tau", "robot-speed", "trace", "summary", "svg"},
+         {"help", "quiet"}, {"param"});
+  if (a.has("help")) {
+    std::cout << kRunHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
+              << planners_help();
+    return 0;
+  }
+  if (!a.positional().empty()) throw Error("run: unexpected argument '" + a.positional()[0] + "'");
+  RunSetConfig c;
+  c.world_source = a.require("world");
+  c.world = load_world(c.world_source, a.unsigned_integer("world-seed", 1));
+  c.planner = a.require("planner");
+  c.planner_params = resolve_params(find_planner(c.planner), parse_params(a.all("param")));
+  c.options.budget = a.number("budget", 0.001);
+  const std::uint64_t runs = a.unsigned_integer("runs", 1);
+  if (runs < 1 || runs > 10000000) throw Error("run: option '--runs': must be in [1, 10000000]");
+  c.runs = static_cast<int>(runs);
+  c.seed = a.unsigned_integer("seed", 1);
+  const std::uint64_t max_queries = a.unsigned_integer("max-queries", 1000);
+  if (max_queries > 100000000) throw Error("run: option '--max-queries': at most 100000000");
+  c.options.max_queries = static_cast<int>(max_queries);
+  c.options.sensor_range = a.number("sensor-range", 0.0);
+  if (a.has("sensor-range") && !(c.options.sensor_range > 0.0))
+    throw Error("run: option '--sensor-range': must be positive");
+  c.options.tau = a.number("tau", c.options.tau);
+  c.options.robot_speed = a.number("robot-speed", 1.0);
+  validate(c.options);
+
+  auto planner = make_planner(c.planner, c.planner_params);
+  const bool quiet = a.has("quiet");
+  std::vector<RunRecord> records;
+  records.reserve(runs);
+  for (int k = 0; k < c.runs; ++k) {
+    records.push_back(simulate_run(c.world, *planner, c.options, derive_seed(c.seed, k)));
+    if (!quiet && c.runs >= 10 && (k + 1) % std::max(1, c.runs / 10) == 0)
+      std::cerr << "  " << (k + 1) << "/" << c.runs << " runs\n";
+  }
+  const Summary s = summarize(records);
+  std::cout << format_summary(c, s) << "\n";
+  if (auto f = a.get("summary")) write_file_atomically(*f, summary_json(c, s).dump(2) + "\n");
+  if (auto f = a.get("trace")) write_file_atomically(*f, trace_json(c, records).dump() + "\n");
+  if (auto f = a.get("svg"))
+    write_file_atomically(*f, run_to_svg(c.world, records.front(),
+                                         c.world.name + ": " + find_planner(c.planner).display_name +
+                                             ", budget " + std::to_string(c.options.budget) + " s, seed " +
+                                             std::to_string(records.front().seed)));
+  return 0;
+}
+
+int world_command(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0] == "--help") {
+    std::cout << "usage:\n  replan world export --world W [--world-seed N] [--out FILE]\n"
+                 "  replan world check FILE\n\nworlds:\n"
+              << worlds_help();
+    return argv.empty() ? 2 : 0;
+  }
+  const std::vector<std::string> rest(argv.begin() + 1, argv.end());
+  if (argv[0] == "export") {
+    Args a("world export", rest, {"world", "world-seed", "out"});
+    const World w = load_world(a.require("world"), a.unsigned_integer("world-seed", 1));
+    const std::string text = world_to_toml(w);
+    if (auto out = a.get("out")) write_file_atomically(*out, text);
+    else std::cout << text;
+    return 0;
+  }
+  if (argv[0] == "check") {
+    if (rest.size() != 1) throw Error("world check: expects exactly one FILE");
+    const World w = load_world_file(rest[0]);
+    std::cout << rest[0] << ": ok (" << w.obstacles.size() << " obstacles, goal reachable)\n";
+    return 0;
+  }
+  throw Error("world: unknown subcommand '" + argv[0] + "' (export, check)");
+}
+
+int main_impl(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    std::cout << kMainHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
+              << planners_help();
+    return argv.empty() ? 2 : 0;
+  }
+  if (argv[0] == "--version") {
+    std::cout << "replan " << replan_version() << "\n";
+    return 0;
+  }
+  const std::vector<std::string> rest(argv.begin() + 1, argv.end());
+  if (argv[0] == "run") return run_command(rest);
+  if (argv[0] == "world") return world_command(rest);
+  throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
+}
+
+}  // namespace
+}  // namespace replan::cli
+
+int main(int argc, char** argv) {
+  try {
+    return replan::cli::main_impl(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const replan::Error& e) {
+    std::cerr << "replan: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "replan: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

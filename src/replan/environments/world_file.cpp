@@ -1,0 +1,152 @@
+#include "replan/environments/world_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/environments/free_space.hpp"
+
+namespace replan {
+
+namespace {
+
+struct Reader {
+  std::string source;
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw Error("world file '" + source + "': field '" + field + "': " + problem);
+  }
+
+  double number(const toml::node* n, const std::string& field) const {
+    if (n == nullptr) fail(field, "missing");
+    if (auto v = n->value<double>()) {
+      if (!std::isfinite(*v)) fail(field, "must be a finite number");
+      return *v;
+    }
+    fail(field, "must be a number");
+  }
+
+  Vec2 point(const toml::node* n, const std::string& field) const {
+    if (n == nullptr) fail(field, "missing");
+    const toml::array* a = n->as_array();
+    if (a == nullptr || a->size() != 2) fail(field, "must be an array of two numbers [x, y]");
+    return {number(a->get(0), field + "[0]"), number(a->get(1), field + "[1]")};
+  }
+
+  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
+                 const std::string& where) const {
+    for (const auto& [k, v] : t) {
+      (void)v;
+      if (!allowed.count(std::string(k.str())))
+        fail(where.empty() ? std::string(k.str()) : where + "." + std::string(k.str()),
+             "unknown key");
+    }
+  }
+
+  Box2 box(const toml::node* n, const std::string& field) const {
+    if (n == nullptr) fail(field, "missing");
+    const toml::table* t = n->as_table();
+    if (t == nullptr) fail(field, "must be a table with 'lo' and 'hi'");
+    only_keys(*t, {"lo", "hi", "velocity"}, field);
+    Box2 b{point(t->get("lo"), field + ".lo"), point(t->get("hi"), field + ".hi")};
+    if (!(b.lo[0] < b.hi[0] && b.lo[1] < b.hi[1]))
+      fail(field, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
+    return b;
+  }
+};
+
+std::string fmt(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep TOML floats floats
+  return s;
+}
+std::string fmt(const Vec2& p) {
+  std::string s = "[";  // appended piecewise: g++ 12 warns falsely on a + chain here
+  s.append(fmt(p[0])).append(", ").append(fmt(p[1])).append("]");
+  return s;
+}
+
+}  // namespace
+
+void validate_world(const World& w, const std::string& context) {
+  auto fail = [&](const std::string& field, const std::string& problem) {
+    throw Error(context + ": field '" + field + "': " + problem);
+  };
+  if (!(w.bounds.lo[0] < w.bounds.hi[0] && w.bounds.lo[1] < w.bounds.hi[1]))
+    fail("bounds", "'hi' must exceed 'lo' on both axes");
+  if (!(w.sensor_range > 0.0) || !std::isfinite(w.sensor_range))
+    fail("sensor_range", "must be a positive number");
+  if (!w.bounds.contains(w.start)) fail("start", "outside the bounds");
+  if (!w.bounds.contains(w.goal)) fail("goal", "outside the bounds");
+  const auto boxes = w.boxes_at(0.0);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const std::string f = "obstacles[" + std::to_string(i) + "]";
+    if (boxes[i].contains(w.start)) fail("start", "inside obstacle " + f + " (obstacles are closed)");
+    if (boxes[i].contains(w.goal)) fail("goal", "inside obstacle " + f + " (obstacles are closed)");
+  }
+  if (!path_exists(w.bounds, boxes, w.start, w.goal))
+    fail("goal", "unreachable: no collision-free path joins start and goal");
+}
+
+World parse_world_toml(const std::string& text, const std::string& source) {
+  Reader r{source};
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream ss;
+    ss << "world file '" << source << "': line " << e.source().begin.line << ": "
+       << e.description();
+    throw Error(ss.str());
+  }
+  r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "obstacles"}, "");
+  World w;
+  w.name = source;
+  if (const toml::node* n = root.get("name")) {
+    if (!n->is_string()) r.fail("name", "must be a string");
+    w.name = n->value<std::string>().value();
+  }
+  w.bounds = r.box(root.get("bounds"), "bounds");
+  w.start = r.point(root.get("start"), "start");
+  w.goal = r.point(root.get("goal"), "goal");
+  w.sensor_range = r.number(root.get("sensor_range"), "sensor_range");
+  if (const toml::node* n = root.get("obstacles")) {
+    const toml::array* a = n->as_array();
+    if (a == nullptr) r.fail("obstacles", "must be an array of tables ([[obstacles]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string f = "obstacles[" + std::to_string(i) + "]";
+      Obstacle o{r.box(a->get(i), f), {}};
+      if (const toml::node* v = a->get(i)->as_table()->get("velocity"))
+        o.velocity = r.point(v, f + ".velocity");
+      w.obstacles.push_back(o);
+    }
+  }
+  validate_world(w, "world file '" + source + "'");
+  return w;
+}
+
+World load_world_file(const std::string& path) { return parse_world_toml(read_file(path), path); }
+
+std::string world_to_toml(const World& w) {
+  std::ostringstream s;
+  s << "# replan world file (see README: World files)\n";
+  s << "name = \"" << w.name << "\"\n";
+  s << "bounds = { lo = " << fmt(w.bounds.lo) << ", hi = " << fmt(w.bounds.hi) << " }\n";
+  s << "start = " << fmt(w.start) << "\n";
+  s << "goal = " << fmt(w.goal) << "\n";
+  s << "sensor_range = " << fmt(w.sensor_range) << "\n";
+  for (const auto& o : w.obstacles) {
+    s << "\n[[obstacles]]\nlo = " << fmt(o.box.lo) << "\nhi = " << fmt(o.box.hi) << "\n";
+    if (!o.is_static()) s << "velocity = " << fmt(o.velocity) << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace replan

@@ -1,0 +1,34 @@
+#pragma once
+// JSON forms of a run set: the summary (one object) and the trace (every run and query).
+// Both carry the exact configuration, seeds and replan version that produced them.
+// Infinite and undefined numbers are written as null.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "replan/environments/world.hpp"
+#include "replan/incremental/summary.hpp"
+
+namespace replan {
+
+struct RunSetConfig {
+  World world;
+  std::string world_source;     // built-in name or file path
+  std::string planner;
+  ParamValues planner_params;   // resolved: defaults and overrides
+  SimulationOptions options;
+  int runs = 0;
+  std::uint64_t seed = 0;       // master seed; run k uses derive_seed(seed, k)
+};
+
+nlohmann::json config_json(const RunSetConfig& config);
+nlohmann::json summary_json(const RunSetConfig& config, const Summary& summary);
+nlohmann::json run_json(const RunRecord& run);
+nlohmann::json trace_json(const RunSetConfig& config, const std::vector<RunRecord>& runs);
+
+// The replan version string (project version and git commit when known at build time).
+std::string replan_version();
+
+}  // namespace replan

@@ -1,0 +1,49 @@
+#include "replan/incremental/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace replan {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+Summary summarize(const std::vector<RunRecord>& runs) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Summary s;
+  s.runs = static_cast<int>(runs.size());
+  std::vector<double> lengths, times, queries, query_times, overruns;
+  for (const auto& r : runs) {
+    s.successes += r.success ? 1 : 0;
+    lengths.push_back(r.success ? r.path_length : inf);
+    times.push_back(r.success ? r.solution_time : inf);
+    queries.push_back(r.success ? r.queries : inf);
+    s.total_queries += r.queries;
+    s.max_overrun = std::max(s.max_overrun, r.max_overrun);
+    for (const auto& q : r.query_records) {
+      query_times.push_back(q.planning_time);
+      overruns.push_back(q.overrun);
+    }
+  }
+  if (s.runs > 0) s.success_rate = static_cast<double>(s.successes) / s.runs;
+  s.median_path_length = median(lengths);
+  s.median_solution_time = median(times);
+  s.median_queries = median(queries);
+  s.median_query_time = median(query_times);
+  s.p99_overrun = overruns.empty() ? 0.0 : quantile(overruns, 0.99);
+  return s;
+}
+
+}  // namespace replan

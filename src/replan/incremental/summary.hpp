@@ -1,0 +1,31 @@
+#pragma once
+// Per-run-set statistics of the seed paper: success rate and the medians of global path
+// length, global solution time and queries, where failed runs count as infinite (a median
+// that falls on a failure is infinite). Also the deadline overrun the planners achieved.
+#include <vector>
+
+#include "replan/incremental/simulation.hpp"
+
+namespace replan {
+
+struct Summary {
+  int runs = 0;
+  int successes = 0;
+  double success_rate = 0.0;         // 0-1
+  double median_path_length = 0.0;   // +inf when the median falls on failed runs
+  double median_solution_time = 0.0;
+  double median_queries = 0.0;
+  int total_queries = 0;
+  double median_query_time = 0.0;    // over every query of every run
+  double max_overrun = 0.0;          // worst planning_time - budget over every query
+  double p99_overrun = 0.0;
+};
+
+// Median with the usual even-count mean of the two middle values; +inf propagates.
+double median(std::vector<double> values);
+// The q-quantile (0-1) by the nearest-rank rule.
+double quantile(std::vector<double> values, double q);
+
+Summary summarize(const std::vector<RunRecord>& runs);
+
+}  // namespace replan

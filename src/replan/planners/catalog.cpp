@@ -1,0 +1,109 @@
+#include "replan/planners/catalog.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "replan/core/error.hpp"
+#include "replan/planners/rrt_connect.hpp"
+
+namespace replan {
+
+namespace {
+
+std::vector<ParamSpec> rrt_connect_params(bool smoothed) {
+  return {
+      {"range", 0.3, 1e-9, 1e9, false, "longest edge added by one extension step"},
+      {"balance_ratio", 2.0, 1.0, 1e9, false,
+       "grow the smaller tree while the tree sizes differ by more than this factor"},
+      {"max_iterations", 0, 0, 1e15, true,
+       "stop after this many samples (0 = only the time budget); makes runs exactly repeatable"},
+      {"smoothing_passes", smoothed ? 2.0 : 0.0, 0, 64, true,
+       "corner-cutting (B-spline) passes after shortcutting; each new segment is checked"},
+      {"cut_fraction", 0.25, 1e-6, 0.5, false,
+       "how far along its two segments each smoothing pass cuts a corner"},
+  };
+}
+
+class RrtConnect2D final : public QueryPlanner2D {
+ public:
+  explicit RrtConnect2D(const RrtConnectParams& p) : planner_(p) {}
+  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline,
+                      Rng& rng) override {
+    return planner_.solve(problem, view, deadline, rng);
+  }
+
+ private:
+  RrtConnect<2, SensedView> planner_;
+};
+
+RrtConnectParams to_rrt_connect(const ParamValues& v, bool smoothed) {
+  RrtConnectParams p;
+  p.range = v.at("range");
+  p.balance_ratio = v.at("balance_ratio");
+  p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
+  p.simplify = smoothed;
+  p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
+  p.simplifier.cut_fraction = v.at("cut_fraction");
+  return p;
+}
+
+}  // namespace
+
+const std::vector<PlannerSpec>& planner_catalog() {
+  static const std::vector<PlannerSpec> catalog{
+      {"rrt-connect", "RRT-Connect",
+       "bidirectional RRT, returns its first path (Kuffner & LaValle 2000)",
+       // Without simplification the smoothing parameters have no effect; they are kept so
+       // both variants take the same parameters.
+       rrt_connect_params(false)},
+      {"rrt-connect-smoothed", "RRT-Connect (smoothed)",
+       "RRT-Connect, then shortcutting to a fixed point and corner-cutting smoothing",
+       rrt_connect_params(true)},
+  };
+  return catalog;
+}
+
+const PlannerSpec& find_planner(const std::string& name) {
+  for (const auto& s : planner_catalog())
+    if (s.name == name) return s;
+  std::ostringstream known;
+  for (const auto& s : planner_catalog()) known << " " << s.name;
+  throw Error("unknown planner '" + name + "' (known:" + known.str() + ")");
+}
+
+ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides) {
+  ParamValues values;
+  for (const auto& p : spec.params) values[p.name] = p.default_value;
+  for (const auto& [name, value] : overrides) {
+    const ParamSpec* found = nullptr;
+    for (const auto& p : spec.params)
+      if (p.name == name) found = &p;
+    if (found == nullptr) {
+      std::ostringstream known;
+      for (const auto& p : spec.params) known << " " << p.name;
+      throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" +
+                  known.str() + ")");
+    }
+    if (!std::isfinite(value) || value < found->min_value || value > found->max_value ||
+        (found->integer && value != std::floor(value))) {
+      std::ostringstream ss;
+      ss << "planner '" << spec.name << "': parameter '" << name << "' = " << value
+         << " is out of range: must be " << (found->integer ? "an integer " : "") << "in ["
+         << found->min_value << ", " << found->max_value << "]";
+      throw Error(ss.str());
+    }
+    values[name] = value;
+  }
+  return values;
+}
+
+std::unique_ptr<QueryPlanner2D> make_planner(const std::string& name, const ParamValues& overrides) {
+  const PlannerSpec& spec = find_planner(name);
+  const ParamValues v = resolve_params(spec, overrides);
+  if (name == "rrt-connect") return std::make_unique<RrtConnect2D>(to_rrt_connect(v, false));
+  if (name == "rrt-connect-smoothed")
+    return std::make_unique<RrtConnect2D>(to_rrt_connect(v, true));
+  throw Error("planner '" + name + "' is in the catalog but has no factory");
+}
+
+}  // namespace replan

@@ -1,0 +1,52 @@
+#pragma once
+// The catalog of planners the 2D incremental simulator can run: names as used on the command
+// line, the paper's display names, and every parameter with its default and meaning. A
+// planner is instantiated from here with checked parameter values; the query-level call is
+// virtual (one call per query), the planner's inner loops are templates with no virtual calls.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "replan/core/deadline.hpp"
+#include "replan/core/random.hpp"
+#include "replan/environments/sensed_view.hpp"
+#include "replan/planners/problem.hpp"
+
+namespace replan {
+
+struct ParamSpec {
+  std::string name;
+  double default_value;
+  double min_value;
+  double max_value;
+  bool integer;
+  std::string doc;
+};
+
+struct PlannerSpec {
+  std::string name;          // command-line name, e.g. "rrt-connect-smoothed"
+  std::string display_name;  // the paper's name, e.g. "RRT-Connect (smoothed)"
+  std::string summary;
+  std::vector<ParamSpec> params;
+};
+
+using ParamValues = std::map<std::string, double>;
+
+// Plans one query in a 2D sensed view.
+class QueryPlanner2D {
+ public:
+  virtual ~QueryPlanner2D() = default;
+  virtual PlanResult<2> solve(const Problem<2>& problem, const SensedView& view,
+                              const Deadline& deadline, Rng& rng) = 0;
+};
+
+const std::vector<PlannerSpec>& planner_catalog();
+// Throws replan::Error listing the known planners when `name` is not one.
+const PlannerSpec& find_planner(const std::string& name);
+// Defaults overridden by `overrides`; throws replan::Error for an unknown parameter name or a
+// value outside its range.
+ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides);
+std::unique_ptr<QueryPlanner2D> make_planner(const std::string& name, const ParamValues& overrides);
+
+}  // namespace replan

@@ -1,0 +1,66 @@
+#pragma once
+// What every planner shares: the problem it is given, the checker concept it plans against
+// and the result it returns.
+#include <concepts>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "replan/spaces/euclidean_space.hpp"
+
+namespace replan {
+
+// A motion validator for states of dimension D: the only thing a planner may ask of the
+// world. Implementations: SensedView (2D research worlds), the arm's checker (7D).
+template <class C, int D>
+concept MotionValidator = requires(const C& c, const Vec<D>& a, const Vec<D>& b) {
+  { c.state_valid(a) } -> std::convertible_to<bool>;
+  { c.motion_valid(a, b) } -> std::convertible_to<bool>;
+};
+
+template <int D>
+struct Problem {
+  EuclideanSpace<D> space;
+  Vec<D> start;
+  Vec<D> goal;
+};
+
+template <int D>
+using Path = std::vector<Vec<D>>;
+
+template <int D>
+double path_length(const Path<D>& path) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) s += distance(path[i - 1], path[i]);
+  return s;
+}
+
+enum class PlanStatus {
+  solved,         // path holds a valid path from start to goal
+  timeout,        // the deadline passed first
+  iteration_cap,  // the iteration limit was reached first
+  invalid_start,  // the start state is in collision or out of bounds
+  invalid_goal,   // the goal state is in collision or out of bounds
+};
+
+constexpr std::string_view to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::solved: return "solved";
+    case PlanStatus::timeout: return "timeout";
+    case PlanStatus::iteration_cap: return "iteration_cap";
+    case PlanStatus::invalid_start: return "invalid_start";
+    case PlanStatus::invalid_goal: return "invalid_goal";
+  }
+  return "unknown";
+}
+
+template <int D>
+struct PlanResult {
+  PlanStatus status = PlanStatus::timeout;
+  Path<D> path;                  // start ... goal when solved
+  double cost = 0.0;             // path length of `path`
+  std::uint64_t iterations = 0;  // samples drawn
+  bool solved() const { return status == PlanStatus::solved; }
+};
+
+}  // namespace replan
