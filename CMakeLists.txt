@@ -54,6 +54,7 @@ add_library(replan
   src/replan/incremental/summary.cpp
   src/replan/incremental/records_json.cpp
   src/replan/incremental/trace_svg.cpp
+  src/replan/incremental/report.cpp
 )
 add_library(replan::replan ALIAS replan)
 target_include_directories(replan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

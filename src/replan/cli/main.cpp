@@ -13,6 +13,7 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/incremental/records_json.hpp"
+#include "replan/incremental/report.hpp"
 #include "replan/incremental/trace_svg.hpp"
 
 namespace replan::cli {
@@ -41,6 +42,7 @@ const char* kMainHelp =
     "  replan run --world W --planner P [options]   simulate incremental planning runs\n"
     "  replan world export --world W [--world-seed N] [--out FILE]   write a world file\n"
     "  replan world check FILE                      validate a world file\n"
+    "  replan report SUMMARY.json... [--out FILE]   a Markdown table from summary files\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
@@ -181,6 +183,18 @@ int world_command(const std::vector<std::string>& argv) {
   throw Error("world: unknown subcommand '" + argv[0] + "' (export, check)");
 }
 
+int report_command(const std::vector<std::string>& argv) {
+  Args a("report", argv, {"out"}, {"help"});
+  if (a.has("help") || a.positional().empty()) {
+    std::cout << "usage: replan report SUMMARY.json... [--out FILE]\n";
+    return a.has("help") ? 0 : 2;
+  }
+  const std::string text = markdown_report(a.positional());
+  if (auto out = a.get("out")) write_file_atomically(*out, text);
+  std::cout << text;
+  return 0;
+}
+
 int main_impl(const std::vector<std::string>& argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     std::cout << kMainHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
@@ -194,6 +208,7 @@ int main_impl(const std::vector<std::string>& argv) {
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (argv[0] == "run") return run_command(rest);
   if (argv[0] == "world") return world_command(rest);
+  if (argv[0] == "report") return report_command(rest);
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 

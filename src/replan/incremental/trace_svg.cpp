@@ -1,5 +1,6 @@
 #include "replan/incremental/trace_svg.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace replan {
@@ -22,10 +23,36 @@ void polyline(std::ostringstream& s, const Frame& f, const Path<2>& p, const cha
   s << "'/>\n";
 }
 
+// The square region worth showing: what the robot sensed and travelled, with a margin,
+// inside the world's bounds.
+Box2 region_of_interest(const World& world, const RunRecord& run) {
+  Box2 r{world.start, world.start};
+  auto grow = [&](const Vec2& p, double pad) {
+    for (int i = 0; i < 2; ++i) {
+      r.lo[i] = std::min(r.lo[i], p[i] - pad);
+      r.hi[i] = std::max(r.hi[i], p[i] + pad);
+    }
+  };
+  grow(world.goal, 0.0);
+  for (const auto& p : run.global_path) grow(p, 0.0);
+  for (const auto& q : run.query_records) grow(q.start, run.sensor_range);
+  const double side = std::max(r.hi[0] - r.lo[0], r.hi[1] - r.lo[1]) * 1.3 + 0.05;
+  Box2 out;
+  for (int i = 0; i < 2; ++i) {
+    const double world_side = world.bounds.hi[i] - world.bounds.lo[i];
+    const double s = std::min(side, world_side);
+    const double c = std::clamp(0.5 * (r.lo[i] + r.hi[i]), world.bounds.lo[i] + s / 2,
+                                world.bounds.hi[i] - s / 2);
+    out.lo[i] = c - s / 2;
+    out.hi[i] = c + s / 2;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string run_to_svg(const World& world, const RunRecord& run, const std::string& title) {
-  const Frame f{world.bounds};
+  const Frame f{region_of_interest(world, run)};
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kPixels << "' height='" << kPixels + 40
     << "' viewBox='0 -40 " << kPixels << " " << kPixels + 40 << "'>\n";

@@ -1,0 +1,76 @@
+#include "replan/incremental/report.hpp"
+
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+
+namespace replan {
+
+namespace {
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& file) {
+  if (!j.is_object() || !j.contains(key))
+    throw Error("summary file '" + file + "': field '" + key + "': missing");
+  return j.at(key);
+}
+
+std::string number(const nlohmann::json& v, const char* fmt, double scale = 1.0) {
+  if (v.is_null()) return "inf";
+  if (!v.is_number()) return "?";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v.get<double>() * scale);
+  return buf;
+}
+
+}  // namespace
+
+std::string markdown_report(const std::vector<std::string>& files) {
+  std::ostringstream rows;
+  std::set<std::string> versions, seeds, budgets;
+  for (const auto& file : files) {
+    nlohmann::json s;
+    try {
+      s = nlohmann::json::parse(read_file(file));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw Error("summary file '" + file + "': not valid JSON: " + e.what());
+    }
+    const auto& c = field(s, "config", file);
+    std::string world = field(c, "world_name", file).get<std::string>();
+    if (field(c, "world_seed", file).get<std::uint64_t>() != 0)
+      world += " #" + std::to_string(c.at("world_seed").get<std::uint64_t>());
+    versions.insert(field(c, "replan_version", file).get<std::string>());
+    seeds.insert(std::to_string(field(c, "seed", file).get<std::uint64_t>()));
+    rows << "| " << world << " | " << field(c, "planner", file).get<std::string>() << " | "
+         << number(field(c, "budget", file), "%g", 1e3) << " | "
+         << field(s, "runs", file).get<int>() << " | "
+         << number(field(s, "success_rate", file), "%.0f%%", 100.0) << " | "
+         << number(field(s, "median_path_length", file), "%.3f") << " | "
+         << number(field(s, "median_solution_time", file), "%.3g", 1e3) << " | "
+         << number(field(s, "median_queries", file), "%g") << " | "
+         << number(field(s, "median_query_time", file), "%.3g", 1e6) << " | "
+         << number(field(s, "max_overrun", file), "%.3g", 1e6) << " |\n";
+  }
+  auto join = [](const std::set<std::string>& v) {
+    std::string out;
+    for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+    return out;
+  };
+  std::ostringstream o;
+  o << "# replan results\n\n"
+    << "replan version " << join(versions) << "; master seed " << join(seeds) << ". "
+    << "Failed runs count as infinite in the medians (shown as inf when the median falls on "
+       "them). Every row is rebuilt from its summary file, which holds the exact configuration.\n\n"
+    << "| world | planner | budget (ms) | runs | success | median global path length | "
+       "median global solution time (ms) | median queries | median query time (us) | "
+       "max deadline overrun (us) |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|\n"
+    << rows.str();
+  return o.str();
+}
+
+}  // namespace replan
