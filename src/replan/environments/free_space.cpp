@@ -50,6 +50,18 @@ bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2&
   const std::size_t s = cell_of(xs, start[0]) * ny + cell_of(ys, start[1]);
   const std::size_t g = cell_of(xs, goal[0]) * ny + cell_of(ys, goal[1]);
   if (!free[s] || !free[g]) return false;
+  auto cell_centre = [&](std::size_t c) {
+    const std::size_t i = c / ny, j = c % ny;
+    return Vec2{0.5 * (xs[i] + xs[i + 1]), 0.5 * (ys[j] + ys[j + 1])};
+  };
+  // Midpoint of the edge between 4-neighbour cells c and n (the centres differ on one axis).
+  auto shared_edge_midpoint = [&](std::size_t c, std::size_t n) {
+    Vec2 m = cell_centre(c);
+    const std::size_t i = c / ny, j = c % ny, ni = n / ny, nj = n % ny;
+    if (ni != i) m[0] = xs[std::max(i, ni)];
+    if (nj != j) m[1] = ys[std::max(j, nj)];
+    return m;
+  };
   std::vector<char> seen(nx * ny, 0);
   std::vector<std::size_t> stack{s};
   seen[s] = 1;
@@ -58,8 +70,10 @@ bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2&
     stack.pop_back();
     if (c == g) return true;
     const std::size_t i = c / ny, j = c % ny;
+    // Join two free cells only when their shared edge is free too: a zero-thickness box
+    // lies on a grid line and covers no cell centre, yet it separates the cells.
     auto visit = [&](std::size_t n) {
-      if (free[n] && !seen[n]) {
+      if (free[n] && !seen[n] && !point_in_boxes(shared_edge_midpoint(c, n), boxes)) {
         seen[n] = 1;
         stack.push_back(n);
       }

@@ -1,11 +1,17 @@
 #include "replan/environments/sensed_view.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 namespace replan {
 
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
 void SensedView::clear() {
+  count_ = 0;
   for (auto* v : {&lo_x_, &lo_y_, &hi_x_, &hi_y_, &rect_lo_x_, &rect_lo_y_, &rect_hi_x_,
                   &rect_hi_y_, &cx_, &cy_, &r2_})
     v->clear();
@@ -13,40 +19,51 @@ void SensedView::clear() {
 
 void SensedView::add(const Box2& rect, const Disc& disc) {
   if (!intersects(rect, disc)) return;
-  constexpr double inf = std::numeric_limits<double>::infinity();
   // Already known whole: nothing to add.
-  for (std::size_t i = 0; i < r2_.size(); ++i)
-    if (r2_[i] == inf && rect_lo_x_[i] == rect.lo[0] && rect_lo_y_[i] == rect.lo[1] &&
+  for (std::size_t i = 0; i < count_; ++i)
+    if (r2_[i] == kInf && rect_lo_x_[i] == rect.lo[0] && rect_lo_y_[i] == rect.lo[1] &&
         rect_hi_x_[i] == rect.hi[0] && rect_hi_y_[i] == rect.hi[1])
       return;
+  if (count_ == lo_x_.size()) {
+    // Grow by one block of empty boxes (lo = +inf > hi = -inf: never screened in).
+    for (auto* v : {&lo_x_, &lo_y_}) v->resize(count_ + kBlock, kInf);
+    for (auto* v : {&hi_x_, &hi_y_}) v->resize(count_ + kBlock, -kInf);
+    for (auto* v : {&rect_lo_x_, &rect_lo_y_, &rect_hi_x_, &rect_hi_y_, &cx_, &cy_, &r2_})
+      v->resize(count_ + kBlock, 0.0);
+  }
   const bool whole = covers(disc, rect);
   const Box2 tight = whole ? rect : intersection(rect, disc.bounds());
-  lo_x_.push_back(tight.lo[0]);
-  lo_y_.push_back(tight.lo[1]);
-  hi_x_.push_back(tight.hi[0]);
-  hi_y_.push_back(tight.hi[1]);
-  rect_lo_x_.push_back(rect.lo[0]);
-  rect_lo_y_.push_back(rect.lo[1]);
-  rect_hi_x_.push_back(rect.hi[0]);
-  rect_hi_y_.push_back(rect.hi[1]);
-  cx_.push_back(disc.center[0]);
-  cy_.push_back(disc.center[1]);
-  r2_.push_back(whole ? inf : disc.radius * disc.radius);
+  const std::size_t i = count_++;
+  lo_x_[i] = tight.lo[0];
+  lo_y_[i] = tight.lo[1];
+  hi_x_[i] = tight.hi[0];
+  hi_y_[i] = tight.hi[1];
+  rect_lo_x_[i] = rect.lo[0];
+  rect_lo_y_[i] = rect.lo[1];
+  rect_hi_x_[i] = rect.hi[0];
+  rect_hi_y_[i] = rect.hi[1];
+  cx_[i] = disc.center[0];
+  cy_[i] = disc.center[1];
+  r2_[i] = whole ? kInf : disc.radius * disc.radius;
 }
 
 void SensedView::sense(const std::vector<Box2>& rects, const Disc& disc) {
   for (const auto& r : rects) add(r, disc);
 }
 
+void SensedView::exact_piece(std::size_t i, Box2& rect, Vec2& centre) const {
+  rect = {{rect_lo_x_[i], rect_lo_y_[i]}, {rect_hi_x_[i], rect_hi_y_[i]}};
+  centre = {cx_[i], cy_[i]};
+}
+
 bool SensedView::state_valid(const Vec2& p) const {
   if (!bounds_.contains(p)) return false;
-  const std::size_t n = r2_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p[0] < rect_lo_x_[i] || p[0] > rect_hi_x_[i] || p[1] < rect_lo_y_[i] ||
-        p[1] > rect_hi_y_[i])
-      continue;
-    const double dx = p[0] - cx_[i], dy = p[1] - cy_[i];
-    if (dx * dx + dy * dy <= r2_[i]) return false;
+  for (std::size_t i = 0; i < count_; ++i) {
+    if (p[0] < lo_x_[i] || p[0] > hi_x_[i] || p[1] < lo_y_[i] || p[1] > hi_y_[i]) continue;
+    Box2 rect;
+    Vec2 c;
+    exact_piece(i, rect, c);
+    if (rect.contains(p) && squared_distance(p, c) <= r2_[i]) return false;
   }
   return true;
 }
@@ -55,14 +72,25 @@ bool SensedView::motion_valid(const Vec2& a, const Vec2& b) const {
   if (!bounds_.contains(a) || !bounds_.contains(b)) return false;
   const double sx0 = std::min(a[0], b[0]), sx1 = std::max(a[0], b[0]);
   const double sy0 = std::min(a[1], b[1]), sy1 = std::max(a[1], b[1]);
-  const std::size_t n = r2_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    // Screening: the segment's box against the piece's tight box.
-    if (hi_x_[i] < sx0 || lo_x_[i] > sx1 || hi_y_[i] < sy0 || lo_y_[i] > sy1) continue;
-    const Box2 rect{{rect_lo_x_[i], rect_lo_y_[i]}, {rect_hi_x_[i], rect_hi_y_[i]}};
-    double t0, t1;
-    if (!clip_segment(a, b, rect, t0, t1)) continue;
-    if (squared_distance_to_subsegment(a, b, t0, t1, {cx_[i], cy_[i]}) <= r2_[i]) return false;
+  const std::size_t n = lo_x_.size();  // a multiple of kBlock
+  for (std::size_t base = 0; base < n; base += kBlock) {
+    unsigned mask = 0;
+    for (std::size_t j = 0; j < kBlock; ++j) {
+      const std::size_t i = base + j;
+      const bool overlap = (hi_x_[i] >= sx0) & (lo_x_[i] <= sx1) & (hi_y_[i] >= sy0) &
+                           (lo_y_[i] <= sy1);
+      mask |= static_cast<unsigned>(overlap) << j;
+    }
+    for (; mask != 0; mask &= mask - 1) {
+      const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(mask));
+      Box2 rect;
+      Vec2 c;
+      exact_piece(i, rect, c);
+      double t0, t1;
+      if (clip_segment(a, b, rect, t0, t1) &&
+          squared_distance_to_subsegment(a, b, t0, t1, c) <= r2_[i])
+        return false;
+    }
   }
   return true;
 }

@@ -26,13 +26,20 @@ class SensedView {
   void sense(const std::vector<Box2>& rects, const Disc& disc);
 
   const Box2& bounds() const { return bounds_; }
-  std::size_t piece_count() const { return rect_lo_x_.size(); }
+  std::size_t piece_count() const { return count_; }
 
   bool state_valid(const Vec2& p) const;
   bool motion_valid(const Vec2& a, const Vec2& b) const;
 
  private:
+  // Pieces are screened kBlock at a time: the bounding-box tests of a block compile to SIMD
+  // compares with no branches; only the pieces whose box meets the segment's get the exact
+  // test. The screening arrays are padded to a multiple of kBlock with empty boxes.
+  static constexpr std::size_t kBlock = 8;
+  void exact_piece(std::size_t i, Box2& rect, Vec2& centre) const;
+
   Box2 bounds_;
+  std::size_t count_ = 0;
   // Tight bounding box of each piece (rectangle ∩ disc's box): the screening test.
   std::vector<double> lo_x_, lo_y_, hi_x_, hi_y_;
   // The piece itself: rectangle and disc (radius^2 = +inf for a fully covered rectangle).

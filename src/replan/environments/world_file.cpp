@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -49,11 +50,11 @@ struct Reader {
     }
   }
 
-  Box2 box(const toml::node* n, const std::string& field) const {
+  Box2 box(const toml::node* n, const std::string& field, const std::set<std::string>& keys) const {
     if (n == nullptr) fail(field, "missing");
     const toml::table* t = n->as_table();
     if (t == nullptr) fail(field, "must be a table with 'lo' and 'hi'");
-    only_keys(*t, {"lo", "hi", "velocity"}, field);
+    only_keys(*t, keys, field);
     Box2 b{point(t->get("lo"), field + ".lo"), point(t->get("hi"), field + ".hi")};
     if (!(b.lo[0] < b.hi[0] && b.lo[1] < b.hi[1]))
       fail(field, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
@@ -72,6 +73,25 @@ std::string fmt(double v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep TOML floats floats
   return s;
 }
+// A TOML basic string: quotes, backslashes and control characters escaped.
+std::string quoted(const std::string& text) {
+  std::string s = "\"";
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      s += '\\';
+      s += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      s += buf;
+    } else {
+      s += ch;
+    }
+  }
+  return s + "\"";
+}
+
 std::string fmt(const Vec2& p) {
   std::string s = "[";  // appended piecewise: g++ 12 warns falsely on a + chain here
   s.append(fmt(p[0])).append(", ").append(fmt(p[1])).append("]");
@@ -93,6 +113,10 @@ void validate_world(const World& w, const std::string& context) {
   const auto boxes = w.boxes_at(0.0);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const std::string f = "obstacles[" + std::to_string(i) + "]";
+    if (!(boxes[i].lo[0] < boxes[i].hi[0] && boxes[i].lo[1] < boxes[i].hi[1]))
+      fail(f, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
+    if (!std::isfinite(w.obstacles[i].velocity[0]) || !std::isfinite(w.obstacles[i].velocity[1]))
+      fail(f + ".velocity", "must be finite");
     if (boxes[i].contains(w.start)) fail("start", "inside obstacle " + f + " (obstacles are closed)");
     if (boxes[i].contains(w.goal)) fail("goal", "inside obstacle " + f + " (obstacles are closed)");
   }
@@ -113,12 +137,12 @@ World parse_world_toml(const std::string& text, const std::string& source) {
   }
   r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "obstacles"}, "");
   World w;
-  w.name = source;
+  w.name = std::filesystem::path(source).stem().string();
   if (const toml::node* n = root.get("name")) {
     if (!n->is_string()) r.fail("name", "must be a string");
     w.name = n->value<std::string>().value();
   }
-  w.bounds = r.box(root.get("bounds"), "bounds");
+  w.bounds = r.box(root.get("bounds"), "bounds", {"lo", "hi"});
   w.start = r.point(root.get("start"), "start");
   w.goal = r.point(root.get("goal"), "goal");
   w.sensor_range = r.number(root.get("sensor_range"), "sensor_range");
@@ -127,7 +151,7 @@ World parse_world_toml(const std::string& text, const std::string& source) {
     if (a == nullptr) r.fail("obstacles", "must be an array of tables ([[obstacles]])");
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string f = "obstacles[" + std::to_string(i) + "]";
-      Obstacle o{r.box(a->get(i), f), {}};
+      Obstacle o{r.box(a->get(i), f, {"lo", "hi", "velocity"}), {}};
       if (const toml::node* v = a->get(i)->as_table()->get("velocity"))
         o.velocity = r.point(v, f + ".velocity");
       w.obstacles.push_back(o);
@@ -142,7 +166,7 @@ World load_world_file(const std::string& path) { return parse_world_toml(read_fi
 std::string world_to_toml(const World& w) {
   std::ostringstream s;
   s << "# replan world file (see README: World files)\n";
-  s << "name = \"" << w.name << "\"\n";
+  s << "name = " << quoted(w.name) << "\n";
   s << "bounds = { lo = " << fmt(w.bounds.lo) << ", hi = " << fmt(w.bounds.hi) << " }\n";
   s << "start = " << fmt(w.start) << "\n";
   s << "goal = " << fmt(w.goal) << "\n";

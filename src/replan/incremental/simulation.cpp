@@ -97,8 +97,8 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     }
 
     problem.start = x;
+    const Stopwatch watch;  // before the deadline, so a timed-out query measures >= budget
     const Deadline deadline = Deadline::in(options.budget);
-    const Stopwatch watch;
     PlanResult<2> result = planner.solve(problem, view, deadline, rng);
     const double elapsed = watch.seconds();
 
