@@ -1,0 +1,51 @@
+# CLI error handling: each bad input must end with exit status 2 and one stderr line
+# "replan: error: ..." that names the problem. Fixture worlds are in tests/data/.
+set(REPLAN_TEST_DATA ${CMAKE_CURRENT_LIST_DIR}/data)
+
+# replan_cli_error(NAME REGEX ARGS...): `replan ARGS...` must fail with a message matching REGEX.
+function(replan_cli_error name regex)
+  # $<SEMICOLON> keeps the command one ;-list argument through add_test.
+  list(JOIN ARGN "$<SEMICOLON>" args)
+  add_test(NAME cli_error.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>${args}"
+                   "-DREGEX=${regex}" -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)
+endfunction()
+
+set(ok_run --planner rrt-connect --budget 0.001)
+replan_cli_error(bad_syntax "^replan: error: world file '[^']*bad_syntax\\.toml': line 5: "
+                 run --world ${REPLAN_TEST_DATA}/bad_syntax.toml ${ok_run})
+replan_cli_error(start_in_obstacle
+                 "^replan: error: world file '[^']*start_in_obstacle\\.toml': field 'start': inside obstacle obstacles\\[0\\]"
+                 run --world ${REPLAN_TEST_DATA}/start_in_obstacle.toml ${ok_run})
+replan_cli_error(unreachable_goal
+                 "^replan: error: world file '[^']*unreachable_goal\\.toml': field 'goal': unreachable"
+                 run --world ${REPLAN_TEST_DATA}/unreachable_goal.toml ${ok_run})
+replan_cli_error(missing_field
+                 "^replan: error: world file '[^']*missing_field\\.toml': field 'sensor_range': missing$"
+                 run --world ${REPLAN_TEST_DATA}/missing_field.toml ${ok_run})
+replan_cli_error(world_check_unreachable "field 'goal': unreachable"
+                 world check ${REPLAN_TEST_DATA}/unreachable_goal.toml)
+replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
+                 run --world ${REPLAN_TEST_DATA}/no_such_world.toml ${ok_run})
+replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
+                 run --world wall-gap --planner rrt-connect --budget -1)
+replan_cli_error(unknown_planner
+                 "^replan: error: unknown planner 'rrt-star' \\(known: rrt-connect rrt-connect-smoothed\\)$"
+                 run --world wall-gap --planner rrt-star)
+replan_cli_error(unknown_option "^replan: error: run: unknown option '--bogus'"
+                 run --world wall-gap --planner rrt-connect --bogus 1)
+replan_cli_error(unknown_world "^replan: error: unknown world 'moon' "
+                 run --world moon --planner rrt-connect)
+replan_cli_error(unknown_param
+                 "^replan: error: planner 'rrt-connect': unknown parameter 'speed' \\(known: "
+                 run --world wall-gap --planner rrt-connect --param speed=2)
+replan_cli_error(param_out_of_range
+                 "^replan: error: planner 'rrt-connect': parameter 'range' = -1 is out of range"
+                 run --world wall-gap --planner rrt-connect --param range=-1)
+replan_cli_error(param_not_integer "parameter 'max_iterations' = 2\\.5 is out of range: must be an integer"
+                 run --world wall-gap --planner rrt-connect --param max_iterations=2.5)
+replan_cli_error(param_not_number "^replan: error: option '--param range': 'abc' is not a number$"
+                 run --world wall-gap --planner rrt-connect --param range=abc)
+replan_cli_error(missing_planner "^replan: error: run: option '--planner' is required$"
+                 run --world wall-gap)
+replan_cli_error(unknown_command "^replan: error: unknown command 'fly'" fly)

@@ -16,6 +16,8 @@ class Deadline {
  public:
   // A deadline `seconds` from now.
   static Deadline in(double seconds) {
+    // Beyond ~30 years the conversion to clock ticks would overflow: treat as no deadline.
+    if (!(seconds < 1e9)) return never();
     Deadline d;
     d.end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                 std::chrono::duration<double>(seconds));

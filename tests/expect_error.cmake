@@ -1,0 +1,21 @@
+# Runs a command that must fail: exit status non-zero (a number, not a crash signal; EXPECT_RC
+# when given) and stderr one line matching REGEX.
+#   cmake "-DCMD=prog;arg;..." "-DREGEX=..." [-DEXPECT_RC=2] -P expect_error.cmake
+if(NOT DEFINED CMD OR NOT DEFINED REGEX)
+  message(FATAL_ERROR "expect_error.cmake: CMD and REGEX are required")
+endif()
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REPLACE ";" " " shown "${CMD}")
+if(NOT rc MATCHES "^[0-9]+$" OR rc EQUAL 0)
+  message(FATAL_ERROR "'${shown}': expected a non-zero exit status, got '${rc}'\nstderr: ${err}")
+endif()
+if(DEFINED EXPECT_RC AND NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "'${shown}': expected exit status ${EXPECT_RC}, got ${rc}\nstderr: ${err}")
+endif()
+string(REGEX REPLACE "\n$" "" line "${err}")
+if(line STREQUAL "" OR line MATCHES "\n")
+  message(FATAL_ERROR "'${shown}': expected one line on stderr, got:\n${err}")
+endif()
+if(NOT line MATCHES "${REGEX}")
+  message(FATAL_ERROR "'${shown}': stderr\n  ${line}\ndoes not match\n  ${REGEX}")
+endif()
