@@ -65,6 +65,25 @@ Scenario sealed_goal() {
   return s;
 }
 
+// A fully known wall across the whole height between start and goal: both trees grow until
+// the deadline, so a long budget builds large trees (the worst case for the per-iteration
+// cost that bounds the overrun).
+Scenario separating_wall() {
+  const Box2 bounds{{-1, -1}, {1, 1}};
+  Scenario s{SensedView(bounds), {EuclideanSpace<2>(bounds), {-0.5, 0.0}, {0.5, 0.0}}};
+  s.view.sense({{{-0.05, -1.0}, {0.05, 1.0}}}, {{0, 0}, 3.0});
+  return s;
+}
+
+// Double Enclosure with every wall known: the start tree must leave its enclosure backwards
+// and the goal tree its own, the hardest single query of the built-in worlds.
+Scenario known_double_enclosure() {
+  const World w = double_enclosure();
+  Scenario s{SensedView(w.bounds), {EuclideanSpace<2>(w.bounds), w.start, w.goal}};
+  s.view.sense(w.boxes_at(0), {{0, 0}, 3.0});
+  return s;
+}
+
 RrtConnectParams params_for(bool smoothed) {
   RrtConnectParams p;
   p.simplify = smoothed;
@@ -105,6 +124,12 @@ void BM_QueryRandomWorldSensed(benchmark::State& state) {
 }
 BENCHMARK(BM_QueryRandomWorldSensed)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+void BM_QueryDoubleEnclosureKnown(benchmark::State& state) {
+  static const Scenario s = known_double_enclosure();
+  run_queries(state, s);
+}
+BENCHMARK(BM_QueryDoubleEnclosureKnown)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // Motion checks on RRT-like segments (length up to the 0.3 extension range) in a view of 100
 // random discs over random_rectangles(1)'s 20 rectangles; state.range(0) = disc radius in
 // thousandths (100 = the world's sensor range; 300 senses more pieces).
@@ -135,10 +160,13 @@ void BM_MotionValid(benchmark::State& state) {
 }
 BENCHMARK(BM_MotionValid)->Arg(100)->Arg(300)->Unit(benchmark::kNanosecond);
 
-// A query that cannot succeed, with a 1 ms budget: how far past its deadline does it return?
+// A query that cannot succeed: how far past its deadline does it return? state.range(0) is
+// the scenario (0: sealed goal, nothing grows; 1: separating wall, both trees grow),
+// state.range(1) the budget in milliseconds.
 void BM_TimeoutQueryOverrun(benchmark::State& state) {
-  static const Scenario s = sealed_goal();
-  constexpr double budget = 0.001;
+  static const Scenario sealed = sealed_goal(), wall = separating_wall();
+  const Scenario& s = state.range(0) == 0 ? sealed : wall;
+  const double budget = static_cast<double>(state.range(1)) * 1e-3;
   Planner planner;
   std::uint64_t seed = 1;
   double sum_us = 0.0, max_us = 0.0;
@@ -157,8 +185,14 @@ void BM_TimeoutQueryOverrun(benchmark::State& state) {
   }
   state.counters["overrun_us"] = benchmark::Counter(sum_us, benchmark::Counter::kAvgIterations);
   state.counters["overrun_us_max"] = max_us;
+  state.SetLabel(state.range(0) == 0 ? "sealed goal" : "separating wall");
 }
-BENCHMARK(BM_TimeoutQueryOverrun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TimeoutQueryOverrun)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({1, 10})
+    ->Args({1, 100})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace replan

@@ -43,6 +43,7 @@ const char* kMainHelp =
     "  replan world export --world W [--world-seed N] [--out FILE]   write a world file\n"
     "  replan world check FILE                      validate a world file\n"
     "  replan report SUMMARY.json... [--out FILE]   a Markdown table from summary files\n"
+    "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
@@ -106,6 +107,15 @@ std::string format_summary(const RunSetConfig& c, const Summary& s) {
   return o.str();
 }
 
+// "world: planner, budget B s" from a run set's configuration.
+std::string plot_title(const nlohmann::json& config) {
+  std::ostringstream t;
+  t << config.at("world_name").get<std::string>() << ": "
+    << find_planner(config.at("planner").get<std::string>()).display_name << ", budget "
+    << config.at("budget").get<double>() << " s";
+  return t.str();
+}
+
 int run_command(const std::vector<std::string>& argv) {
   Args a("run", argv,
          {"world", "world-seed", "planner", "param", "budget", "runs", "seed", "max-queries",
@@ -151,10 +161,7 @@ int run_command(const std::vector<std::string>& argv) {
   if (auto f = a.get("summary")) write_file_atomically(*f, summary_json(c, s).dump(2) + "\n");
   if (auto f = a.get("trace")) write_file_atomically(*f, trace_json(c, records).dump() + "\n");
   if (auto f = a.get("svg"))
-    write_file_atomically(*f, run_to_svg(c.world, records.front(),
-                                         c.world.name + ": " + find_planner(c.planner).display_name +
-                                             ", budget " + std::to_string(c.options.budget) + " s, seed " +
-                                             std::to_string(records.front().seed)));
+    write_file_atomically(*f, run_to_svg(c.world, records.front(), plot_title(config_json(c))));
   return 0;
 }
 
@@ -195,6 +202,22 @@ int report_command(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int plot_command(const std::vector<std::string>& argv) {
+  Args a("plot", argv, {"run", "out"}, {"help"});
+  if (a.has("help") || a.positional().size() != 1) {
+    std::cout << "usage: replan plot TRACE.json [--run K] --out FILE.svg\n";
+    return a.has("help") ? 0 : 2;
+  }
+  const std::string out = a.require("out");
+  const Trace t = read_trace(a.positional()[0]);
+  const std::uint64_t k = a.unsigned_integer("run", 0);
+  if (k >= t.runs.size())
+    throw Error("plot: option '--run': " + std::to_string(k) + " is past the trace's " +
+                std::to_string(t.runs.size()) + " runs");
+  write_file_atomically(out, run_to_svg(t.world, t.runs[k], plot_title(t.config)));
+  return 0;
+}
+
 int main_impl(const std::vector<std::string>& argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     std::cout << kMainHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
@@ -209,6 +232,7 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "run") return run_command(rest);
   if (argv[0] == "world") return world_command(rest);
   if (argv[0] == "report") return report_command(rest);
+  if (argv[0] == "plot") return plot_command(rest);
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 

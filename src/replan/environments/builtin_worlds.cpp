@@ -8,13 +8,23 @@
 
 namespace replan {
 
-World random_rectangles(std::uint64_t seed, const RandomRectanglesParams& p) {
+namespace {
+
+// An obstacle-free world in the default bounds.
+World empty_world(const char* name, const Vec2& start, const Vec2& goal, double sensor_range) {
   World w;
-  w.name = "random-rectangles";
+  w.name = name;
+  w.start = start;
+  w.goal = goal;
+  w.sensor_range = sensor_range;
+  return w;
+}
+
+}  // namespace
+
+World random_rectangles(std::uint64_t seed, const RandomRectanglesParams& p) {
+  World w = empty_world("random-rectangles", p.start, p.goal, p.sensor_range);
   w.seed = seed;
-  w.start = p.start;
-  w.goal = p.goal;
-  w.sensor_range = p.sensor_range;
   Rng rng(seed);
   std::vector<Box2> boxes;
   for (int draw = 0; draw < p.max_draws; ++draw) {
@@ -35,11 +45,7 @@ World random_rectangles(std::uint64_t seed, const RandomRectanglesParams& p) {
 }
 
 World wall_gap(const WallGapParams& p) {
-  World w;
-  w.name = "wall-gap";
-  w.start = p.start;
-  w.goal = p.goal;
-  w.sensor_range = p.sensor_range;
+  World w = empty_world("wall-gap", p.start, p.goal, p.sensor_range);
   const double hx = p.wall_thickness / 2, hg = p.gap_width / 2;
   w.obstacles.push_back({{{-hx, w.bounds.lo[1]}, {hx, -hg}}, {}});
   w.obstacles.push_back({{{-hx, hg}, {hx, w.bounds.hi[1]}}, {}});
@@ -47,11 +53,7 @@ World wall_gap(const WallGapParams& p) {
 }
 
 World double_enclosure(const DoubleEnclosureParams& p) {
-  World w;
-  w.name = "double-enclosure";
-  w.start = p.start;
-  w.goal = p.goal;
-  w.sensor_range = p.sensor_range;
+  World w = empty_world("double-enclosure", p.start, p.goal, p.sensor_range);
   const double h = p.outer_width / 2, t = p.wall_thickness;
   // An enclosure around c: top and bottom walls, and the closed side facing the other one.
   auto enclosure = [&](const Vec2& c, bool closed_side_right) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
 #include "replan/environments/world_file.hpp"
 
 #ifndef REPLAN_VERSION
@@ -23,6 +25,76 @@ nlohmann::json polyline(const Path<2>& path) {
 }  // namespace
 
 std::string replan_version() { return REPLAN_VERSION; }
+
+namespace {
+
+Vec2 point_from(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+Path<2> polyline_from(const nlohmann::json& j) {
+  Path<2> p;
+  for (const auto& q : j) p.push_back(point_from(q));
+  return p;
+}
+
+RunOutcome outcome_from(const std::string& s) {
+  for (auto o : {RunOutcome::reached_goal, RunOutcome::planning_failed, RunOutcome::query_cap,
+                 RunOutcome::collision})
+    if (to_string(o) == s) return o;
+  throw Error("unknown outcome '" + s + "'");
+}
+
+PlanStatus status_from(const std::string& s) {
+  for (auto st : {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap,
+                  PlanStatus::invalid_start, PlanStatus::invalid_goal})
+    if (to_string(st) == s) return st;
+  throw Error("unknown status '" + s + "'");
+}
+
+RunRecord run_from(const nlohmann::json& j) {
+  RunRecord r;
+  r.seed = j.at("seed").get<std::uint64_t>();
+  r.outcome = outcome_from(j.at("outcome").get<std::string>());
+  r.success = j.at("success").get<bool>();
+  r.path_length = j.at("path_length").get<double>();
+  r.solution_time = j.at("solution_time").get<double>();
+  r.queries = j.at("queries").get<int>();
+  r.max_overrun = j.at("max_overrun").get<double>();
+  r.global_path = polyline_from(j.at("global_path"));
+  for (const auto& qj : j.at("query_records")) {
+    QueryRecord q;
+    q.index = qj.at("index").get<int>();
+    q.start = point_from(qj.at("start"));
+    q.robot_time = qj.at("robot_time").get<double>();
+    q.first_sensed_query = qj.at("sensed").at("first_query").get<int>();
+    r.sensor_range = qj.at("sensed").at("radius").get<double>();
+    q.sensed_pieces = qj.at("sensed").at("pieces").get<std::size_t>();
+    q.planning_time = qj.at("planning_time").get<double>();
+    q.overrun = qj.at("overrun").get<double>();
+    q.status = status_from(qj.at("status").get<std::string>());
+    q.iterations = qj.at("iterations").get<std::uint64_t>();
+    q.planned = polyline_from(qj.at("planned_path"));
+    q.followed = polyline_from(qj.at("followed_path"));
+    q.followed_length = qj.at("followed_length").get<double>();
+    r.query_records.push_back(std::move(q));
+  }
+  return r;
+}
+
+}  // namespace
+
+Trace read_trace(const std::string& path) {
+  Trace t;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_file(path));
+    t.config = j.at("config");
+    t.world = parse_world_toml(t.config.at("world_toml").get<std::string>(), path + ":config.world_toml");
+    for (const auto& r : j.at("runs")) t.runs.push_back(run_from(r));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("trace file '" + path + "': " + e.what());
+  } catch (const Error& e) {
+    throw Error("trace file '" + path + "': " + e.what());
+  }
+  return t;
+}
 
 nlohmann::json config_json(const RunSetConfig& c) {
   nlohmann::json params = nlohmann::json::object();

@@ -28,6 +28,15 @@ nlohmann::json summary_json(const RunSetConfig& config, const Summary& summary);
 nlohmann::json run_json(const RunRecord& run);
 nlohmann::json trace_json(const RunSetConfig& config, const std::vector<RunRecord>& runs);
 
+// A trace read back: its configuration (as written), the world it ran in and its runs.
+struct Trace {
+  nlohmann::json config;
+  World world;
+  std::vector<RunRecord> runs;
+};
+// Reads a trace file written by trace_json; throws replan::Error naming the file and field.
+Trace read_trace(const std::string& path);
+
 // The replan version string (project version and git commit when known at build time).
 std::string replan_version();
 

@@ -1,6 +1,7 @@
 #include "replan/incremental/trace_svg.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace replan {
@@ -57,7 +58,8 @@ std::string run_to_svg(const World& world, const RunRecord& run, const std::stri
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kPixels << "' height='" << kPixels + 40
     << "' viewBox='0 -40 " << kPixels << " " << kPixels + 40 << "'>\n";
   s << "<text x='4' y='-22' font-family='sans-serif' font-size='14'>" << title << "</text>\n";
-  s << "<text x='4' y='-6' font-family='sans-serif' font-size='12'>"
+  s << "<text x='4' y='-6' font-family='sans-serif' font-size='11'>"
+    << "seed " << run.seed << ": " << std::setprecision(4)
     << (run.success ? "reached goal" : std::string(to_string(run.outcome))) << ", path length "
     << run.path_length << ", " << run.queries << " queries, solution time " << run.solution_time
     << " s</text>\n";

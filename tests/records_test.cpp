@@ -1,0 +1,109 @@
+// Results rebuilt from raw files: traces read back exactly, reports from summaries.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/environments/builtin_worlds.hpp"
+#include "replan/incremental/records_json.hpp"
+#include "replan/incremental/report.hpp"
+#include "replan/incremental/trace_svg.hpp"
+
+namespace replan {
+namespace {
+
+using testing::HasSubstr;
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("replan_records_test_" + name)).string();
+}
+
+RunSetConfig double_enclosure_config(std::vector<RunRecord>& runs) {
+  RunSetConfig c;
+  c.world = double_enclosure();
+  c.world_source = "double-enclosure";
+  c.planner = "rrt-connect-smoothed";
+  c.planner_params = resolve_params(find_planner(c.planner), {});
+  c.options.budget = 0.01;
+  c.runs = 3;
+  c.seed = 7;
+  auto planner = make_planner(c.planner, c.planner_params);
+  for (int k = 0; k < c.runs; ++k)
+    runs.push_back(simulate_run(c.world, *planner, c.options, derive_seed(c.seed, k)));
+  return c;
+}
+
+TEST(Records, TraceReadsBackExactly) {
+  std::vector<RunRecord> runs;
+  const RunSetConfig c = double_enclosure_config(runs);
+  const std::string path = temp_path("trace.json");
+  write_file_atomically(path, trace_json(c, runs).dump());
+  const Trace t = read_trace(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(t.world.obstacles.size(), c.world.obstacles.size());
+  EXPECT_EQ(t.config.at("seed").get<std::uint64_t>(), 7u);
+  ASSERT_EQ(t.runs.size(), runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const RunRecord& a = runs[k];
+    const RunRecord& b = t.runs[k];
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.outcome, b.outcome);
+    EXPECT_EQ(a.path_length, b.path_length);
+    EXPECT_EQ(a.global_path, b.global_path);
+    ASSERT_EQ(a.query_records.size(), b.query_records.size());
+    for (std::size_t i = 0; i < a.query_records.size(); ++i) {
+      EXPECT_EQ(a.query_records[i].planned, b.query_records[i].planned);
+      EXPECT_EQ(a.query_records[i].followed, b.query_records[i].followed);
+      EXPECT_EQ(a.query_records[i].status, b.query_records[i].status);
+    }
+    // The picture rebuilt from the trace is the picture of the original run.
+    EXPECT_EQ(run_to_svg(c.world, a, "t"), run_to_svg(t.world, b, "t"));
+  }
+}
+
+TEST(Records, BrokenTraceNamesTheFile) {
+  const std::string path = temp_path("broken.json");
+  write_file_atomically(path, "{\"config\": {}}");
+  try {
+    read_trace(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path));
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Records, ReportHasOneRowPerSummary) {
+  std::vector<RunRecord> runs;
+  const RunSetConfig c = double_enclosure_config(runs);
+  const Summary s = summarize(runs);
+  const std::string a = temp_path("a.summary.json"), b = temp_path("b.summary.json");
+  write_file_atomically(a, summary_json(c, s).dump());
+  write_file_atomically(b, summary_json(c, s).dump());
+  const std::string report = markdown_report({a, b});
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+  std::size_t rows = 0;
+  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 10 | 3 |");
+       at != std::string::npos; at = report.find("| double-enclosure |", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 2u);
+  EXPECT_THAT(report, HasSubstr("master seed 7"));
+}
+
+TEST(Records, ReportRejectsIncompleteSummary) {
+  const std::string path = temp_path("incomplete.summary.json");
+  write_file_atomically(path, "{\"config\": {\"world_name\": \"x\"}}");
+  try {
+    markdown_report({path});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("summary file '" + path + "': field 'world_seed': missing"));
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace replan
