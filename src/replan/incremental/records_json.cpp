@@ -83,8 +83,9 @@ RunRecord run_from(const nlohmann::json& j) {
 
 Trace read_trace(const std::string& path) {
   Trace t;
+  const std::string text = read_file(path);  // its error names the path already
   try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(path));
+    const nlohmann::json j = nlohmann::json::parse(text);
     t.config = j.at("config");
     t.world = parse_world_toml(t.config.at("world_toml").get<std::string>(), path + ":config.world_toml");
     for (const auto& r : j.at("runs")) t.runs.push_back(run_from(r));
