@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The main job: the default experiment. Both RRT-Connect variants on every built-in world at
-# planning budgets of 1 ms and 0.1 ms (100 runs each; random rectangles: worlds 1-5, 20 runs
+# planning budgets of 1 ms, 0.1 ms and 0.01 ms (100 runs each; random rectangles: worlds 1-5, 20 runs
 # each), then a report rebuilt from the raw summaries.
 # Usage: run-default.sh REPLAN_BINARY OUTPUT_DIR   (env: BUDGETS, SEED)
 set -euo pipefail
 replan=${1:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
 out=${2:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
-budgets=${BUDGETS:-0.001 0.0001}
+budgets=${BUDGETS:-0.001 0.0001 0.00001}
 seed=${SEED:-1}
 planners=(rrt-connect rrt-connect-smoothed)
 mkdir -p "$out"

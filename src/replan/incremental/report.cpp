@@ -43,6 +43,7 @@ std::string row(const nlohmann::json& s, const std::string& file) {
     << number(field(s, "median_solution_time", file), "%.3g", 1e3) << " | "
     << number(field(s, "median_queries", file), "%g") << " | "
     << number(field(s, "median_query_time", file), "%.3g", 1e6) << " | "
+    << number(field(s, "p99_overrun", file), "%.3g", 1e6) << " / "
     << number(field(s, "max_overrun", file), "%.3g", 1e6) << " |\n";
   return r.str();
 }
@@ -79,7 +80,7 @@ std::string markdown_report(const std::vector<std::string>& files) {
        "them). Every row is rebuilt from its summary file, which holds the exact configuration.\n\n"
     << "| world | planner | budget (ms) | runs | success | median global path length | "
        "median global solution time (ms) | median queries | median query time (us) | "
-       "max deadline overrun (us) |\n"
+       "deadline overrun p99 / max (us) |\n"
     << "|---|---|---|---|---|---|---|---|---|---|\n"
     << rows.str();
   return o.str();
