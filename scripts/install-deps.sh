@@ -7,6 +7,7 @@ packages=(
   build-essential        # g++ 12, make
   cmake                  # build system (>= 3.22 for presets)
   libgtest-dev           # unit tests
+  libgmock-dev           # matchers in unit tests
   libbenchmark-dev       # microbenchmarks
   libtomlplusplus-dev    # world files (TOML)
   nlohmann-json3-dev     # trace and summary files (JSON)

@@ -11,17 +11,20 @@ namespace replan {
 namespace {
 
 std::vector<ParamSpec> rrt_connect_params(bool smoothed) {
-  return {
+  std::vector<ParamSpec> p{
       {"range", 0.3, 1e-9, 1e9, false, "longest edge added by one extension step"},
       {"balance_ratio", 2.0, 1.0, 1e9, false,
        "grow the smaller tree while the tree sizes differ by more than this factor"},
       {"max_iterations", 0, 0, 1e15, true,
        "stop after this many samples (0 = only the time budget); makes runs exactly repeatable"},
-      {"smoothing_passes", smoothed ? 2.0 : 0.0, 0, 64, true,
-       "corner-cutting (B-spline) passes after shortcutting; each new segment is checked"},
-      {"cut_fraction", 0.25, 1e-6, 0.5, false,
-       "how far along its two segments each smoothing pass cuts a corner"},
   };
+  if (smoothed) {
+    p.push_back({"smoothing_passes", 2, 0, 64, true,
+                 "corner-cutting (B-spline) passes after shortcutting; each new segment is checked"});
+    p.push_back({"cut_fraction", 0.25, 1e-6, 0.5, false,
+                 "how far along its two segments each smoothing pass cuts a corner"});
+  }
+  return p;
 }
 
 class RrtConnect2D final : public QueryPlanner2D {
@@ -42,8 +45,10 @@ RrtConnectParams to_rrt_connect(const ParamValues& v, bool smoothed) {
   p.balance_ratio = v.at("balance_ratio");
   p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
   p.simplify = smoothed;
-  p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
-  p.simplifier.cut_fraction = v.at("cut_fraction");
+  if (smoothed) {
+    p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
+    p.simplifier.cut_fraction = v.at("cut_fraction");
+  }
   return p;
 }
 
@@ -53,8 +58,6 @@ const std::vector<PlannerSpec>& planner_catalog() {
   static const std::vector<PlannerSpec> catalog{
       {"rrt-connect", "RRT-Connect",
        "bidirectional RRT, returns its first path (Kuffner & LaValle 2000)",
-       // Without simplification the smoothing parameters have no effect; they are kept so
-       // both variants take the same parameters.
        rrt_connect_params(false)},
       {"rrt-connect-smoothed", "RRT-Connect (smoothed)",
        "RRT-Connect, then shortcutting to a fixed point and corner-cutting smoothing",
