@@ -25,8 +25,9 @@ RunSetConfig double_enclosure_config(std::vector<RunRecord>& runs) {
   c.world = double_enclosure();
   c.world_source = "double-enclosure";
   c.planner = "rrt-connect-smoothed";
-  c.planner_params = resolve_params(find_planner(c.planner), {});
-  c.options.budget = 0.01;
+  // The iteration cap, not the clock, ends a query: runs repeat exactly even on a slow machine.
+  c.planner_params = resolve_params(find_planner(c.planner), {{"max_iterations", 1e6}});
+  c.options.budget = 10.0;
   c.runs = 3;
   c.seed = 7;
   auto planner = make_planner(c.planner, c.planner_params);
@@ -63,6 +64,30 @@ TEST(Records, TraceReadsBackExactly) {
   }
 }
 
+// Wall-clock fields removed, two traces of the same configuration and seed are identical.
+nlohmann::json without_timings(nlohmann::json trace) {
+  for (auto& run : trace.at("runs")) {
+    run.erase("solution_time");
+    run.erase("max_overrun");
+    for (auto& q : run.at("query_records")) {
+      q.erase("planning_time");
+      q.erase("overrun");
+    }
+  }
+  return trace;
+}
+
+TEST(Records, SameSeedGivesAnIdenticalTrace) {
+  std::vector<RunRecord> a, b, other;
+  RunSetConfig c = double_enclosure_config(a);
+  double_enclosure_config(b);
+  EXPECT_EQ(without_timings(trace_json(c, a)), without_timings(trace_json(c, b)));
+  c.seed = 8;
+  auto planner = make_planner(c.planner, c.planner_params);
+  other.push_back(simulate_run(c.world, *planner, c.options, derive_seed(c.seed, 0)));
+  EXPECT_NE(other[0].global_path, a[0].global_path);
+}
+
 TEST(Records, BrokenTraceNamesTheFile) {
   const std::string path = temp_path("broken.json");
   write_file_atomically(path, "{\"config\": {}}");
@@ -86,7 +111,7 @@ TEST(Records, ReportHasOneRowPerSummary) {
   std::filesystem::remove(a);
   std::filesystem::remove(b);
   std::size_t rows = 0;
-  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 10 | 3 |");
+  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 1e+04 | 3 |");
        at != std::string::npos; at = report.find("| double-enclosure |", at + 1))
     ++rows;
   EXPECT_EQ(rows, 2u);
