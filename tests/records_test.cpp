@@ -111,7 +111,7 @@ TEST(Records, ReportHasOneRowPerSummary) {
   std::filesystem::remove(a);
   std::filesystem::remove(b);
   std::size_t rows = 0;
-  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 1e+04 | 3 |");
+  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 10000 | 3 |");
        at != std::string::npos; at = report.find("| double-enclosure |", at + 1))
     ++rows;
   EXPECT_EQ(rows, 2u);
