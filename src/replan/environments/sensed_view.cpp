@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace replan {
@@ -68,21 +70,31 @@ bool SensedView::state_valid(const Vec2& p) const {
   return true;
 }
 
+std::uint32_t SensedView::screen_block(std::size_t base, double x0, double x1, double y0,
+                                       double y1) const {
+  // kBlock lanes at once with the compiler's vector types (AVX-512: one register per array;
+  // AVX2: two), no branches; the result has bit j set when piece base + j may be hit.
+  using Lanes = double __attribute__((vector_size(kBlock * sizeof(double))));
+  Lanes lx, ly, hx, hy;
+  std::memcpy(&lx, &lo_x_[base], sizeof lx);
+  std::memcpy(&ly, &lo_y_[base], sizeof ly);
+  std::memcpy(&hx, &hi_x_[base], sizeof hx);
+  std::memcpy(&hy, &hi_y_[base], sizeof hy);
+  const auto hit = (hx >= x0) & (lx <= x1) & (hy >= y0) & (ly <= y1);  // lanes: -1 or 0
+  std::uint32_t mask = 0;
+  for (std::size_t j = 0; j < kBlock; ++j) mask |= static_cast<std::uint32_t>(hit[j] & 1) << j;
+  return mask;
+}
+
 bool SensedView::motion_valid(const Vec2& a, const Vec2& b) const {
   if (!bounds_.contains(a) || !bounds_.contains(b)) return false;
   const double sx0 = std::min(a[0], b[0]), sx1 = std::max(a[0], b[0]);
   const double sy0 = std::min(a[1], b[1]), sy1 = std::max(a[1], b[1]);
   const std::size_t n = lo_x_.size();  // a multiple of kBlock
   for (std::size_t base = 0; base < n; base += kBlock) {
-    unsigned mask = 0;
-    for (std::size_t j = 0; j < kBlock; ++j) {
-      const std::size_t i = base + j;
-      const bool overlap = (hi_x_[i] >= sx0) & (lo_x_[i] <= sx1) & (hi_y_[i] >= sy0) &
-                           (lo_y_[i] <= sy1);
-      mask |= static_cast<unsigned>(overlap) << j;
-    }
-    for (; mask != 0; mask &= mask - 1) {
-      const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(mask));
+    const std::uint32_t mask = screen_block(base, sx0, sx1, sy0, sy1);
+    for (std::uint32_t m = mask; m != 0; m &= m - 1) {
+      const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(m));
       Box2 rect;
       Vec2 c;
       exact_piece(i, rect, c);

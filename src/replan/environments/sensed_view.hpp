@@ -8,6 +8,7 @@
 // Boundary rule: obstacles are closed. A segment that touches a piece's boundary (a rectangle
 // edge inside a disc, or the disc's arc inside a rectangle) collides.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "replan/geometry/segment.hpp"
@@ -37,6 +38,8 @@ class SensedView {
   // test. The screening arrays are padded to a multiple of kBlock with empty boxes.
   static constexpr std::size_t kBlock = 8;
   void exact_piece(std::size_t i, Box2& rect, Vec2& centre) const;
+  // Bit j set when the tight box of piece base + j meets the box [x0, x1] x [y0, y1].
+  std::uint32_t screen_block(std::size_t base, double x0, double x1, double y0, double y1) const;
 
   Box2 bounds_;
   std::size_t count_ = 0;
