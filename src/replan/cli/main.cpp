@@ -102,8 +102,8 @@ std::string format_summary(const RunSetConfig& c, const Summary& s) {
     << " | median path length " << num(s.median_path_length, "")
     << " | median solution time " << num(s.median_solution_time, " s")
     << " | median queries " << num(s.median_queries, "")
-    << " | median query time " << num(s.median_query_time * 1e3, " ms")
-    << " | max overrun " << num(s.max_overrun * 1e3, " ms");
+    << " | median query time " << num(s.median_query_time * 1e6, " us")
+    << " | max overrun " << num(s.max_overrun * 1e6, " us");
   return o.str();
 }
 
