@@ -15,7 +15,7 @@ set(ok_run --planner rrt-connect --budget 0.001)
 replan_cli_error(bad_syntax "^replan: error: world file '[^']*bad_syntax\\.toml': line 5: "
                  run --world ${REPLAN_TEST_DATA}/bad_syntax.toml ${ok_run})
 replan_cli_error(start_in_obstacle
-                 "^replan: error: world file '[^']*start_in_obstacle\\.toml': field 'start': inside obstacle obstacles\\[0\\]"
+                 "^replan: error: world file '[^']*start_in_obstacle\\.toml': field 'start': inside rectangles\\[0\\]"
                  run --world ${REPLAN_TEST_DATA}/start_in_obstacle.toml ${ok_run})
 replan_cli_error(unreachable_goal
                  "^replan: error: world file '[^']*unreachable_goal\\.toml': field 'goal': unreachable"

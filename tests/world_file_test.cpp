@@ -93,7 +93,7 @@ const std::string kValid =
     "goal = [0.5, 0.0]\n"
     "sensor_range = 0.1\n"
     "\n"
-    "[[obstacles]]\n"
+    "[[rectangles]]\n"
     "lo = [-0.1, -0.5]\n"
     "hi = [0.1, 1.0]\n";
 
@@ -141,18 +141,18 @@ TEST(WorldFile, ErrorsNameFileAndField) {
       {"start-scalar.toml", edit("start = [-0.5, 0.0]", "start = -0.5"), "start", "two numbers"},
       {"string-range.toml", edit("sensor_range = 0.1", "sensor_range = \"0.1\""), "sensor_range", "number"},
       {"string-coord.toml", edit("goal = [0.5, 0.0]", "goal = [0.5, \"0\"]"), "goal[1]", "number"},
-      {"bool-coord.toml", edit("lo = [-0.1, -0.5]", "lo = [true, -0.5]"), "obstacles[0].lo[0]", "number"},
-      {"flat.toml", edit("hi = [0.1, 1.0]", "hi = [0.1, -0.5]"), "obstacles[0]", "'hi' must exceed 'lo'"},
-      {"inverted.toml", edit("hi = [0.1, 1.0]", "hi = [-0.2, 1.0]"), "obstacles[0]", "'hi' must exceed 'lo'"},
+      {"bool-coord.toml", edit("lo = [-0.1, -0.5]", "lo = [true, -0.5]"), "rectangles[0].lo[0]", "number"},
+      {"flat.toml", edit("hi = [0.1, 1.0]", "hi = [0.1, -0.5]"), "rectangles[0]", "'hi' must exceed 'lo'"},
+      {"inverted.toml", edit("hi = [0.1, 1.0]", "hi = [-0.2, 1.0]"), "rectangles[0]", "'hi' must exceed 'lo'"},
       {"bad-bounds.toml", edit("hi = [1.0, 1.0]", "hi = [-1.0, 1.0]"), "bounds", "'hi' must exceed 'lo'"},
       {"typo.toml", edit("sensor_range", "sensor_rnage"), "sensor_rnage", "unknown key"},
-      {"typo-obstacle.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\ncolour = 1\n"), "obstacles[0].colour", "unknown key"},
-      {"bad-velocity.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\nvelocity = [1.0]\n"), "obstacles[0].velocity", "two numbers"},
+      {"typo-obstacle.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\ncolour = 1\n"), "rectangles[0].colour", "unknown key"},
+      {"bad-velocity.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\nvelocity = [1.0]\n"), "rectangles[0].velocity", "two numbers"},
       {"name-number.toml", edit("name = \"t\"", "name = 3"), "name", "string"},
-      {"obstacles-table.toml", edit("[[obstacles]]", "[obstacles]"), "obstacles", "array"},
-      {"start-inside.toml", edit("start = [-0.5, 0.0]", "start = [0.0, 0.0]"), "start", "inside obstacle"},
-      {"start-on-edge.toml", edit("start = [-0.5, 0.0]", "start = [-0.1, 0.0]"), "start", "inside obstacle"},
-      {"goal-inside.toml", edit("goal = [0.5, 0.0]", "goal = [0.1, -0.5]"), "goal", "inside obstacle"},
+      {"obstacles-table.toml", edit("[[rectangles]]", "[rectangles]"), "rectangles", "array"},
+      {"start-inside.toml", edit("start = [-0.5, 0.0]", "start = [0.0, 0.0]"), "start", "inside rectangles["},
+      {"start-on-edge.toml", edit("start = [-0.5, 0.0]", "start = [-0.1, 0.0]"), "start", "inside rectangles["},
+      {"goal-inside.toml", edit("goal = [0.5, 0.0]", "goal = [0.1, -0.5]"), "goal", "inside rectangles["},
       {"goal-outside.toml", edit("goal = [0.5, 0.0]", "goal = [1.5, 0.0]"), "goal", "outside the bounds"},
       {"start-outside.toml", edit("start = [-0.5, 0.0]", "start = [-0.5, -1.0625]"), "start", "outside the bounds"},
       {"unreachable.toml", edit("lo = [-0.1, -0.5]", "lo = [-0.1, -1.0]"), "goal", "unreachable"},
@@ -195,7 +195,7 @@ TEST(WorldFile, ValidateRejectsEmptyBoxes) {
     validate_world(w, "world 'code'");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("field 'obstacles[2]'"));
+    EXPECT_THAT(e.what(), HasSubstr("field 'rectangles[2]'"));
   }
 }
 

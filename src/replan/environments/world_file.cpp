@@ -112,13 +112,13 @@ void validate_world(const World& w, const std::string& context) {
   if (!w.bounds.contains(w.goal)) fail("goal", "outside the bounds");
   const auto boxes = w.boxes_at(0.0);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const std::string f = "obstacles[" + std::to_string(i) + "]";
+    const std::string f = "rectangles[" + std::to_string(i) + "]";
     if (!(boxes[i].lo[0] < boxes[i].hi[0] && boxes[i].lo[1] < boxes[i].hi[1]))
       fail(f, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
     if (!std::isfinite(w.obstacles[i].velocity[0]) || !std::isfinite(w.obstacles[i].velocity[1]))
       fail(f + ".velocity", "must be finite");
-    if (boxes[i].contains(w.start)) fail("start", "inside obstacle " + f + " (obstacles are closed)");
-    if (boxes[i].contains(w.goal)) fail("goal", "inside obstacle " + f + " (obstacles are closed)");
+    if (boxes[i].contains(w.start)) fail("start", "inside " + f + " (obstacles are closed)");
+    if (boxes[i].contains(w.goal)) fail("goal", "inside " + f + " (obstacles are closed)");
   }
   if (!path_exists(w.bounds, boxes, w.start, w.goal))
     fail("goal", "unreachable: no collision-free path joins start and goal");
@@ -135,7 +135,7 @@ World parse_world_toml(const std::string& text, const std::string& source) {
        << e.description();
     throw Error(ss.str());
   }
-  r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "obstacles"}, "");
+  r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "rectangles"}, "");
   World w;
   w.name = std::filesystem::path(source).stem().string();
   if (const toml::node* n = root.get("name")) {
@@ -146,11 +146,11 @@ World parse_world_toml(const std::string& text, const std::string& source) {
   w.start = r.point(root.get("start"), "start");
   w.goal = r.point(root.get("goal"), "goal");
   w.sensor_range = r.number(root.get("sensor_range"), "sensor_range");
-  if (const toml::node* n = root.get("obstacles")) {
+  if (const toml::node* n = root.get("rectangles")) {
     const toml::array* a = n->as_array();
-    if (a == nullptr) r.fail("obstacles", "must be an array of tables ([[obstacles]])");
+    if (a == nullptr) r.fail("rectangles", "must be an array of tables ([[rectangles]])");
     for (std::size_t i = 0; i < a->size(); ++i) {
-      const std::string f = "obstacles[" + std::to_string(i) + "]";
+      const std::string f = "rectangles[" + std::to_string(i) + "]";
       Obstacle o{r.box(a->get(i), f, {"lo", "hi", "velocity"}), {}};
       if (const toml::node* v = a->get(i)->as_table()->get("velocity"))
         o.velocity = r.point(v, f + ".velocity");
@@ -172,7 +172,7 @@ std::string world_to_toml(const World& w) {
   s << "goal = " << fmt(w.goal) << "\n";
   s << "sensor_range = " << fmt(w.sensor_range) << "\n";
   for (const auto& o : w.obstacles) {
-    s << "\n[[obstacles]]\nlo = " << fmt(o.box.lo) << "\nhi = " << fmt(o.box.hi) << "\n";
+    s << "\n[[rectangles]]\nlo = " << fmt(o.box.lo) << "\nhi = " << fmt(o.box.hi) << "\n";
     if (!o.is_static()) s << "velocity = " << fmt(o.velocity) << "\n";
   }
   return s.str();

@@ -1,12 +1,12 @@
 #pragma once
-// Worlds as TOML files. Format (every key but `obstacles`, `name` and `velocity` required):
+// Worlds as TOML files. Format (every key but `rectangles`, `name` and `velocity` required):
 //
 //   name = "my-world"
 //   bounds = { lo = [-1.0, -1.0], hi = [1.0, 1.0] }
 //   start = [-0.1, -0.1]
 //   goal = [0.4, 0.4]
 //   sensor_range = 0.1
-//   [[obstacles]]                 # one table per axis-aligned rectangle
+//   [[rectangles]]                # one table per axis-aligned rectangle
 //   lo = [0.0, 0.0]
 //   hi = [0.1, 0.2]
 //   velocity = [0.0, 0.0]         # optional, units per second of robot time
