@@ -57,15 +57,34 @@ add_library(replan
   src/replan/incremental/report.cpp
 )
 add_library(replan::replan ALIAS replan)
-target_include_directories(replan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json replan_warnings
-                      PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                         $<INSTALL_INTERFACE:include>)
+target_compile_features(replan PUBLIC cxx_std_20)
+target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
+                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus)
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 
 add_executable(replan_cli src/replan/cli/main.cpp src/replan/cli/args.cpp)
 set_target_properties(replan_cli PROPERTIES OUTPUT_NAME replan)
-target_link_libraries(replan_cli PRIVATE replan::replan)
+target_link_libraries(replan_cli PRIVATE replan::replan replan_warnings)
+
+# Installation: the library, its headers, the CLI and a CMake package, so that another
+# project can find_package(replan) and link replan::replan (see examples/).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
+configure_package_config_file(cmake/replanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/replanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/replanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/replanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/replanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
 
 if(REPLAN_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
 file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(replan_bench ${REPLAN_BENCH_SOURCES})
-target_link_libraries(replan_bench PRIVATE replan::replan benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(replan_bench PRIVATE replan::replan replan_warnings benchmark::benchmark
+                      benchmark::benchmark_main)

@@ -3,10 +3,22 @@ include(GoogleTest)
 
 file(GLOB REPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(replan_tests ${REPLAN_TEST_SOURCES})
-target_link_libraries(replan_tests PRIVATE replan::replan GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(replan_tests PRIVATE replan::replan replan_warnings GTest::gtest GTest::gmock
+                      GTest::gtest_main)
 target_compile_definitions(replan_tests PRIVATE
   REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REPLAN_CLI="$<TARGET_FILE:replan_cli>")
 add_dependencies(replan_tests replan_cli)
 gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+
+# The installed package works for another project: install into a scratch prefix, build
+# examples/ against it with find_package(replan), run the example. (Not under sanitizers: the
+# example is built without them.)
+if(NOT REPLAN_SANITIZE)
+  add_test(NAME install.consumer_builds_and_runs
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+endif()

@@ -1,0 +1,9 @@
+# A project that uses an installed replan: cmake -S examples -B build/examples
+#   -DCMAKE_PREFIX_PATH=<install prefix>
+cmake_minimum_required(VERSION 3.22)
+project(replan_examples LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(replan REQUIRED)
+add_executable(plan_one_query plan_one_query.cpp)
+target_link_libraries(plan_one_query PRIVATE replan::replan)
