@@ -61,11 +61,10 @@ void SensedView::exact_piece(std::size_t i, Box2& rect, Vec2& centre) const {
 bool SensedView::state_valid(const Vec2& p) const {
   if (!bounds_.contains(p)) return false;
   for (std::size_t i = 0; i < count_; ++i) {
+    // The tight box lies inside the rectangle: inside it, only the disc remains to test.
     if (p[0] < lo_x_[i] || p[0] > hi_x_[i] || p[1] < lo_y_[i] || p[1] > hi_y_[i]) continue;
-    Box2 rect;
-    Vec2 c;
-    exact_piece(i, rect, c);
-    if (rect.contains(p) && squared_distance(p, c) <= r2_[i]) return false;
+    const double dx = p[0] - cx_[i], dy = p[1] - cy_[i];
+    if (dx * dx + dy * dy <= r2_[i]) return false;
   }
   return true;
 }
