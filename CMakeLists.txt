@@ -43,19 +43,11 @@ if(REPLAN_SANITIZE)
   target_link_options(replan_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_library(replan
-  src/replan/core/atomic_file.cpp
-  src/replan/environments/builtin_worlds.cpp
-  src/replan/environments/free_space.cpp
-  src/replan/environments/sensed_view.cpp
-  src/replan/environments/world_file.cpp
-  src/replan/planners/catalog.cpp
-  src/replan/incremental/simulation.cpp
-  src/replan/incremental/summary.cpp
-  src/replan/incremental/records_json.cpp
-  src/replan/incremental/trace_svg.cpp
-  src/replan/incremental/report.cpp
-)
+# Every .cpp under src/replan is part of the library, except the CLI's and optional bridges'.
+# Adding a file needs no edit here.
+file(GLOB_RECURSE REPLAN_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/*.cpp)
+list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/cli/")
+add_library(replan ${REPLAN_LIBRARY_SOURCES})
 add_library(replan::replan ALIAS replan)
 target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
                                          $<INSTALL_INTERFACE:include>)
@@ -65,7 +57,8 @@ target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 
-add_executable(replan_cli src/replan/cli/main.cpp src/replan/cli/args.cpp)
+file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
+add_executable(replan_cli ${REPLAN_CLI_SOURCES})
 set_target_properties(replan_cli PROPERTIES OUTPUT_NAME replan)
 target_link_libraries(replan_cli PRIVATE replan::replan replan_warnings)
 

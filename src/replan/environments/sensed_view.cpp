@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -17,6 +18,13 @@ void SensedView::clear() {
   for (auto* v : {&lo_x_, &lo_y_, &hi_x_, &hi_y_, &rect_lo_x_, &rect_lo_y_, &rect_hi_x_,
                   &rect_hi_y_, &cx_, &cy_, &r2_})
     v->clear();
+}
+
+SensedView::Piece SensedView::piece(std::size_t i) const {
+  const bool whole = r2_[i] == kInf;
+  return {{{rect_lo_x_[i], rect_lo_y_[i]}, {rect_hi_x_[i], rect_hi_y_[i]}},
+          {{cx_[i], cy_[i]}, whole ? kInf : std::sqrt(r2_[i])},
+          whole};
 }
 
 void SensedView::add(const Box2& rect, const Disc& disc) {

@@ -29,6 +29,15 @@ class SensedView {
   const Box2& bounds() const { return bounds_; }
   std::size_t piece_count() const { return count_; }
 
+  // One known obstacle piece: rect ∩ disc, or the whole rectangle when `whole` (then the
+  // disc's radius is +inf). For planners and oracles that need the geometry itself.
+  struct Piece {
+    Box2 rect;
+    Disc disc;
+    bool whole;
+  };
+  Piece piece(std::size_t i) const;
+
   bool state_valid(const Vec2& p) const;
   bool motion_valid(const Vec2& a, const Vec2& b) const;
 

@@ -41,6 +41,17 @@ class QueryPlanner2D {
                               const Deadline& deadline, Rng& rng) = 0;
 };
 
+// A catalog entry: the planner's specification and how to make one from resolved values
+// (every parameter of the spec present). Each planner family lists its entries in its own
+// file (e.g. rrt_connect_entry.cpp); catalog.cpp only concatenates the families.
+using PlannerFactory = std::unique_ptr<QueryPlanner2D> (*)(const ParamValues& resolved);
+struct PlannerEntry {
+  PlannerSpec spec;
+  PlannerFactory make;
+};
+std::vector<PlannerEntry> rrt_connect_entries();
+
+const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();
 // Throws replan::Error listing the known planners when `name` is not one.
 const PlannerSpec& find_planner(const std::string& name);

@@ -1,0 +1,10 @@
+#pragma once
+// Subcommands of the `replan` tool that live in their own files (one file per command family,
+// e.g. experiment_command.cpp). main.cpp dispatches on the first argument. Each takes the
+// arguments after its name and returns the exit code; errors are thrown as replan::Error.
+#include <string>
+#include <vector>
+
+namespace replan::cli {
+
+}  // namespace replan::cli
