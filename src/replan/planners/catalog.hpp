@@ -50,6 +50,7 @@ struct PlannerEntry {
   PlannerFactory make;
 };
 std::vector<PlannerEntry> rrt_connect_entries();
+std::vector<PlannerEntry> asao_entries();  // RRT*, EIT*, AORRTC
 
 const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();

@@ -1,6 +1,7 @@
 #pragma once
 // What every planner shares: the problem it is given, the checker concept it plans against
 // and the result it returns.
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <string_view>
@@ -17,6 +18,34 @@ concept MotionValidator = requires(const C& c, const Vec<D>& a, const Vec<D>& b)
   { c.state_valid(a) } -> std::convertible_to<bool>;
   { c.motion_valid(a, b) } -> std::convertible_to<bool>;
 };
+
+// What EIT* asks beyond MotionValidator, with defaults for checkers that do not offer it:
+// - motion_valid_at(a, b, k): the motion checked only at k evenly spaced interior points
+//   (a sparse check: false means the motion certainly collides; true proves nothing);
+//   default: state_valid at a + (b - a) * i / (k + 1), i = 1..k.
+// - motion_effort(a, b): how many state checks a full motion check costs; default: length
+//   divided by `resolution` (an exact 2D check costs about one state check per cell crossed).
+// A discretised checker (the arm's) offers both at its own resolution.
+template <int D, MotionValidator<D> Checker>
+bool sparse_motion_valid(const Checker& c, const Vec<D>& a, const Vec<D>& b, int k) {
+  if constexpr (requires { { c.motion_valid_at(a, b, k) } -> std::convertible_to<bool>; }) {
+    return c.motion_valid_at(a, b, k);
+  } else {
+    const double step = 1.0 / (k + 1);
+    for (int i = 1; i <= k; ++i)
+      if (!c.state_valid(lerp(a, b, step * i))) return false;
+    return true;
+  }
+}
+
+template <int D, MotionValidator<D> Checker>
+double motion_effort(const Checker& c, const Vec<D>& a, const Vec<D>& b, double resolution) {
+  if constexpr (requires { { c.motion_effort(a, b) } -> std::convertible_to<double>; }) {
+    return c.motion_effort(a, b);
+  } else {
+    return std::ceil(distance(a, b) / resolution);
+  }
+}
 
 template <int D>
 struct Problem {
@@ -54,9 +83,17 @@ constexpr std::string_view to_string(PlanStatus s) {
   return "unknown";
 }
 
+// One improvement of an anytime planner's solution: when (seconds since solve() began) and
+// what it cost. The sequence draws the planner's convergence curve.
+struct Improvement {
+  double time;
+  double cost;
+};
+
 template <int D>
 struct PlanResult {
   PlanStatus status = PlanStatus::timeout;
+  std::vector<Improvement> improvements;  // every better solution, in order (anytime planners)
   Path<D> path;                  // start ... goal when solved
   double cost = 0.0;             // path length of `path`
   std::uint64_t iterations = 0;  // samples drawn

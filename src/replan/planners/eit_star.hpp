@@ -1,0 +1,355 @@
+#pragma once
+// EIT* (Strub & Gammell, IJRR 2022): effort informed trees. The planner searches an
+// edge-implicit random geometric graph (RGG) over batches of informed samples, with an
+// asymmetric bidirectional search:
+// - A reverse search from the goal, with only *sparse* collision checks (k evenly spaced
+//   points per edge), computes for every state an estimated cost-to-go (cost of its reverse
+//   path over edges not yet known invalid) and an effort-to-go (how many state checks the
+//   edges on that path still need; 0 for edges already fully checked). The admissible
+//   cost-to-go is the straight-line distance to the goal; it prunes.
+// - A forward search from the start, whose every edge is fully checked before it joins the
+//   tree, takes edges from a heap ordered by those heuristics: least effort-to-go first until
+//   the first solution (find one fast), then lowest estimated solution cost (converge).
+// - Heuristic repair: when the forward search finds invalid an edge that the reverse tree
+//   uses, the reverse heuristic was wrong there. The sparse checks get denser (the number of
+//   points per edge n becomes max(n + 1, ceil(repair_factor * n))) and the reverse search
+//   reruns, so later reverse trees avoid obstacles the sparse checks used to miss. A larger
+//   repair factor learns the obstacles faster but pays more sparse checks per reverse edge.
+// - When the forward queue cannot improve the solution any more, a new batch of informed
+//   samples is added, states that cannot improve the solution are pruned and the number of
+//   neighbours k = ceil(f * (e + e/d) * ln n) is recomputed (f = radius factor).
+// - It returns at once when the solution reaches the straight-line cost.
+// The returned path consists only of fully checked edges: it is always valid.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "replan/planners/cost_tree.hpp"
+#include "replan/planners/edge_set.hpp"
+#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/query_checks.hpp"
+#include "replan/spaces/informed_sampler.hpp"
+
+namespace replan {
+
+struct EitStarParams {
+  int batch_size = 100;             // informed samples added per batch
+  double radius_factor = 1.001;     // f in k = ceil(f * (e + e/d) * ln n)
+  double repair_factor = 1.2;       // growth of the sparse check density after a repair
+  int initial_sparse_checks = 1;    // points per edge the reverse search checks at first
+  double effort_resolution = 0.01;  // length per state check, for checkers that do not count
+  std::uint64_t max_iterations = 0; // 0 = only the deadline; else a cap on samples drawn
+};
+
+// The EIT*/BIT* k-nearest constant e + e/d (about 4.08 in 2D).
+constexpr double eit_star_k_constant(int d) { return std::numbers::e + std::numbers::e / d; }
+
+template <int D, MotionValidator<D> Checker>
+class EitStar {
+ public:
+  explicit EitStar(EitStarParams params = {}) : params_(params) {}
+  const EitStarParams& params() const { return params_; }
+
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
+                      Rng& rng) {
+    const Stopwatch clock;
+    PlanResult<D> result;
+    if (!endpoints_valid(problem, checker, result)) return result;
+    if (checker.motion_valid(problem.start, problem.goal)) {
+      result.path = {problem.start, problem.goal};
+      record_improvement(result, clock);
+      return result;
+    }
+    Search s{*this, problem, checker, deadline, rng, result, clock};
+    s.run();
+    return result;
+  }
+
+ private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  static constexpr std::uint32_t start_id = 0, goal_id = 1;
+
+  struct ForwardEdge {
+    double key1, key2;
+    std::uint32_t source, target;
+  };
+  struct ReverseEntry {
+    double key;
+    double h;  // cost-to-go when pushed: stale entries are skipped
+    std::uint32_t state;
+  };
+  static bool later_forward(const ForwardEdge& a, const ForwardEdge& b) {
+    return a.key1 != b.key1 ? a.key1 > b.key1 : a.key2 > b.key2;
+  }
+  static bool later_reverse(const ReverseEntry& a, const ReverseEntry& b) {
+    return a.key > b.key;
+  }
+
+  // The state of one solve(); buffers live in the planner and are reused across queries.
+  struct Search {
+    EitStar& p;
+    const Problem<D>& problem;
+    const Checker& checker;
+    const Deadline& deadline;
+    Rng& rng;
+    PlanResult<D>& result;
+    const Stopwatch& clock;
+    InformedSampler<D> sampler{problem.space, problem.start, problem.goal};
+    double c_best = inf;
+    int sparse = std::max(1, p.params_.initial_sparse_checks);
+    std::size_t k = 1;
+    std::uint32_t batch = 0;
+    bool out_of_time = false;
+
+    void run() {
+      p.reset(problem);
+      while (!out_of_time) {
+        if (p.params_.max_iterations != 0 && result.iterations >= p.params_.max_iterations) {
+          if (!result.solved()) result.status = PlanStatus::iteration_cap;
+          return;
+        }
+        if (!add_batch()) return;
+        reverse_search();
+        refill_forward_queue();
+        if (forward_search()) return;  // reached the straight-line cost
+      }
+    }
+
+    bool expired() {
+      if (!out_of_time && deadline.expired()) out_of_time = true;
+      return out_of_time;
+    }
+
+    // Prunes what cannot improve the solution, adds a batch of valid informed samples,
+    // rebuilds the neighbour index. False when the deadline passed first.
+    bool add_batch() {
+      ++batch;
+      if (std::isfinite(c_best))
+        for (std::uint32_t i = 2; i < p.x_.size(); ++i)
+          if (p.alive_[i] && p.vertex_[i] == none && !sampler.can_improve(p.x_[i], c_best))
+            p.alive_[i] = 0;
+      for (int added = 0, attempts = 0; added < p.params_.batch_size; ++attempts) {
+        if ((attempts & 15) == 0 && expired()) return false;
+        if (p.params_.max_iterations != 0 && result.iterations >= p.params_.max_iterations) break;
+        ++result.iterations;
+        const Vec<D> x = sampler.sample(rng, c_best);
+        if (!checker.state_valid(x)) continue;
+        p.add_state(x);
+        ++added;
+      }
+      p.index_.clear();
+      std::size_t n = 0;
+      for (std::uint32_t i = 0; i < p.x_.size(); ++i)
+        if (p.alive_[i]) {
+          p.index_.insert(p.x_[i], i);
+          ++n;
+        }
+      k = static_cast<std::size_t>(
+          std::ceil(p.params_.radius_factor * eit_star_k_constant(D) * std::log(double(n))));
+      p.neighbours_.clear();  // neighbour lists are per batch
+      std::fill(p.neighbour_batch_.begin(), p.neighbour_batch_.end(), 0u);
+      return true;
+    }
+
+    // The k nearest alive states of i (i itself excluded), cached for the batch.
+    std::pair<const std::uint32_t*, const std::uint32_t*> neighbours(std::uint32_t i) {
+      if (p.neighbour_batch_[i] != batch) {
+        p.index_.k_nearest(p.x_[i], k + 1, p.found_);
+        p.neighbour_start_[i] = static_cast<std::uint32_t>(p.neighbours_.size());
+        for (const auto& nb : p.found_)
+          if (nb.id != i) p.neighbours_.push_back(nb.id);
+        p.neighbour_end_[i] = static_cast<std::uint32_t>(p.neighbours_.size());
+        p.neighbour_batch_[i] = batch;
+      }
+      const std::uint32_t* base = p.neighbours_.data();
+      return {base + p.neighbour_start_[i], base + p.neighbour_end_[i]};
+    }
+
+    double full_effort(std::uint32_t a, std::uint32_t b) const {
+      return motion_effort(checker, p.x_[a], p.x_[b], p.params_.effort_resolution);
+    }
+
+    // Effort still needed to certify edge a-b once it passed the sparse check.
+    double remaining_effort(std::uint32_t a, std::uint32_t b) const {
+      if (p.valid_.contains(a, b)) return 0.0;
+      return std::max(0.0, full_effort(a, b) - sparse);
+    }
+
+    // Reverse search from the goal: Dijkstra over the RGG (A*-ordered toward the start), each
+    // improving edge sparsely checked; computes cost-to-go h and effort-to-go e.
+    void reverse_search() {
+      std::fill(p.h_.begin(), p.h_.end(), inf);
+      std::fill(p.e_.begin(), p.e_.end(), inf);
+      std::fill(p.reverse_parent_.begin(), p.reverse_parent_.end(), none);
+      auto& queue = p.reverse_queue_;
+      queue.clear();
+      p.h_[goal_id] = 0.0;
+      p.e_[goal_id] = 0.0;
+      queue.push_back({distance(p.x_[goal_id], problem.start), 0.0, goal_id});
+      while (!queue.empty()) {
+        if (expired()) return;  // each pop costs a neighbour query: a clock read is cheap
+        std::pop_heap(queue.begin(), queue.end(), later_reverse);
+        const ReverseEntry top = queue.back();
+        queue.pop_back();
+        const std::uint32_t i = top.state;
+        if (top.h != p.h_[i]) continue;
+        const auto [first, last] = neighbours(i);
+        for (const std::uint32_t* it = first; it != last; ++it) {
+          const std::uint32_t j = *it;
+          const double h = p.h_[i] + distance(p.x_[i], p.x_[j]);
+          if (h >= p.h_[j]) continue;
+          if (distance(p.x_[j], problem.start) + h >= c_best) continue;  // cannot improve
+          if (p.invalid_.contains(i, j)) continue;
+          if (!p.valid_.contains(i, j) &&
+              !sparse_motion_valid(checker, p.x_[j], p.x_[i], sparse)) {
+            p.invalid_.insert(i, j);
+            continue;
+          }
+          p.h_[j] = h;
+          p.e_[j] = p.e_[i] + remaining_effort(i, j);
+          p.reverse_parent_[j] = i;
+          queue.push_back({h + distance(p.x_[j], problem.start), h, j});
+          std::push_heap(queue.begin(), queue.end(), later_reverse);
+        }
+      }
+    }
+
+    // Pushes the edges out of forward-tree state s that could improve the tree and the solution.
+    void expand(std::uint32_t s) {
+      const std::uint32_t vs = p.vertex_[s];
+      const double gs = p.tree_.cost(vs);
+      if (gs + distance(p.x_[s], problem.goal) >= c_best) return;
+      const std::uint32_t parent = p.tree_.parent(vs);
+      const auto [first, last] = neighbours(s);
+      for (const std::uint32_t* it = first; it != last; ++it) {
+        const std::uint32_t t = *it;
+        if (!std::isfinite(p.h_[t])) continue;  // the reverse search found no way on from t
+        if (parent != CostTree<D>::none && p.tree_state_[parent] == t) continue;
+        const double g = gs + distance(p.x_[s], p.x_[t]);
+        if (p.vertex_[t] != none && g >= p.tree_.cost(p.vertex_[t])) continue;
+        if (g + distance(p.x_[t], problem.goal) >= c_best) continue;
+        if (p.invalid_.contains(s, t)) continue;
+        const double cost_key = g + p.h_[t];
+        const double effort_key = p.e_[t] + remaining_effort(s, t);
+        if (std::isfinite(c_best)) p.forward_queue_.push_back({cost_key, effort_key, s, t});
+        else p.forward_queue_.push_back({effort_key, cost_key, s, t});
+        std::push_heap(p.forward_queue_.begin(), p.forward_queue_.end(), later_forward);
+      }
+    }
+
+    void refill_forward_queue() {
+      p.forward_queue_.clear();
+      for (std::uint32_t v = 0; v < p.tree_.size() && !expired(); ++v) expand(p.tree_state_[v]);
+    }
+
+    // Processes forward edges until the queue cannot improve the solution. True when the
+    // search is over (straight-line cost reached or deadline).
+    bool forward_search() {
+      auto& queue = p.forward_queue_;
+      while (!queue.empty()) {
+        if (expired()) return true;
+        std::pop_heap(queue.begin(), queue.end(), later_forward);
+        const ForwardEdge edge = queue.back();
+        queue.pop_back();
+        if (std::isfinite(c_best) && edge.key1 >= c_best) break;  // nothing left can improve
+        const std::uint32_t s = edge.source, t = edge.target;
+        const double g = p.tree_.cost(p.vertex_[s]) + distance(p.x_[s], p.x_[t]);
+        if (p.vertex_[t] != none && g >= p.tree_.cost(p.vertex_[t])) continue;
+        if (g + distance(p.x_[t], problem.goal) >= c_best) continue;
+        if (!p.valid_.contains(s, t)) {
+          if (p.invalid_.contains(s, t)) continue;
+          if (!checker.motion_valid(p.x_[s], p.x_[t])) {
+            p.invalid_.insert(s, t);
+            if (p.reverse_parent_[s] == t) repair();
+            continue;
+          }
+          p.valid_.insert(s, t);
+        }
+        if (p.vertex_[t] == none) p.add_vertex(t, s);
+        else p.tree_.rewire(p.vertex_[t], p.vertex_[s]);
+        if (p.vertex_[goal_id] != none && p.tree_.cost(p.vertex_[goal_id]) < c_best) {
+          const bool first = !std::isfinite(c_best);
+          c_best = p.tree_.cost(p.vertex_[goal_id]);
+          p.tree_.path_to(p.vertex_[goal_id], result.path);
+          record_improvement(result, clock);
+          if (reaches_lower_bound(problem, c_best)) return true;
+          if (first) {  // from least effort to least cost
+            refill_forward_queue();
+            continue;
+          }
+        }
+        if (t != goal_id) expand(t);
+      }
+      return false;
+    }
+
+    // A reverse-tree edge was invalid: densify the sparse checks, rerun the reverse search
+    // and reorder the forward queue by the repaired heuristic.
+    void repair() {
+      sparse = std::max(sparse + 1, static_cast<int>(std::ceil(p.params_.repair_factor * sparse)));
+      reverse_search();
+      refill_forward_queue();
+    }
+  };
+
+  void reset(const Problem<D>& problem) {
+    x_.clear();
+    alive_.clear();
+    vertex_.clear();
+    h_.clear();
+    e_.clear();
+    reverse_parent_.clear();
+    neighbour_batch_.clear();
+    neighbour_start_.clear();
+    neighbour_end_.clear();
+    tree_.clear();
+    tree_state_.clear();
+    valid_.clear();
+    invalid_.clear();
+    add_state(problem.start);
+    add_state(problem.goal);
+    add_vertex(start_id, none);
+  }
+
+  void add_state(const Vec<D>& x) {
+    x_.push_back(x);
+    alive_.push_back(1);
+    vertex_.push_back(none);
+    h_.push_back(inf);
+    e_.push_back(inf);
+    reverse_parent_.push_back(none);
+    neighbour_batch_.push_back(0);
+    neighbour_start_.push_back(0);
+    neighbour_end_.push_back(0);
+  }
+
+  void add_vertex(std::uint32_t state, std::uint32_t parent_state) {
+    vertex_[state] = parent_state == none ? tree_.add_root(x_[state])
+                                          : tree_.add(x_[state], vertex_[parent_state]);
+    tree_state_.push_back(state);
+  }
+
+  EitStarParams params_;
+  // Per state (index 0 = start, 1 = goal, then samples).
+  std::vector<Vec<D>> x_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<std::uint32_t> vertex_;  // forward-tree vertex, or none
+  std::vector<double> h_, e_;          // reverse search: cost-to-go and effort-to-go
+  std::vector<std::uint32_t> reverse_parent_;
+  std::vector<std::uint32_t> neighbour_batch_, neighbour_start_, neighbour_end_;
+  std::vector<std::uint32_t> neighbours_;
+  // Forward tree (fully checked edges only) and the state of each of its vertices.
+  CostTree<D> tree_;
+  std::vector<std::uint32_t> tree_state_;
+  EdgeSet valid_, invalid_;  // edges fully checked valid / found invalid (by any check)
+  KdTree<D> index_;
+  std::vector<typename KdTree<D>::Neighbour> found_;
+  std::vector<ForwardEdge> forward_queue_;
+  std::vector<ReverseEntry> reverse_queue_;
+};
+
+}  // namespace replan
