@@ -374,5 +374,40 @@ TEST(KdTree, MatchesBruteForce) {
   }
 }
 
+// The (state, cost) cone query of AORRTC against brute force: the nearest point whose last
+// coordinate plus its distance over the others is within the query's last coordinate.
+TEST(KdTree, ConeQueryMatchesBruteForce) {
+  Rng rng(11);
+  KdTree<3> tree;
+  std::vector<Vec<3>> pts;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec<3> p{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0, 3)};
+    pts.push_back(p);
+    tree.insert(p, static_cast<std::uint32_t>(i));
+  }
+  int found = 0;
+  for (int q = 0; q < 500; ++q) {
+    const Vec<3> x{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0, 3)};
+    double best = 1e300;
+    std::uint32_t expect = KdTree<3>::none;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double space = std::hypot(pts[i][0] - x[0], pts[i][1] - x[1]);
+      const double d = squared_distance(pts[i], x);
+      if (pts[i][2] + space <= x[2] && d < best) {
+        best = d;
+        expect = static_cast<std::uint32_t>(i);
+      }
+    }
+    const std::uint32_t got = tree.nearest_in_cone(x);
+    ASSERT_EQ(got == KdTree<3>::none, expect == KdTree<3>::none) << q;
+    if (got != KdTree<3>::none) {
+      EXPECT_EQ(squared_distance(pts[got], x), best) << q;
+      ++found;
+    }
+  }
+  EXPECT_GT(found, 100);  // the queries exercise both outcomes
+  EXPECT_LT(found, 500);
+}
+
 }  // namespace
 }  // namespace replan

@@ -7,4 +7,5 @@
 
 namespace replan::cli {
 
+int bench_command(const std::vector<std::string>& argv);  // bench_command.cpp
 }  // namespace replan::cli

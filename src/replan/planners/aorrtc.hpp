@@ -46,7 +46,6 @@ class Aorrtc {
     const Stopwatch clock;
     PlanResult<D> result = connect_.solve(problem, checker, deadline, rng);
     if (!result.solved()) return result;
-    result.improvements.push_back({clock.seconds(), result.cost});
     const InformedSampler<D> sampler(problem.space, problem.start, problem.goal);
     const Vec<D>* roots[2] = {&problem.start, &problem.goal};
 
@@ -118,9 +117,7 @@ class Aorrtc {
     // Nearest vertex to (x, c) in (state, cost) space among those u with
     // cost(u) + |u - x| <= c.
     std::uint32_t nearest_within(const Vec<D>& x, double c) const {
-      return index.nearest_if(augment(x, c), [&](std::uint32_t u, const Vec<D + 1>&) {
-        return costs[u] + distance(states[u], x) <= c;
-      });
+      return index.nearest_in_cone(augment(x, c));
     }
     void append_to_root(std::uint32_t v, Path<D>& out) const {
       for (; v != none; v = parents[v]) out.push_back(states[v]);

@@ -113,7 +113,7 @@ class EitStar {
           return;
         }
         if (!add_batch()) return;
-        reverse_search();
+        start_reverse_search();
         refill_forward_queue();
         if (forward_search()) return;  // reached the straight-line cost
       }
@@ -179,17 +179,25 @@ class EitStar {
       return std::max(0.0, full_effort(a, b) - sparse);
     }
 
-    // Reverse search from the goal: Dijkstra over the RGG (A*-ordered toward the start), each
-    // improving edge sparsely checked; computes cost-to-go h and effort-to-go e.
-    void reverse_search() {
+    // Reverse search from the goal: A* over the RGG toward the start (key h + |x - start|,
+    // consistent), each improving edge sparsely checked; computes cost-to-go h and
+    // effort-to-go e. Before the first solution it pauses once the start is settled (the
+    // forward search needs no more to find a path) and resumes when the forward search runs
+    // dry; afterwards it runs to exhaustion, since the forward queue's cost keys need final
+    // values (the bound c_best keeps that small).
+    void start_reverse_search() {
       std::fill(p.h_.begin(), p.h_.end(), inf);
       std::fill(p.e_.begin(), p.e_.end(), inf);
       std::fill(p.reverse_parent_.begin(), p.reverse_parent_.end(), none);
-      auto& queue = p.reverse_queue_;
-      queue.clear();
+      p.reverse_queue_.clear();
       p.h_[goal_id] = 0.0;
       p.e_[goal_id] = 0.0;
-      queue.push_back({distance(p.x_[goal_id], problem.start), 0.0, goal_id});
+      p.reverse_queue_.push_back({distance(p.x_[goal_id], problem.start), 0.0, goal_id});
+      advance_reverse_search(!std::isfinite(c_best));
+    }
+
+    void advance_reverse_search(bool pause_at_start) {
+      auto& queue = p.reverse_queue_;
       while (!queue.empty()) {
         if (expired()) return;  // each pop costs a neighbour query: a clock read is cheap
         std::pop_heap(queue.begin(), queue.end(), later_reverse);
@@ -197,6 +205,11 @@ class EitStar {
         queue.pop_back();
         const std::uint32_t i = top.state;
         if (top.h != p.h_[i]) continue;
+        if (i == start_id && pause_at_start) {
+          queue.push_back(top);  // settled, but its edges are still to be relaxed on resume
+          std::push_heap(queue.begin(), queue.end(), later_reverse);
+          return;
+        }
         const auto [first, last] = neighbours(i);
         for (const std::uint32_t* it = first; it != last; ++it) {
           const std::uint32_t j = *it;
@@ -250,8 +263,14 @@ class EitStar {
     // search is over (straight-line cost reached or deadline).
     bool forward_search() {
       auto& queue = p.forward_queue_;
-      while (!queue.empty()) {
+      for (;;) {
         if (expired()) return true;
+        if (queue.empty()) {
+          if (p.reverse_queue_.empty()) break;
+          advance_reverse_search(false);  // states the paused reverse search had not reached
+          refill_forward_queue();
+          continue;
+        }
         std::pop_heap(queue.begin(), queue.end(), later_forward);
         const ForwardEdge edge = queue.back();
         queue.pop_back();
@@ -277,7 +296,8 @@ class EitStar {
           p.tree_.path_to(p.vertex_[goal_id], result.path);
           record_improvement(result, clock);
           if (reaches_lower_bound(problem, c_best)) return true;
-          if (first) {  // from least effort to least cost
+          if (first) {  // from least effort to least cost, with final heuristics
+            advance_reverse_search(false);
             refill_forward_queue();
             continue;
           }
@@ -291,7 +311,7 @@ class EitStar {
     // and reorder the forward queue by the repaired heuristic.
     void repair() {
       sparse = std::max(sparse + 1, static_cast<int>(std::ceil(p.params_.repair_factor * sparse)));
-      reverse_search();
+      start_reverse_search();
       refill_forward_queue();
     }
   };

@@ -15,6 +15,7 @@
 
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
+#include "replan/planners/query_checks.hpp"
 #include "replan/planners/simplifier.hpp"
 #include "replan/planners/tree.hpp"
 
@@ -39,18 +40,12 @@ class RrtConnect {
 
   PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
                       Rng& rng) {
+    const Stopwatch clock;
     PlanResult<D> result;
-    if (!problem.space.contains(problem.start) || !checker.state_valid(problem.start)) {
-      result.status = PlanStatus::invalid_start;
-      return result;
-    }
-    if (!problem.space.contains(problem.goal) || !checker.state_valid(problem.goal)) {
-      result.status = PlanStatus::invalid_goal;
-      return result;
-    }
+    if (!endpoints_valid(problem, checker, result)) return result;
     if (checker.motion_valid(problem.start, problem.goal)) {
       result.path = {problem.start, problem.goal};
-      return finish(result, checker, deadline);
+      return finish(result, checker, deadline, clock);
     }
     trees_[0].clear();
     trees_[1].clear();
@@ -84,7 +79,7 @@ class RrtConnect {
           // The meeting vertex is in both trees: skip its copy in the goal tree.
           const std::uint32_t after = from_goal.parent(i_goal);
           if (after != Tree<D>::no_parent) from_goal.append_path_to_root(after, result.path);
-          return finish(result, checker, deadline);
+          return finish(result, checker, deadline, clock);
         }
       }
       grow = choose_next(grow);
@@ -124,11 +119,11 @@ class RrtConnect {
     return 1 - grew;
   }
 
-  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker, const Deadline& deadline) {
+  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker, const Deadline& deadline,
+                        const Stopwatch& clock) {
     if (params_.simplify)
       simplify_path(result.path, checker, params_.simplifier, deadline, scratch_);
-    result.status = PlanStatus::solved;
-    result.cost = path_length(result.path);
+    record_improvement(result, clock);
     return result;
   }
 
