@@ -6,12 +6,14 @@
 //   planner per query would cost (OMPL's set-up is 10-18 us).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/planners/catalog.hpp"
+#include "replan/planners/kd_tree.hpp"
 
 namespace replan {
 namespace {
@@ -60,6 +62,38 @@ void set_up(benchmark::State& state, const std::string& planner_name) {
     benchmark::DoNotOptimize(planner->solve(problem, empty, Deadline::in(1.0), rng));
   }
 }
+
+// k nearest of n uniform points in [-1, 1]^2 (EIT*'s neighbour lists: k ~ 4.08 ln n).
+void BM_KdTreeKNearest(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  const auto k = static_cast<std::size_t>(state.range(1));
+  Rng rng(3);
+  KdTree<2> tree;
+  for (int i = 0; i < n; ++i)
+    tree.insert({rng.uniform(-1, 1), rng.uniform(-1, 1)}, static_cast<std::uint32_t>(i));
+  std::vector<KdTree<2>::Neighbour> out;
+  for (auto _ : state) {
+    tree.k_nearest({rng.uniform(-1, 1), rng.uniform(-1, 1)}, k, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_KdTreeKNearest)->Args({100, 20})->Args({1000, 29})->Args({10000, 38});
+
+// AORRTC's (state, cost) query on a tree of n vertices.
+void BM_KdTreeCone(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  Rng rng(4);
+  KdTree<3> tree;
+  for (int i = 0; i < n; ++i) {
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
+    tree.insert({x, y, std::hypot(x + 1, y) * rng.uniform(1.0, 1.3)}, static_cast<std::uint32_t>(i));
+  }
+  for (auto _ : state) {
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
+    benchmark::DoNotOptimize(tree.nearest_in_cone({x, y, std::hypot(x + 1, y) * 1.2}));
+  }
+}
+BENCHMARK(BM_KdTreeCone)->Arg(100)->Arg(1000)->Arg(10000);
 
 const char* const kPlanners[] = {"rrt-connect", "rrt-star", "eit-star", "aorrtc"};
 

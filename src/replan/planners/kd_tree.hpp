@@ -1,18 +1,19 @@
 #pragma once
 // A dynamic k-d tree over points of R^K, for the planners' neighbour queries: nearest (with an
-// optional predicate), k nearest, and all within a radius. One node per point, stored in flat
-// arrays; points are inserted one at a time (no rebalancing: planners insert states in random
-// order, which keeps the expected depth logarithmic). Queries walk an explicit stack kept in
-// the tree, so neither insertion nor search allocates once the arrays have grown; clear()
-// keeps the capacity for the next query.
+// optional predicate), k nearest, all within a radius, and AORRTC's (state, cost) cone query.
+// Points live in leaf buckets of up to kBucket points stored contiguously; a full bucket
+// splits at the median of its widest axis. Queries descend to the query's bucket, scan it,
+// then visit the other buckets whose cells may hold closer points, nearest first, on an
+// explicit stack kept in the tree: neither insertion nor search allocates once the arrays have
+// grown, and clear() keeps the capacity for the next query.
 //
 // Each point carries a caller id (the planner's vertex index), so the tree can index a subset
 // of the planner's states and be rebuilt after pruning.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <vector>
 
 #include "replan/geometry/vec.hpp"
@@ -23,6 +24,7 @@ template <int K>
 class KdTree {
  public:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  static constexpr int kBucket = 16;
 
   struct Neighbour {
     double squared_distance;
@@ -31,41 +33,36 @@ class KdTree {
   };
 
   void clear() {
-    subtree_min_last_.clear();
-    points_.clear();
-    ids_.clear();
-    left_.clear();
-    right_.clear();
+    nodes_.clear();
+    buckets_.clear();
+    size_ = 0;
   }
   void reserve(std::size_t n) {
-    points_.reserve(n);
-    subtree_min_last_.reserve(n);
-    ids_.reserve(n);
-    left_.reserve(n);
-    right_.reserve(n);
+    buckets_.reserve(n / (kBucket / 2) + 1);
+    nodes_.reserve(2 * (n / (kBucket / 2)) + 1);
   }
-  std::size_t size() const { return points_.size(); }
-  bool empty() const { return points_.empty(); }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
 
   void insert(const Vec<K>& p, std::uint32_t id) {
-    const auto node = static_cast<std::uint32_t>(points_.size());
-    points_.push_back(p);
-    subtree_min_last_.push_back(p[K - 1]);
-    ids_.push_back(id);
-    left_.push_back(none);
-    right_.push_back(none);
-    if (node == 0) return;
-    std::uint32_t at = 0;
-    for (int depth = 0;; ++depth) {
-      subtree_min_last_[at] = std::min(subtree_min_last_[at], p[K - 1]);
-      const int axis = depth % K;
-      std::uint32_t& child = p[axis] < points_[at][axis] ? left_[at] : right_[at];
-      if (child == none) {
-        child = node;
-        return;
-      }
-      at = child;
+    ++size_;
+    if (nodes_.empty()) {
+      nodes_.push_back(leaf_node(new_bucket()));
     }
+    std::uint32_t at = 0;
+    while (nodes_[at].axis >= 0) {
+      nodes_[at].min_last = std::min(nodes_[at].min_last, p[K - 1]);
+      at = p[nodes_[at].axis] < nodes_[at].split ? nodes_[at].left : nodes_[at].right;
+    }
+    nodes_[at].min_last = std::min(nodes_[at].min_last, p[K - 1]);
+    Bucket& b = buckets_[nodes_[at].bucket];
+    if (b.count < kBucket) {
+      b.point[b.count] = p;
+      b.id[b.count] = id;
+      ++b.count;
+      return;
+    }
+    split(at, p, id);
   }
 
   // The id of the nearest point for which accept(id, point) holds, or `none`.
@@ -73,10 +70,13 @@ class KdTree {
   std::uint32_t nearest_if(const Vec<K>& q, Accept&& accept) const {
     std::uint32_t best = none;
     double best_d = std::numeric_limits<double>::infinity();
-    search(q, best_d, [&](std::uint32_t node, double d) {
-      if (d < best_d && accept(ids_[node], points_[node])) {
-        best_d = d;
-        best = ids_[node];
+    search(q, best_d, [&](const Bucket& b) {
+      for (int i = 0; i < b.count; ++i) {
+        const double d = squared_distance(b.point[i], q);
+        if (d < best_d && accept(b.id[i], b.point[i])) {
+          best_d = d;
+          best = b.id[i];
+        }
       }
     });
     return best;
@@ -85,125 +85,208 @@ class KdTree {
     return nearest_if(q, [](std::uint32_t, const Vec<K>&) { return true; });
   }
 
+  // The k nearest points, closest first, written to `out` (cleared first).
+  void k_nearest(const Vec<K>& q, std::size_t k, std::vector<Neighbour>& out) const {
+    out.clear();
+    if (k == 0) return;
+    double bound = std::numeric_limits<double>::infinity();
+    // `out` stays sorted: a candidate is inserted from the back (cheaper than a heap for
+    // the k of a few dozen the planners ask for).
+    auto scan = [&](const Bucket& b) {
+      for (int i = 0; i < b.count; ++i) {
+        const double d = squared_distance(b.point[i], q);
+        if (d >= bound) continue;
+        if (out.size() < k) out.push_back({d, b.id[i]});
+        else out.back() = {d, b.id[i]};
+        for (std::size_t j = out.size() - 1; j > 0 && out[j].squared_distance < out[j - 1].squared_distance; --j)
+          std::swap(out[j], out[j - 1]);
+        if (out.size() == k) bound = out.back().squared_distance;
+      }
+    };
+    // When k is a large part of the tree the walk visits most buckets anyway: scan them all
+    // (RRT*'s k ~ 32.6 ln n is such a case up to n ~ 1000).
+    if (size_ <= 4 * k) {
+      for (const Bucket& b : buckets_) scan(b);
+    } else {
+      search(q, bound, scan);
+    }
+  }
+
+  // Every point within distance r (closed), in no particular order, written to `out`.
+  void within(const Vec<K>& q, double r, std::vector<Neighbour>& out) const {
+    out.clear();
+    const double r2 = r * r;
+    const double bound = std::nextafter(r2, std::numeric_limits<double>::infinity());
+    search(q, bound, [&](const Bucket& b) {
+      for (int i = 0; i < b.count; ++i) {
+        const double d = squared_distance(b.point[i], q);
+        if (d <= r2) out.push_back({d, b.id[i]});
+      }
+    });
+  }
+
   // The nearest point p to q among those in the cone p[K-1] + |p - q|' <= q[K-1], where |.|'
   // is the distance over the first K-1 coordinates. With points (state, cost-to-come) this is
   // "the nearest vertex that can reach state q within cost q[K-1]" (AORRTC). Subtrees whose
   // least last coordinate plus their distance to q already exceeds q[K-1] are skipped, so the
   // cost bound prunes the search as much as the distance does.
   std::uint32_t nearest_in_cone(const Vec<K>& q) const {
-    if (points_.empty()) return none;
     std::uint32_t best = none;
     double best_d = std::numeric_limits<double>::infinity();
+    if (nodes_.empty()) return best;
     const double c = q[K - 1];
     cone_stack_.clear();
-    cone_stack_.push_back({0.0, 0.0, 0, 0});
+    cone_stack_.push_back({0.0, 0.0, 0});
     while (!cone_stack_.empty()) {
       const ConeEntry e = cone_stack_.back();
       cone_stack_.pop_back();
-      if (e.lower >= best_d || subtree_min_last_[e.node] + std::sqrt(e.lower_space) > c) continue;
-      const Vec<K>& p = points_[e.node];
-      const double d = squared_distance(p, q);
-      if (d < best_d) {
-        double space = 0.0;
-        for (int i = 0; i < K - 1; ++i) space += (p[i] - q[i]) * (p[i] - q[i]);
-        if (p[K - 1] + std::sqrt(space) <= c) {
-          best_d = d;
-          best = ids_[e.node];
+      const Node& n = nodes_[e.node];
+      if (e.lower >= best_d || n.min_last + std::sqrt(e.lower_space) > c) continue;
+      if (n.axis < 0) {
+        const Bucket& b = buckets_[n.bucket];
+        for (int i = 0; i < b.count; ++i) {
+          const Vec<K>& p = b.point[i];
+          double space = 0.0;
+          for (int a = 0; a < K - 1; ++a) space += (p[a] - q[a]) * (p[a] - q[a]);
+          const double d = space + (p[K - 1] - c) * (p[K - 1] - c);
+          if (d < best_d && p[K - 1] + std::sqrt(space) <= c) {
+            best_d = d;
+            best = b.id[i];
+          }
         }
+        continue;
       }
-      const int axis = e.depth % K;
-      const double diff = q[axis] - p[axis];
-      const std::uint32_t near = diff < 0.0 ? left_[e.node] : right_[e.node];
-      const std::uint32_t far = diff < 0.0 ? right_[e.node] : left_[e.node];
-      if (far != none) {
-        const double lower = std::max(e.lower, diff * diff);
-        const double lower_space = axis == K - 1 ? e.lower_space : std::max(e.lower_space, diff * diff);
-        if (lower < best_d) cone_stack_.push_back({lower, lower_space, far, e.depth + 1});
-      }
-      if (near != none) cone_stack_.push_back({e.lower, e.lower_space, near, e.depth + 1});
+      const double diff = q[n.axis] - n.split;
+      const std::uint32_t near = diff < 0.0 ? n.left : n.right;
+      const std::uint32_t far = diff < 0.0 ? n.right : n.left;
+      const double lower = std::max(e.lower, diff * diff);
+      const double lower_space =
+          n.axis == K - 1 ? e.lower_space : std::max(e.lower_space, diff * diff);
+      if (lower < best_d) cone_stack_.push_back({lower, lower_space, far});
+      cone_stack_.push_back({e.lower, e.lower_space, near});
     }
     return best;
   }
 
-  // The k nearest points, closest first, written to `out` (cleared first).
-  void k_nearest(const Vec<K>& q, std::size_t k, std::vector<Neighbour>& out) const {
-    out.clear();
-    if (k == 0) return;
-    double bound = std::numeric_limits<double>::infinity();
-    // When k is a large part of the tree the walk visits most nodes anyway: a scan of the
-    // contiguous points is cheaper (RRT*'s k ~ 32.6 ln n is such a case up to n ~ 1000).
-    const auto visit_all = [&](auto&& visit) {
-      for (std::uint32_t i = 0; i < points_.size(); ++i) {
-        const double d = squared_distance(points_[i], q);
-        if (d < bound) visit(i, d);
-      }
-    };
-    auto visit = [&](std::uint32_t node, double d) {
-      if (out.size() < k) {
-        out.push_back({d, ids_[node]});
-        std::push_heap(out.begin(), out.end());
-        if (out.size() == k) bound = out.front().squared_distance;
-      } else if (d < out.front().squared_distance) {
-        std::pop_heap(out.begin(), out.end());
-        out.back() = {d, ids_[node]};
-        std::push_heap(out.begin(), out.end());
-        bound = out.front().squared_distance;
-      }
-    };
-    if (points_.size() <= 4 * k) visit_all(visit);
-    else search(q, bound, visit);
-    std::sort_heap(out.begin(), out.end());
-  }
-
-  // Every point within distance r (closed), in no particular order, written to `out`.
-  void within(const Vec<K>& q, double r, std::vector<Neighbour>& out) const {
-    out.clear();
-    double bound = std::nextafter(r * r, std::numeric_limits<double>::infinity());
-    search(q, bound, [&](std::uint32_t node, double d) {
-      if (d <= r * r) out.push_back({d, ids_[node]});
-    });
-  }
-
  private:
-  // Visits every node whose cell may hold a point closer than `bound` (which the visitor may
-  // shrink), nearer subtrees first. A node's key is a lower bound on the squared distance
-  // from q to its subtree, from the splitting planes crossed on the way down.
-  template <class Visit>
-  void search(const Vec<K>& q, const double& bound, Visit&& visit) const {
-    if (points_.empty()) return;
+  struct Bucket {
+    std::array<Vec<K>, kBucket> point;
+    std::array<std::uint32_t, kBucket> id;
+    int count = 0;
+  };
+  // An inner node splits at `split` on `axis` (points below go left, the others right, so
+  // left points are <= split and right points >= split); a leaf (axis -1) owns a bucket.
+  struct Node {
+    int axis;
+    double split;
+    std::uint32_t left, right, bucket;
+    double min_last;  // least last coordinate in the subtree (the cone query's cost bound)
+  };
+  struct Entry {
+    double lower;  // squared lower bound on the distance from q to the subtree
+    std::uint32_t node;
+  };
+  struct ConeEntry {
+    double lower, lower_space;  // squared lower bounds: all coordinates, the first K-1
+    std::uint32_t node;
+  };
+
+  static Node leaf_node(std::uint32_t bucket) {
+    return {-1, 0.0, none, none, bucket, std::numeric_limits<double>::infinity()};
+  }
+  std::uint32_t new_bucket() {
+    buckets_.emplace_back();
+    return static_cast<std::uint32_t>(buckets_.size() - 1);
+  }
+
+  // Splits the full leaf `at` (plus the point p) at the median of its widest axis.
+  void split(std::uint32_t at, const Vec<K>& p, std::uint32_t id) {
+    const std::uint32_t old = nodes_[at].bucket;
+    std::array<Vec<K>, kBucket + 1> pts;
+    std::array<std::uint32_t, kBucket + 1> ids;
+    for (int i = 0; i < kBucket; ++i) {
+      pts[i] = buckets_[old].point[i];
+      ids[i] = buckets_[old].id[i];
+    }
+    pts[kBucket] = p;
+    ids[kBucket] = id;
+    int axis = 0;
+    double widest = -1.0;
+    for (int a = 0; a < K; ++a) {
+      double lo = pts[0][a], hi = pts[0][a];
+      for (const auto& x : pts) {
+        lo = std::min(lo, x[a]);
+        hi = std::max(hi, x[a]);
+      }
+      if (hi - lo > widest) {
+        widest = hi - lo;
+        axis = a;
+      }
+    }
+    std::array<int, kBucket + 1> order;
+    for (int i = 0; i <= kBucket; ++i) order[i] = i;
+    constexpr int half = (kBucket + 1) / 2;
+    std::nth_element(order.begin(), order.begin() + half, order.end(),
+                     [&](int a, int b) { return pts[a][axis] < pts[b][axis]; });
+    const double median = pts[order[half]][axis];
+    const std::uint32_t right_bucket = new_bucket();
+    Bucket& l = buckets_[old];
+    Bucket& r = buckets_[right_bucket];
+    l.count = 0;
+    r.count = 0;
+    double min_l = std::numeric_limits<double>::infinity(), min_r = min_l;
+    for (int j = 0; j <= kBucket; ++j) {
+      const int i = order[j];
+      // Below the median goes left; a point equal to it goes where the order put it, which
+      // keeps left <= median <= right.
+      const bool left = j < half;
+      Bucket& to = left ? l : r;
+      to.point[to.count] = pts[i];
+      to.id[to.count] = ids[i];
+      ++to.count;
+      (left ? min_l : min_r) = std::min(left ? min_l : min_r, pts[i][K - 1]);
+    }
+    const auto left_node = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(leaf_node(old));
+    nodes_.back().min_last = min_l;
+    nodes_.push_back(leaf_node(right_bucket));
+    nodes_.back().min_last = min_r;
+    Node& n = nodes_[at];
+    n.axis = axis;
+    n.split = median;
+    n.left = left_node;
+    n.right = left_node + 1;
+  }
+
+  // Calls scan(bucket) for every bucket whose cell may hold a point closer than `bound`
+  // (which scan may shrink), nearer cells first.
+  template <class Scan>
+  void search(const Vec<K>& q, const double& bound, Scan&& scan) const {
+    if (nodes_.empty()) return;
     stack_.clear();
-    stack_.push_back({0.0, 0, 0});
+    stack_.push_back({0.0, 0});
     while (!stack_.empty()) {
       const Entry e = stack_.back();
       stack_.pop_back();
       if (e.lower >= bound) continue;
-      const Vec<K>& p = points_[e.node];
-      visit(e.node, squared_distance(p, q));
-      const int axis = e.depth % K;
-      const double diff = q[axis] - p[axis];
-      const std::uint32_t near = diff < 0.0 ? left_[e.node] : right_[e.node];
-      const std::uint32_t far = diff < 0.0 ? right_[e.node] : left_[e.node];
-      const double far_lower = std::max(e.lower, diff * diff);
-      if (far != none && far_lower < bound) stack_.push_back({far_lower, far, e.depth + 1});
-      if (near != none) stack_.push_back({e.lower, near, e.depth + 1});
+      const Node* n = &nodes_[e.node];
+      double lower = e.lower;
+      // Walk down toward q, leaving the far sides on the stack.
+      while (n->axis >= 0) {
+        const double diff = q[n->axis] - n->split;
+        const std::uint32_t near = diff < 0.0 ? n->left : n->right;
+        const std::uint32_t far = diff < 0.0 ? n->right : n->left;
+        const double far_lower = std::max(lower, diff * diff);
+        if (far_lower < bound) stack_.push_back({far_lower, far});
+        n = &nodes_[near];
+      }
+      scan(buckets_[n->bucket]);
     }
   }
 
-  struct Entry {
-    double lower;
-    std::uint32_t node;
-    int depth;
-  };
-
-  struct ConeEntry {
-    double lower, lower_space;  // squared lower bounds: all coordinates, the first K-1
-    std::uint32_t node;
-    int depth;
-  };
-
-  std::vector<Vec<K>> points_;
-  std::vector<double> subtree_min_last_;  // least last coordinate in each node's subtree
-  std::vector<std::uint32_t> ids_, left_, right_;
+  std::vector<Node> nodes_;
+  std::vector<Bucket> buckets_;
+  std::size_t size_ = 0;
   mutable std::vector<Entry> stack_;
   mutable std::vector<ConeEntry> cone_stack_;
 };
