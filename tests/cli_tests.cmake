@@ -30,8 +30,15 @@ replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
 replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
                  run --world wall-gap --planner rrt-connect --budget -1)
 replan_cli_error(unknown_planner
-                 "^replan: error: unknown planner 'rrt-star' \\(known: rrt-connect rrt-connect-smoothed\\)$"
-                 run --world wall-gap --planner rrt-star)
+                 "^replan: error: unknown planner 'rrt-starr' \\(known: rrt-connect rrt-connect-smoothed rrt-star [^)]*\\)$"
+                 run --world wall-gap --planner rrt-starr)
+replan_cli_error(asao_bad_parameter
+                 "^replan: error: planner 'eit-star': parameter 'repair_factor' = 0.5 is out of range"
+                 run --world wall-gap --planner eit-star --param repair_factor=0.5)
+replan_cli_error(bench_unknown_planner "^replan: error: unknown planner 'nope'"
+                 bench convergence --planners nope)
+replan_cli_error(bench_unknown_benchmark "^replan: error: bench: unknown benchmark 'speed'"
+                 bench speed)
 replan_cli_error(unknown_option "^replan: error: run: unknown option '--bogus'"
                  run --world wall-gap --planner rrt-connect --bogus 1)
 replan_cli_error(unknown_world "^replan: error: unknown world 'moon' "

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
 #include "exact_checker.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
@@ -642,35 +643,10 @@ TEST(RrtConnect, SmoothingOnlyShortensAndStaysValid) {
 // ---------------------------------------------------------------------------------------------
 // The CLI binary: successful commands (the error cases are ctest scripts, cli_tests.cmake).
 
-struct CliResult {
-  int status = -1;
-  std::string out;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string("'") + REPLAN_CLI + "' " + args + " 2>/dev/null";
-  CliResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-std::filesystem::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() /
-             ("replan_test_" + std::to_string(getpid()) + "_" + info->name());
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using testing_cli::CliResult;
+using testing_cli::read_json;
+using testing_cli::run_cli;
+using testing_cli::scratch_dir;
 
 TEST(Cli, RunWritesSummary) {
   const auto dir = scratch_dir();

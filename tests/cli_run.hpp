@@ -1,0 +1,47 @@
+#pragma once
+// Running the `replan` binary from a test: its exit status and stdout, a scratch directory per
+// test, JSON files. REPLAN_CLI is the binary's path (tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace testing_cli {
+
+struct CliResult {
+  int status = -1;
+  std::string out;
+};
+
+inline CliResult run_cli(const std::string& args) {
+  const std::string cmd = std::string("'") + REPLAN_CLI + "' " + args + " 2>/dev/null";
+  CliResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+inline std::filesystem::path scratch_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() /
+             ("replan_test_" + std::to_string(getpid()) + "_" + info->name());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace testing_cli
