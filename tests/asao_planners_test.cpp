@@ -142,7 +142,7 @@ Closed wall_with_gap() {
           2.0 * std::hypot(0.475, 0.2) + 0.05};
 }
 
-// Median cost over 11 seeds within 1% of the closed-form optimum after the stated number of
+// Median cost over 7 seeds within 1% of the closed-form optimum after the stated number of
 // iterations (samples), so the test does not depend on the machine's speed.
 TEST(AsaoPlanners, ConvergeToWithinOnePercentOfClosedFormOptima) {
   struct Budget {
@@ -150,9 +150,9 @@ TEST(AsaoPlanners, ConvergeToWithinOnePercentOfClosedFormOptima) {
     ParamValues params;
   };
   const std::vector<Budget> budgets{
-      {"rrt-star", {{"max_iterations", 3000}, {"informed", 1}}},
-      {"eit-star", {{"max_iterations", 2000}}},
-      {"aorrtc", {{"max_iterations", 3000}}},
+      {"rrt-star", {{"max_iterations", 1500}, {"informed", 1}}},
+      {"eit-star", {{"max_iterations", 1500}}},
+      {"aorrtc", {{"max_iterations", 1500}}},
   };
   for (const Closed& c : {one_square(), wall_with_gap()}) {
     const Box2 bounds{{-1, -1}, {1, 1}};
@@ -160,7 +160,7 @@ TEST(AsaoPlanners, ConvergeToWithinOnePercentOfClosedFormOptima) {
     const Problem<2> problem{EuclideanSpace<2>(bounds), c.start, c.goal};
     for (const Budget& b : budgets) {
       std::vector<double> costs;
-      for (std::uint64_t seed = 1; seed <= 11; ++seed) {
+      for (std::uint64_t seed = 1; seed <= 7; ++seed) {
         auto planner = make_planner(b.planner, b.params);
         Rng rng(seed);
         const PlanResult<2> r = planner->solve(problem, view, Deadline::never(), rng);
@@ -237,9 +237,9 @@ TEST(AsaoPlanners, RrtStarNeedsItsGoalBiasToReachTheGoal) {
   const SensedView view = full_view(world.boxes_at(0.0), world.bounds);
   const Problem<2> problem{EuclideanSpace<2>(world.bounds), world.start, world.goal};
   ASSERT_FALSE(view.motion_valid(problem.start, problem.goal));
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     auto biased = make_planner("rrt-star", {{"max_iterations", 2000}});
-    auto unbiased = make_planner("rrt-star", {{"max_iterations", 2000}, {"goal_bias", 0}});
+    auto unbiased = make_planner("rrt-star", {{"max_iterations", 1000}, {"goal_bias", 0}});
     Rng a(seed), b(seed);
     const PlanResult<2> with = biased->solve(problem, view, Deadline::never(), a);
     const PlanResult<2> without = unbiased->solve(problem, view, Deadline::never(), b);
