@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev       # microbenchmarks
   libtomlplusplus-dev    # world files (TOML)
   nlohmann-json3-dev     # trace and summary files (JSON)
+  libboost-dev           # Boost.Geometry: polygon union/intersection in the oracle
 )
 
 missing=()

@@ -30,7 +30,7 @@ replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
 replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
                  run --world wall-gap --planner rrt-connect --budget -1)
 replan_cli_error(unknown_planner
-                 "^replan: error: unknown planner 'rrt-star' \\(known: rrt-connect rrt-connect-smoothed\\)$"
+                 "^replan: error: unknown planner 'rrt-star' \\(known: rrt-connect rrt-connect-smoothed( [a-z-]+)*\\)$"
                  run --world wall-gap --planner rrt-star)
 replan_cli_error(unknown_option "^replan: error: run: unknown option '--bogus'"
                  run --world wall-gap --planner rrt-connect --bogus 1)

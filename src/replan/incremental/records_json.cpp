@@ -44,7 +44,7 @@ RunOutcome outcome_from(const std::string& s) {
 
 PlanStatus status_from(const std::string& s) {
   for (auto st : {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap,
-                  PlanStatus::invalid_start, PlanStatus::invalid_goal})
+                  PlanStatus::invalid_start, PlanStatus::invalid_goal, PlanStatus::unreachable})
     if (to_string(st) == s) return st;
   throw Error("unknown status '" + s + "'");
 }

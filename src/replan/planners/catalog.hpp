@@ -50,6 +50,7 @@ struct PlannerEntry {
   PlannerFactory make;
 };
 std::vector<PlannerEntry> rrt_connect_entries();
+std::vector<PlannerEntry> oracle_entries();  // src/replan/oracle/oracle_entry.cpp
 
 const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();

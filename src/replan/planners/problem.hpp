@@ -41,6 +41,7 @@ enum class PlanStatus {
   iteration_cap,  // the iteration limit was reached first
   invalid_start,  // the start state is in collision or out of bounds
   invalid_goal,   // the goal state is in collision or out of bounds
+  unreachable,    // no collision-free path exists (decided exactly, e.g. by the oracle)
 };
 
 constexpr std::string_view to_string(PlanStatus s) {
@@ -50,6 +51,7 @@ constexpr std::string_view to_string(PlanStatus s) {
     case PlanStatus::iteration_cap: return "iteration_cap";
     case PlanStatus::invalid_start: return "invalid_start";
     case PlanStatus::invalid_goal: return "invalid_goal";
+    case PlanStatus::unreachable: return "unreachable";
   }
   return "unknown";
 }

@@ -1,0 +1,64 @@
+// Catalog entry of the oracle planner: at every query the exact optimum (the upper-bound path
+// of replan::Oracle), the best any planner replanning from scratch can do. It ignores the
+// budget (it is a yardstick, not a real-time planner): its queries record their true time.
+#include "replan/oracle/oracle.hpp"
+#include "replan/planners/catalog.hpp"
+
+namespace replan {
+
+namespace {
+
+class OraclePlanner2D final : public QueryPlanner2D {
+ public:
+  explicit OraclePlanner2D(const OracleOptions& options) : oracle_(options) {}
+  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline&,
+                      Rng&) override {
+    OracleResult r = oracle_.solve(view, problem.start, problem.goal);
+    PlanResult<2> out;
+    out.iterations = r.vertices;
+    switch (r.status) {
+      case OracleStatus::solved:
+      case OracleStatus::gap_not_met:  // still a collision-free path, only a looser bound
+        out.status = PlanStatus::solved;
+        out.path = std::move(r.path);
+        out.cost = r.upper;
+        break;
+      case OracleStatus::unresolved:
+      case OracleStatus::unreachable: out.status = PlanStatus::unreachable; break;
+      case OracleStatus::invalid_start: out.status = PlanStatus::invalid_start; break;
+      case OracleStatus::invalid_goal: out.status = PlanStatus::invalid_goal; break;
+    }
+    return out;
+  }
+
+ private:
+  Oracle oracle_;
+};
+
+}  // namespace
+
+std::vector<PlannerEntry> oracle_entries() {
+  return {
+      {{"oracle", "Oracle (exact optimum)",
+        "shortest path of each query by visibility graph, arcs bounded by inscribed and "
+        "circumscribed polygons; ignores the budget",
+        {
+            {"tolerance", 1e-4, 1e-9, 0.1, false,
+             "refine arcs until (upper - lower) <= tolerance * lower for the query's cost"},
+            {"clearance", 1e-9, 1e-15, 1e-4, false,
+             "clearance of the returned path from the obstacles, relative to the bounds' "
+             "larger side (obstacles are closed: touching is a collision)"},
+            {"max_refinements", 16, 0, 64, true,
+             "refinement rounds before accepting a gap above the tolerance"},
+        }},
+       [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
+         OracleOptions o;
+         o.tolerance = v.at("tolerance");
+         o.clearance = v.at("clearance");
+         o.max_refinements = static_cast<int>(v.at("max_refinements"));
+         return std::make_unique<OraclePlanner2D>(o);
+       }},
+  };
+}
+
+}  // namespace replan

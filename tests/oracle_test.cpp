@@ -1,0 +1,329 @@
+#include "replan/oracle/oracle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <vector>
+
+#include "exact_checker.hpp"
+#include "replan/core/deadline.hpp"
+#include "replan/core/random.hpp"
+#include "replan/environments/builtin_worlds.hpp"
+#include "replan/planners/catalog.hpp"
+#include "replan/planners/rrt_connect.hpp"
+
+namespace replan {
+namespace {
+
+constexpr double kTol = 1e-4;
+
+// A sensed problem with the raw boxes and discs kept for the independent checker.
+struct Sensed {
+  SensedView view;
+  std::vector<Box2> boxes;
+  std::vector<Disc> discs;
+  Vec2 start, goal;
+};
+
+// Every property the oracle promises, for one query.
+void expect_sound(const OracleResult& r, const Sensed& s) {
+  ASSERT_EQ(r.status, OracleStatus::solved);
+  ASSERT_TRUE(r.reachable());
+  EXPECT_LE(r.lower, r.upper);
+  EXPECT_LE(r.relative_gap(), kTol);
+  EXPECT_EQ(r.path.front(), s.start);
+  EXPECT_EQ(r.path.back(), s.goal);
+  EXPECT_NEAR(path_length(r.path), r.upper, 1e-12);
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    EXPECT_TRUE(s.view.motion_valid(r.path[i - 1], r.path[i])) << "segment " << i;
+  EXPECT_FALSE(exact::path_hits_sensed(r.path, s.boxes, s.discs));
+  for (const Vec2& p : r.path) EXPECT_TRUE(s.view.bounds().contains(p));
+}
+
+Sensed whole_boxes(std::vector<Box2> boxes, Vec2 start, Vec2 goal) {
+  Sensed s{SensedView(), std::move(boxes), {{{0.0, 0.0}, 10.0}}, start, goal};
+  for (const auto& b : s.boxes) s.view.add(b, s.discs[0]);
+  return s;
+}
+
+TEST(Oracle, OneSquareBetweenStartAndGoal) {
+  // Around the square over two of its corners: 2 sqrt(0.4^2 + 0.1^2) + 0.2.
+  const Sensed s = whole_boxes({{{-0.1, -0.1}, {0.1, 0.1}}}, {-0.5, 0.0}, {0.5, 0.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  const double exact = 2.0 * std::hypot(0.4, 0.1) + 0.2;
+  EXPECT_LE(r.lower, exact + 1e-12);
+  EXPECT_NEAR(r.upper, exact, 1e-7);
+  EXPECT_EQ(r.path.size(), 4u);
+}
+
+TEST(Oracle, StraightLineWhenNothingBlocks) {
+  const Sensed s = whole_boxes({{{0.5, 0.5}, {0.6, 0.6}}}, {-0.5, 0.0}, {0.5, 0.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  EXPECT_DOUBLE_EQ(r.upper, 1.0);
+  EXPECT_DOUBLE_EQ(r.lower, 1.0);
+}
+
+TEST(Oracle, DiscClippedRectangleCorner) {
+  // The rectangle [0, 1]^2 sensed by a disc of radius 0.2 at its corner: a quarter disc. The
+  // path from S to G (mirror images in y = x) wraps the arc: two tangents and the arc between
+  // the tangent points.
+  const double rad = 0.2;
+  Sensed s{SensedView(), {{{0.0, 0.0}, {1.0, 1.0}}}, {{{0.0, 0.0}, rad}}, {0.02, 0.25}, {0.25, 0.02}};
+  s.view.add(s.boxes[0], s.discs[0]);
+  ASSERT_FALSE(s.view.motion_valid(s.start, s.goal));
+  const double d = norm(s.start);
+  const double tangent = std::sqrt(d * d - rad * rad);
+  const double touch_start = std::atan2(s.start[1], s.start[0]) - std::acos(rad / d);
+  const double touch_goal = std::atan2(s.goal[1], s.goal[0]) + std::acos(rad / d);
+  ASSERT_GT(touch_start, touch_goal);  // the tangent points lie on the arc inside the rectangle
+  const double exact = 2.0 * tangent + rad * (touch_start - touch_goal);
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  EXPECT_LE(r.lower, exact);
+  EXPECT_GE(r.upper, exact);
+  EXPECT_LE(r.upper - exact, kTol * exact);
+  EXPECT_GT(r.refinements, 0);  // the coarse first polygons are not within the tolerance
+}
+
+TEST(Oracle, FullDiscInsideARectangle) {
+  // The disc lies wholly inside the rectangle: the obstacle is the disc itself, and the
+  // path around it is two tangents and an arc (start and goal symmetric about the centre).
+  const double rad = 0.2;
+  Sensed s{SensedView(), {{{-0.5, -0.5}, {0.5, 0.5}}}, {{{0.0, 0.0}, rad}}, {-0.4, 0.0}, {0.4, 0.0}};
+  s.view.add(s.boxes[0], s.discs[0]);
+  const double d = 0.4, tangent = std::sqrt(d * d - rad * rad);
+  const double exact = 2.0 * tangent + rad * (std::numbers::pi - 2.0 * std::acos(rad / d));
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  EXPECT_LE(r.lower, exact);
+  EXPECT_GE(r.upper, exact);
+}
+
+TEST(Oracle, StartAndGoalOnTheBoundsBoundary) {
+  // The bounds are closed: a path may start on their edge and run along it.
+  const Sensed s = whole_boxes({{{-0.2, -0.9}, {0.2, 1.0}}}, {-1.0, 1.0}, {1.0, -1.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  // The box reaches the top edge: around its bottom-left corner (-0.2, -0.9).
+  const double exact = std::hypot(0.8, 1.9) + std::hypot(1.2, 0.1);
+  EXPECT_NEAR(r.upper, exact, 1e-7);
+}
+
+TEST(Oracle, BoxTouchingTheBoundsLeavesNoPassage) {
+  // The box touches the bottom edge of the bounds: the path may not slide between them.
+  const Sensed s = whole_boxes({{{-0.2, -1.0}, {0.2, 0.5}}}, {-0.5, -1.0}, {0.5, -1.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  const double exact = 2.0 * std::hypot(0.3, 1.5) + 0.4;
+  EXPECT_GE(r.lower, exact - 1e-9);
+  EXPECT_NEAR(r.upper, exact, 1e-7);
+}
+
+TEST(Oracle, TouchingRectanglesShareAnEdgeWithNoPassage) {
+  // Two boxes stacked with a common edge on the start-goal line: no path along the seam.
+  const Sensed s = whole_boxes({{{-0.3, 0.0}, {0.3, 0.1}}, {{-0.3, -0.1}, {0.3, 0.0}}},
+                               {-0.5, 0.0}, {0.5, 0.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  const double exact = 2.0 * std::hypot(0.2, 0.1) + 0.6;
+  EXPECT_GE(r.lower, exact - 1e-9);
+  EXPECT_NEAR(r.upper, exact, 1e-7);
+}
+
+TEST(Oracle, RectanglesTouchingAtACornerLeaveNoPassage) {
+  // The straight line passes through the single common corner (0, 0): blocked, because the
+  // obstacles are closed.
+  const Sensed s = whole_boxes({{{-0.2, 0.0}, {0.0, 0.2}}, {{0.0, -0.2}, {0.2, 0.0}}},
+                               {-0.1, -0.1}, {0.1, 0.1});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  const double exact = 2.0 * std::hypot(0.1, 0.1) + 0.4;
+  EXPECT_GE(r.lower, exact - 1e-9);
+  EXPECT_NEAR(r.upper, exact, 1e-7);
+}
+
+TEST(Oracle, PiecesOfOneRectangleFromTwoDiscs) {
+  // One long box seen by two overlapping discs: two overlapping pieces, one obstacle.
+  Sensed s{SensedView(), {{{-0.5, -0.05}, {0.5, 0.05}}}, {{{-0.1, 0.0}, 0.15}, {{0.1, 0.0}, 0.15}},
+           {0.0, -0.3}, {0.0, 0.3}};
+  for (const auto& d : s.discs) s.view.add(s.boxes[0], d);
+  ASSERT_EQ(s.view.piece_count(), 2u);
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  // The unsensed part of the box is free: the path passes just beyond the pieces' ends.
+  EXPECT_LT(r.upper, 2.0 * std::hypot(0.5, 0.3));
+}
+
+TEST(Oracle, UnreachableGoalIsReportedNotThrown) {
+  // The goal sealed by four boxes that share edges, and by four that touch only at corners.
+  for (const bool corners_only : {false, true}) {
+    std::vector<Box2> ring =
+        corners_only
+            ? std::vector<Box2>{{{-0.1, 0.1}, {0.1, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
+                                {{-0.1, -0.2}, {0.1, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}}
+            : std::vector<Box2>{{{-0.2, 0.1}, {0.2, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
+                                {{-0.2, -0.2}, {0.2, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}};
+    const Sensed s = whole_boxes(ring, {-0.6, 0.0}, {0.0, 0.0});
+    const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+    EXPECT_EQ(r.status, OracleStatus::unreachable) << "corners only: " << corners_only;
+    EXPECT_FALSE(r.reachable());
+    EXPECT_TRUE(std::isinf(r.lower));
+  }
+}
+
+TEST(Oracle, StartOnAnObstacleEdgeIsInvalid) {
+  // Obstacles are closed: a start on an edge is in collision.
+  const Sensed s = whole_boxes({{{0.0, -0.1}, {0.1, 0.1}}}, {0.0, 0.0}, {0.5, 0.0});
+  EXPECT_EQ(optimal_query_cost(s.view, s.start, s.goal).status, OracleStatus::invalid_start);
+  EXPECT_EQ(optimal_query_cost(s.view, s.goal, s.start).status, OracleStatus::invalid_goal);
+  EXPECT_EQ(optimal_query_cost(s.view, {2.0, 0.0}, s.goal).status, OracleStatus::invalid_start);
+}
+
+TEST(Oracle, StartCloserToAnObstacleThanTheClearance) {
+  // Free, but inside the grown obstacle the upper bound plans around: the first edge is
+  // checked against the true obstacle instead.
+  const Sensed s = whole_boxes({{{0.0, -0.1}, {0.1, 0.1}}}, {-1e-13, 0.0}, {-1e-13, 0.5});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  expect_sound(r, s);
+  EXPECT_NEAR(r.upper, 0.5, 1e-8);
+}
+
+TEST(Oracle, StartEqualsGoal) {
+  const Sensed s = whole_boxes({{{0.0, -0.1}, {0.1, 0.1}}}, {-0.5, 0.0}, {-0.5, 0.0});
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
+  EXPECT_EQ(r.status, OracleStatus::solved);
+  EXPECT_EQ(r.upper, 0.0);
+  EXPECT_EQ(r.relative_gap(), 0.0);
+}
+
+// A Random Rectangles world sensed by `discs` discs at free points near the start-goal line.
+Sensed random_sensed(std::uint64_t seed, int discs) {
+  const World w = random_rectangles(seed);
+  Sensed s{SensedView(w.bounds), w.boxes_at(0.0), {}, w.start, w.goal};
+  Rng rng(seed * 7919 + 1);
+  while (static_cast<int>(s.discs.size()) < discs) {
+    const Vec2 c = lerp(w.start, w.goal, rng.uniform(-0.5, 1.5)) +
+                   Vec2{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)};
+    if (!w.bounds.contains(c)) continue;
+    s.discs.push_back({c, rng.uniform(0.05, 0.25)});
+    s.view.sense(s.boxes, s.discs.back());
+  }
+  return s;
+}
+
+// A dense PRM (every pair of samples within `radius` joined when the motion is valid), solved
+// exactly with Dijkstra: an independent sampling-based estimate of the optimum from above.
+double dense_prm_cost(const Sensed& s, int samples, double radius, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Vec2> v{s.start, s.goal};
+  const Box2& b = s.view.bounds();
+  while (static_cast<int>(v.size()) < samples + 2) {
+    const Vec2 p{rng.uniform(b.lo[0], b.hi[0]), rng.uniform(b.lo[1], b.hi[1])};
+    if (s.view.state_valid(p)) v.push_back(p);
+  }
+  const std::size_t n = v.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<char> done(n, 0);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  dist[0] = 0.0;
+  q.push({0.0, 0});
+  while (!q.empty()) {
+    const auto [du, u] = q.top();
+    q.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    if (u == 1) return du;
+    for (std::size_t w = 0; w < n; ++w) {
+      if (done[w]) continue;
+      const double len = distance(v[u], v[w]);
+      if (len > radius || du + len >= dist[w] || !s.view.motion_valid(v[u], v[w])) continue;
+      dist[w] = du + len;
+      q.push({dist[w], w});
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(Oracle, RandomSensedViewsAreSoundAndBeatSampling) {
+  Oracle oracle;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Sensed s = random_sensed(seed, 40);
+    if (!s.view.state_valid(s.start) || !s.view.state_valid(s.goal)) continue;
+    const OracleResult r = oracle.solve(s.view, s.start, s.goal);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expect_sound(r, s);
+    const double prm = dense_prm_cost(s, 4000, 0.12, seed);
+    ASSERT_TRUE(std::isfinite(prm));
+    EXPECT_GE(prm, r.lower);             // no valid path is shorter than the lower bound
+    EXPECT_LE(prm, r.upper * 1.08);      // and the dense graph comes close to the optimum
+  }
+}
+
+TEST(Oracle, LongRrtConnectSmoothedNeverBeatsTheLowerBound) {
+  RrtConnectParams params;
+  params.simplify = true;
+  params.simplifier.smoothing_passes = 4;
+  RrtConnect<2, SensedView> rrt(params);
+  Oracle oracle;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Sensed s = random_sensed(seed + 10, 100);
+    if (!s.view.state_valid(s.start) || !s.view.state_valid(s.goal)) continue;
+    const OracleResult r = oracle.solve(s.view, s.start, s.goal);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expect_sound(r, s);
+    Rng rng(seed);
+    for (int k = 0; k < 20; ++k) {
+      const auto plan = rrt.solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view,
+                                  Deadline::never(), rng);
+      ASSERT_TRUE(plan.solved());
+      EXPECT_GE(plan.cost, r.lower);
+    }
+  }
+}
+
+TEST(Oracle, FullKnowledgeWorlds) {
+  for (const World& w : {wall_gap(), double_enclosure(), random_rectangles(1), random_rectangles(2)}) {
+    SCOPED_TRACE(w.name);
+    const OracleResult r = optimal_world_cost(w);
+    const Sensed s{full_knowledge_view(w), w.boxes_at(0.0), {{w.bounds.center(), 10.0}}, w.start, w.goal};
+    expect_sound(r, s);
+    // Rectangles only: the two bounds differ by the clearance alone.
+    EXPECT_LE(r.upper - r.lower, 1e-7);
+  }
+  // Wall Gap: through the gap's upper corners, (-0.025, 0.02) and (0.025, 0.02).
+  const World w = wall_gap();
+  const double exact = 2.0 * std::hypot(0.125, 0.08) + 0.05;
+  EXPECT_NEAR(optimal_world_cost(w).upper, exact, 1e-7);
+}
+
+TEST(Oracle, CatalogPlannerReturnsTheUpperBoundPath) {
+  auto planner = make_planner("oracle", {{"tolerance", 1e-3}});
+  const Sensed s = random_sensed(3, 60);
+  ASSERT_TRUE(s.view.state_valid(s.start));
+  Rng rng(1);
+  const auto plan = planner->solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view,
+                                   Deadline::in(1e-3), rng);
+  ASSERT_TRUE(plan.solved());
+  OracleOptions o;
+  o.tolerance = 1e-3;
+  const OracleResult r = optimal_query_cost(s.view, s.start, s.goal, o);
+  EXPECT_EQ(plan.path, r.path);
+  EXPECT_FALSE(exact::path_hits_sensed(plan.path, s.boxes, s.discs));
+
+  const Sensed sealed = whole_boxes({{{-0.2, 0.1}, {0.2, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
+                                     {{-0.2, -0.2}, {0.2, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}},
+                                    {-0.6, 0.0}, {0.0, 0.0});
+  const auto none = planner->solve({EuclideanSpace<2>(sealed.view.bounds()), sealed.start, sealed.goal},
+                                   sealed.view, Deadline::in(1e-3), rng);
+  EXPECT_EQ(none.status, PlanStatus::unreachable);
+}
+
+}  // namespace
+}  // namespace replan
