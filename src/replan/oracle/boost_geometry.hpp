@@ -5,6 +5,11 @@
 // Only .cpp files include this header. g++ 12 reports a false -Wmaybe-uninitialized inside
 // Boost.Geometry's rescale policy (boost/geometry/policies/robustness/rescale_policy.hpp).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Boost 1.74 rescales coordinates to integers inside its overlay operations by default, which
+// moves intersection points by ~1e-8 here: enough to swallow a start that keeps the 2e-9
+// clearance. Without rescaling the points are exact up to double rounding. (Later Boost
+// versions made this the default.)
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>

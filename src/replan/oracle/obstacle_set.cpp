@@ -73,10 +73,17 @@ void ObstacleSet::clear() {
 }
 
 bool ObstacleSet::in_interior(std::size_t r, const Vec2& p) const {
+  return classify(r, p) > 0;
+}
+
+bool ObstacleSet::touches(std::size_t r, const Vec2& p) const { return classify(r, p) >= 0; }
+
+int ObstacleSet::classify(std::size_t r, const Vec2& p) const {
   const Region& region = regions[r];
-  if (p[0] <= region.box.lo[0] || p[0] >= region.box.hi[0] || p[1] <= region.box.lo[1] ||
-      p[1] >= region.box.hi[1])
-    return false;
+  const double tol = boundary_tolerance;
+  if (p[0] < region.box.lo[0] - tol || p[0] > region.box.hi[0] + tol ||
+      p[1] < region.box.lo[1] - tol || p[1] > region.box.hi[1] + tol)
+    return -1;
   const double tol2 = boundary_tolerance * boundary_tolerance;
   bool inside = false;
   for (std::uint32_t k = region.ring_begin; k < region.ring_end; ++k) {
@@ -84,7 +91,7 @@ bool ObstacleSet::in_interior(std::size_t r, const Vec2& p) const {
     for (std::uint32_t i = ring.begin, j = ring.end - 1; i < ring.end; j = i++) {
       const Vec2& a = pts[j];
       const Vec2& b = pts[i];
-      if (squared_distance_to_segment(p, a, b) <= tol2) return false;
+      if (squared_distance_to_segment(p, a, b) <= tol2) return 0;
       // Crossing number of the ray from p toward +x.
       if ((a[1] > p[1]) != (b[1] > p[1])) {
         const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
@@ -92,7 +99,7 @@ bool ObstacleSet::in_interior(std::size_t r, const Vec2& p) const {
       }
     }
   }
-  return inside;
+  return inside ? 1 : -1;
 }
 
 void build_obstacle_set(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet& out) {

@@ -37,9 +37,13 @@ struct ObstacleSet {
   double boundary_tolerance = 0.0;  // a point this close to a ring counts as on the boundary
 
   void clear();
+  // +1 in the open interior of region r, 0 within boundary_tolerance of its boundary, -1 out.
+  int classify(std::size_t r, const Vec2& p) const;
   // True when p lies in the open interior of region r (points within boundary_tolerance of
   // its boundary do not).
   bool in_interior(std::size_t r, const Vec2& p) const;
+  // True when p lies in region r or within boundary_tolerance of it.
+  bool touches(std::size_t r, const Vec2& p) const;
 };
 
 // Builds the union of `polygons` (convex, counter-clockwise) and of the frame around `bounds`.

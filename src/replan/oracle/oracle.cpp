@@ -12,7 +12,11 @@ namespace {
 // First arc resolution: 0.35 rad keeps the polygons within 1.6% of the radius; the pieces the
 // paths bend at are then refined as far as the tolerance needs.
 constexpr double kInitialStep = 0.35;
-constexpr double kMinStep = 1e-6;
+// Finest arc step: the polygons are then within 5e-7 r of the circle, far below any useful
+// tolerance, and a quarter arc has 785 vertices (the graph search is quadratic in them).
+constexpr double kMinStep = 2e-3;
+// Refinement stops when the gap has not shrunk for this many rounds.
+constexpr int kStallRounds = 3;
 
 bool valid_path(const SensedView& view, const Path<2>& path) {
   for (const Vec2& p : path)
@@ -60,6 +64,8 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
   for (std::size_t i = 0; i < n; ++i) pieces_[i] = view.piece(i);
 
   Path<2> lower_path;
+  double best_gap = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (int round = 0;; ++round) {
     for (std::size_t i = 0; i < n; ++i) {
       if (!stale[i]) continue;
@@ -95,6 +101,12 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
       return result;
     }
     if (round >= options_.max_refinements) break;
+    if (result.relative_gap() < best_gap) {
+      best_gap = result.relative_gap();
+      stalled = 0;
+    } else if (++stalled >= kStallRounds) {
+      break;
+    }
 
     // Refine the arcs of the pieces either path bends at (a bend lies on the piece's polygon).
     std::vector<char> touched(n, 0);

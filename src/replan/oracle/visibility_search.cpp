@@ -94,15 +94,15 @@ bool VisibilitySearch::edge_free(std::uint32_t u, std::uint32_t v) const {
   ++const_cast<SearchStats&>(stats_).visibility_checks;
   const Vec2& a = at_[u];
   const Vec2& b = at_[v];
-  if (escape_ == nullptr) return segment_free(a, b, none_);
-  // Start or goal inside the grown obstacles: check their edges against the true ones.
+  // Start or goal on or in a region: their edges ignore it (and are checked against the true
+  // obstacles, when given).
   const bool from_start = u == 0 || v == 0, from_goal = u == 1 || v == 1;
   if (from_start || from_goal) {
     std::vector<std::uint32_t> skip;
     if (from_start) skip.insert(skip.end(), skip_start_.begin(), skip_start_.end());
     if (from_goal) skip.insert(skip.end(), skip_goal_.begin(), skip_goal_.end());
     if (skip.empty()) return segment_free(a, b, none_);
-    return segment_free(a, b, skip) && escape_->motion_valid(a, b);
+    return segment_free(a, b, skip) && (escape_ == nullptr || escape_->motion_valid(a, b));
   }
   return segment_free(a, b, none_);
 }
@@ -118,11 +118,14 @@ bool VisibilitySearch::solve(const ObstacleSet& obstacles, const Box2& bounds, c
   next_.assign({start, goal});
   skip_start_.clear();
   skip_goal_.clear();
-  if (escape != nullptr)
-    for (std::uint32_t r = 0; r < obstacles.regions.size(); ++r) {
-      if (obstacles.in_interior(r, start)) skip_start_.push_back(r);
-      if (obstacles.in_interior(r, goal)) skip_goal_.push_back(r);
-    }
+  for (std::uint32_t r = 0; r < obstacles.regions.size(); ++r) {
+    // With the true obstacles to check against, a point on a region's boundary escapes it
+    // too; without, only a point inside (by rounding) does: ignoring a region the point merely
+    // touches would let an edge pass through it.
+    const int need = escape != nullptr ? 0 : 1;
+    if (obstacles.classify(r, start) >= need) skip_start_.push_back(r);
+    if (obstacles.classify(r, goal) >= need) skip_goal_.push_back(r);
+  }
 
   // Convex corners inside the bounds, not pinches, not inside another region (possible only
   // when a union was refused).
@@ -171,8 +174,13 @@ bool VisibilitySearch::solve(const ObstacleSet& obstacles, const Box2& bounds, c
     if (e.vertex == 1) break;
     ++stats_.expansions;
     const Vec2 u = at_[e.vertex];
+    // From a start (to a goal) inside a grown obstacle, an edge leaves (enters) that obstacle
+    // through one of its corners: no tangency there.
+    const bool tangent_at_w = !(e.vertex == 0 && !skip_start_.empty());
     for (std::uint32_t w = 1; w < nv; ++w) {
-      if (closed_[w] || !tangent(e.vertex, at_[w]) || !tangent(w, u)) continue;
+      if (closed_[w]) continue;
+      if (!(w == 1 && !skip_goal_.empty()) && !tangent(e.vertex, at_[w])) continue;
+      if (tangent_at_w && !tangent(w, u)) continue;
       const double g = e.g + distance(u, at_[w]);
       heap_.push_back({g + distance(at_[w], goal), g, w, e.vertex});
       std::push_heap(heap_.begin(), heap_.end(), heap_less);
