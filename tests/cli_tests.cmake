@@ -55,3 +55,9 @@ replan_cli_error(report_not_json "^replan: error: summary file '[^']*bad_syntax\
                  report ${REPLAN_TEST_DATA}/bad_syntax.toml)
 replan_cli_error(param_of_other_variant "planner 'rrt-connect': unknown parameter 'smoothing_passes'"
                  run --world wall-gap --planner rrt-connect --param smoothing_passes=1)
+
+# The oracle planner runs from the command line on a built-in world and reaches the goal.
+add_test(NAME cli.oracle_run
+         COMMAND replan_cli run --world wall-gap --planner oracle --runs 2 --quiet)
+set_tests_properties(cli.oracle_run PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^wall-gap \\| Oracle \\(exact optimum\\) \\| .* \\| success 100% \\| median path length 0\\.37")

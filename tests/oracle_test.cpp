@@ -13,6 +13,7 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
+#include "replan/incremental/simulation.hpp"
 #include "replan/planners/catalog.hpp"
 #include "replan/planners/rrt_connect.hpp"
 
@@ -253,9 +254,11 @@ double dense_prm_cost(const Sensed& s, int samples, double radius, std::uint64_t
 
 TEST(Oracle, RandomSensedViewsAreSoundAndBeatSampling) {
   Oracle oracle;
+  int checked = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Sensed s = random_sensed(seed, 40);
     if (!s.view.state_valid(s.start) || !s.view.state_valid(s.goal)) continue;
+    ++checked;
     const OracleResult r = oracle.solve(s.view, s.start, s.goal);
     SCOPED_TRACE("seed " + std::to_string(seed));
     expect_sound(r, s);
@@ -264,6 +267,7 @@ TEST(Oracle, RandomSensedViewsAreSoundAndBeatSampling) {
     EXPECT_GE(prm, r.lower);             // no valid path is shorter than the lower bound
     EXPECT_LE(prm, r.upper * 1.08);      // and the dense graph comes close to the optimum
   }
+  EXPECT_GE(checked, 4);
 }
 
 TEST(Oracle, LongRrtConnectSmoothedNeverBeatsTheLowerBound) {
@@ -272,9 +276,11 @@ TEST(Oracle, LongRrtConnectSmoothedNeverBeatsTheLowerBound) {
   params.simplifier.smoothing_passes = 4;
   RrtConnect<2, SensedView> rrt(params);
   Oracle oracle;
+  int checked = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Sensed s = random_sensed(seed + 10, 100);
     if (!s.view.state_valid(s.start) || !s.view.state_valid(s.goal)) continue;
+    ++checked;
     const OracleResult r = oracle.solve(s.view, s.start, s.goal);
     SCOPED_TRACE("seed " + std::to_string(seed));
     expect_sound(r, s);
@@ -286,6 +292,7 @@ TEST(Oracle, LongRrtConnectSmoothedNeverBeatsTheLowerBound) {
       EXPECT_GE(plan.cost, r.lower);
     }
   }
+  EXPECT_GE(checked, 3);
 }
 
 TEST(Oracle, FullKnowledgeWorlds) {
@@ -301,6 +308,24 @@ TEST(Oracle, FullKnowledgeWorlds) {
   const World w = wall_gap();
   const double exact = 2.0 * std::hypot(0.125, 0.08) + 0.05;
   EXPECT_NEAR(optimal_world_cost(w).upper, exact, 1e-7);
+}
+
+TEST(Oracle, IncrementalRunsNeverBeatTheFullKnowledgeOptimum) {
+  // The oracle replanning from scratch at every query: each query solved, the goal reached,
+  // and the global path (collision-free in the true world) no shorter than the world's
+  // full-knowledge optimum. Each followed part is re-checked against the true rectangles.
+  auto planner = make_planner("oracle", {});
+  SimulationOptions options;
+  for (const World& w : {wall_gap(), double_enclosure(), random_rectangles(1), random_rectangles(2),
+                         random_rectangles(3)}) {
+    SCOPED_TRACE(w.name);
+    const RunRecord run = simulate_run(w, *planner, options, 1);
+    ASSERT_EQ(run.outcome, RunOutcome::reached_goal);
+    for (const auto& q : run.query_records) EXPECT_EQ(q.status, PlanStatus::solved);
+    EXPECT_FALSE(exact::path_hits_boxes(run.global_path, w.boxes_at(0.0)));
+    const OracleResult best = optimal_world_cost(w);
+    EXPECT_GE(run.path_length, best.lower);
+  }
 }
 
 TEST(Oracle, CatalogPlannerReturnsTheUpperBoundPath) {
