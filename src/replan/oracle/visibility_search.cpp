@@ -98,7 +98,8 @@ bool VisibilitySearch::edge_free(std::uint32_t u, std::uint32_t v) const {
   // obstacles, when given).
   const bool from_start = u == 0 || v == 0, from_goal = u == 1 || v == 1;
   if (from_start || from_goal) {
-    std::vector<std::uint32_t> skip;
+    auto& skip = skip_both_;
+    skip.clear();
     if (from_start) skip.insert(skip.end(), skip_start_.begin(), skip_start_.end());
     if (from_goal) skip.insert(skip.end(), skip_goal_.begin(), skip_goal_.end());
     if (skip.empty()) return segment_free(a, b, none_);

@@ -57,6 +57,7 @@ class VisibilitySearch {
   std::vector<char> closed_;
   std::vector<Entry> heap_;
   mutable std::vector<double> ts_;
+  mutable std::vector<std::uint32_t> skip_both_;
   SearchStats stats_;
 };
 
