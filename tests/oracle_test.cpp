@@ -13,6 +13,7 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
+#include "replan/environments/free_space.hpp"
 #include "replan/incremental/simulation.hpp"
 #include "replan/planners/catalog.hpp"
 #include "replan/planners/rrt_connect.hpp"
@@ -193,6 +194,52 @@ TEST(Oracle, StartCloserToAnObstacleThanTheClearance) {
   const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
   expect_sound(r, s);
   EXPECT_NEAR(r.upper, 0.5, 1e-8);
+}
+
+TEST(Oracle, StartWithinTheClearanceOfMergedPieces) {
+  // From an incremental run on Random Rectangles world 10: the robot stopped 3.4e-9 below a
+  // rectangle's edge, where two of its pieces and a neighbour's meet. The union must keep
+  // that edge where it is (Boost's integer rescaling moved it by 1.6e-8, over the start).
+  const Box2 a{{-0.090034060688564482, -0.02153727941709907}, {0.10609931217171767, 0.1353214178925746}};
+  const Box2 b{{-0.13983984532186244, -0.086490063597022993}, {0.0053298469092397938, 0.062122403434856227}};
+  Sensed s{SensedView(), {a, b}, {}, {0.075116987605053503, -0.021537282780930714}, {0.4, 0.4}};
+  for (const Vec2 c : {Vec2{-0.1, -0.1}, Vec2{-0.00091679415900999817, -0.086490065867221674}, s.start})
+    s.discs.push_back({c, 0.1});
+  for (const auto& d : s.discs) s.view.sense(s.boxes, d);
+  ASSERT_TRUE(s.view.state_valid(s.start));
+  expect_sound(optimal_query_cost(s.view, s.start, s.goal), s);
+}
+
+TEST(Oracle, GridWorldsAgreeWithExactPathExistence) {
+  // Boxes on a grid of exactly representable coordinates: many share edges or only corners.
+  // The oracle finds a path exactly when cell decomposition says one exists.
+  Oracle oracle;
+  int cases = 0, reachable = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Rng rng(seed);
+    std::vector<Box2> boxes;
+    const double fill = rng.uniform(0.2, 0.6);
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j)
+        if (rng.uniform01() < fill)
+          boxes.push_back({{-1 + 0.25 * i, -1 + 0.25 * j}, {-0.75 + 0.25 * i, -0.75 + 0.25 * j}});
+    const Sensed s = whole_boxes(boxes, {rng.uniform(-1, 1), rng.uniform(-1, 1)},
+                                 {rng.uniform(-1, 1), rng.uniform(-1, 1)});
+    if (!s.view.state_valid(s.start) || !s.view.state_valid(s.goal)) continue;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ++cases;
+    const bool exists = path_exists(s.view.bounds(), boxes, s.start, s.goal);
+    reachable += exists;
+    const OracleResult r = oracle.solve(s.view, s.start, s.goal);
+    if (!exists) {
+      EXPECT_EQ(r.status, OracleStatus::unreachable);
+      continue;
+    }
+    expect_sound(r, s);
+  }
+  EXPECT_GE(cases, 60);
+  EXPECT_GE(reachable, 15);
+  EXPECT_LT(reachable, cases);
 }
 
 TEST(Oracle, StartEqualsGoal) {
