@@ -16,6 +16,7 @@
 #include "replan/planners/eit_star.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/rrt_star.hpp"
+#include "replan/oracle/oracle.hpp"
 
 namespace replan {
 namespace {
@@ -77,6 +78,10 @@ TEST(AsaoPlanners, EveryPathPassesTheExactChecker) {
       SensedView sensed(world.bounds);
       for (const auto& d : discs) sensed.sense(rects, d);
       const SensedView full = full_view(rects, world.bounds);
+      // No valid path is shorter than the exact optimum: a second, independent check.
+      const bool with_oracle = q < 4;
+      const double optimal_full = with_oracle ? optimal_query_cost(full, start, goal).lower : 0.0;
+      const double optimal_sensed = with_oracle ? optimal_query_cost(sensed, start, goal).lower : 0.0;
       for (const auto& name : kPlanners) {
         const std::uint64_t seed = world_seed * 1000 + static_cast<std::uint64_t>(q);
         const std::string what = name + " world " + std::to_string(world_seed) + " query " +
@@ -85,12 +90,14 @@ TEST(AsaoPlanners, EveryPathPassesTheExactChecker) {
         if (rf.solved()) {
           expect_well_formed(rf, problem, what + " full");
           EXPECT_FALSE(exact::path_hits_boxes(rf.path, rects)) << what << " full";
+          EXPECT_GE(rf.cost, optimal_full * (1 - 1e-9)) << what << " full";
           ++checked;
         }
         const PlanResult<2> rs = plan(name, problem, sensed, seed, 400);
         ASSERT_TRUE(rs.solved()) << what << " sensed";  // three discs never enclose anything
         expect_well_formed(rs, problem, what + " sensed");
         EXPECT_FALSE(exact::path_hits_sensed(rs.path, rects, discs)) << what << " sensed";
+        EXPECT_GE(rs.cost, optimal_sensed * (1 - 1e-9)) << what << " sensed";
         ++checked;
       }
     }
@@ -158,6 +165,8 @@ TEST(AsaoPlanners, ConvergeToWithinOnePercentOfClosedFormOptima) {
     const Box2 bounds{{-1, -1}, {1, 1}};
     const SensedView view = full_view(c.rects, bounds);
     const Problem<2> problem{EuclideanSpace<2>(bounds), c.start, c.goal};
+    const OracleResult exact_optimum = optimal_query_cost(view, c.start, c.goal);
+    EXPECT_NEAR(exact_optimum.lower, c.optimum, 1e-4 * c.optimum) << c.name;  // the yardstick agrees
     for (const Budget& b : budgets) {
       std::vector<double> costs;
       for (std::uint64_t seed = 1; seed <= 7; ++seed) {

@@ -11,6 +11,7 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/simulation.hpp"
 #include "replan/incremental/summary.hpp"
+#include "replan/oracle/oracle.hpp"
 
 namespace replan {
 
@@ -139,16 +140,9 @@ std::vector<ConvergenceCell> run_convergence(
     if (options.reference) {
       queries[qi].best_known = options.reference(queries[qi]);
     } else {
-      // A longer reference run of each ASAO planner tightens the best known cost.
-      for (const char* name : {"rrt-star", "eit-star", "aorrtc"}) {
-        auto planner = make_planner(name, {});
-        for (int s = 0; s < 3; ++s) {
-          Rng rng(derive_seed(options.seed ^ 0x5eed, qi * 7 + static_cast<std::uint64_t>(s)));
-          const PlanResult<2> r = planner->solve(queries[qi].problem, queries[qi].view,
-                                                 Deadline::in(10 * options.budget), rng);
-          if (r.solved() && valid(queries[qi], r.path)) best[qi] = std::min(best[qi], r.cost);
-        }
-      }
+      const OracleResult o = optimal_query_cost(queries[qi].view, queries[qi].problem.start,
+                                                queries[qi].problem.goal);
+      if (o.reachable()) best[qi] = std::min(best[qi], o.upper);
       queries[qi].best_known = best[qi];
     }
   }

@@ -33,8 +33,9 @@ struct ConvergenceOptions {
   std::uint64_t seed = 1;         // master seed
   int random_worlds = 10;         // random-rectangles worlds 1..N
   double tolerance = 1.01;        // "time to tolerance x best known cost"
-  // The best known cost of a query. Default (empty): the best cost any planner reached on it
-  // in this benchmark and in a reference run of every ASAO planner at 10x the budget.
+  // The best known cost of a query. Default (empty): the exact optimum from the oracle (its
+  // upper bound, the length of a valid path within 1e-4 of optimal), or, should the oracle
+  // not resolve a query, the best cost any planner reached on it.
   std::function<double(const ConvergenceQuery&)> reference;
 };
 

@@ -51,6 +51,7 @@ struct PlannerEntry {
 };
 std::vector<PlannerEntry> rrt_connect_entries();
 std::vector<PlannerEntry> asao_entries();  // RRT*, EIT*, AORRTC
+std::vector<PlannerEntry> oracle_entries();  // src/replan/oracle/oracle_entry.cpp
 
 const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();
