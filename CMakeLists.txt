@@ -16,6 +16,8 @@ option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # Dependencies: Debian packages only (scripts/install-deps.sh installs them).
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)   # experiment results databases (libsqlite3-dev)
+find_package(Threads REQUIRED)   # experiment run --jobs N
 
 # Version recorded with every result: project version plus the git commit, when known.
 set(REPLAN_VERSION_STRING "${PROJECT_VERSION}")
@@ -54,6 +56,7 @@ target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
 target_compile_features(replan PUBLIC cxx_std_20)
 target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus)
+target_link_libraries(replan PRIVATE SQLite::SQLite3 Threads::Threads)
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 
@@ -68,6 +71,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES scripts/figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/replan)
 install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
 configure_package_config_file(cmake/replanConfig.cmake.in

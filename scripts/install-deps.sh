@@ -11,6 +11,10 @@ packages=(
   libbenchmark-dev       # microbenchmarks
   libtomlplusplus-dev    # world files (TOML)
   nlohmann-json3-dev     # trace and summary files (JSON)
+  libsqlite3-dev         # experiment results databases
+  sqlite3                # the sqlite3 shell, to query results databases by hand
+  python3-matplotlib     # experiment figures (scripts/figures.py, run with /usr/bin/python3)
+  libboost-dev           # Boost.Math: reference values in the statistics tests
 )
 
 missing=()

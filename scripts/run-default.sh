@@ -1,36 +1,19 @@
 #!/usr/bin/env bash
-# The main job: the default experiment. Both RRT-Connect variants on every built-in world at
-# planning budgets of 1 ms, 0.1 ms and 0.01 ms (100 runs each; random rectangles: worlds 1-5, 20 runs
-# each), then a report rebuilt from the raw summaries.
-# Usage: run-default.sh REPLAN_BINARY OUTPUT_DIR   (env: BUDGETS, SEED)
+# The main job: the default experiment (experiments/default.toml) into a fresh results
+# database, then the report (Table I per budget in Markdown and LaTeX, figures, report.md).
+# Usage: run-default.sh REPLAN_BINARY OUTPUT_DIR   (env: EXPERIMENT=FILE.toml, JOBS_EXPERIMENT=N)
 set -euo pipefail
 replan=${1:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
 out=${2:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
-budgets=${BUDGETS:-0.001 0.0001 0.00001}
-seed=${SEED:-1}
-planners=(rrt-connect rrt-connect-smoothed)
+here=$(cd "$(dirname "$0")/.." && pwd)
+experiment=${EXPERIMENT:-$here/experiments/default.toml}
+jobs=${JOBS_EXPERIMENT:-1}   # one run at a time: planning budgets are wall-clock
 mkdir -p "$out"
+db="$out/$(basename "$experiment" .toml).sqlite"
+rm -f "$db" "$db-wal" "$db-shm"   # a fresh run each time (re-run the command by hand to resume)
 
-summaries=()
-run_set() {  # world world-seed runs label budget
-  local world=$1 wseed=$2 runs=$3 label=$4 budget=$5
-  for p in "${planners[@]}"; do
-    local base="$out/${label}_${p}_${budget}s"
-    echo "running $label $p budget ${budget}s ($runs runs)"
-    "$replan" run --world "$world" --world-seed "$wseed" --planner "$p" --budget "$budget" \
-      --runs "$runs" --seed "$seed" --quiet --summary "$base.summary.json" \
-      --trace "$base.trace.json" --svg "$base.svg" >/dev/null
-    summaries+=("$base.summary.json")
-  done
-}
-
-for b in $budgets; do
-  run_set wall-gap 1 100 wall-gap "$b"
-  run_set double-enclosure 1 100 double-enclosure "$b"
-  for w in 1 2 3 4 5; do run_set random-rectangles "$w" 20 "random-rectangles-$w" "$b"; done
-done
-
+"$replan" experiment run "$experiment" --db "$db" --jobs "$jobs"
 echo
-"$replan" report "${summaries[@]}" --out "$out/report.md"
+"$replan" experiment report "$db" --out "$out"
 echo
-echo "report: $out/report.md; raw results (*.summary.json, *.trace.json) and pictures of each first run (*.svg) in $out/"
+echo "report: $out/report.md (tables table-*.md / table-*.tex, figures in $out/figures/); results database: $db"

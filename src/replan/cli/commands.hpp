@@ -7,4 +7,7 @@
 
 namespace replan::cli {
 
+// replan experiment run | report | merge | export | status (experiment_command.cpp).
+int experiment_command(const std::vector<std::string>& argv);
+
 }  // namespace replan::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "replan/cli/args.hpp"
+#include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
@@ -44,6 +45,8 @@ const char* kMainHelp =
     "  replan world check FILE                      validate a world file\n"
     "  replan report SUMMARY.json... [--out FILE]   a Markdown table from summary files\n"
     "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
+    "  replan experiment run|report|merge|export|status ...   experiment files, results database,\n"
+    "                                               tables and figures ('replan experiment --help')\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
@@ -233,6 +236,7 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "world") return world_command(rest);
   if (argv[0] == "report") return report_command(rest);
   if (argv[0] == "plot") return plot_command(rest);
+  if (argv[0] == "experiment") return experiment_command(rest);
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 

@@ -1,0 +1,230 @@
+#!/usr/bin/python3
+"""Draws the figures of a replan experiment report from the figure data that
+`replan experiment report` writes (figures.json), with matplotlib.
+
+usage: /usr/bin/python3 scripts/figures.py FIGURES.json OUT_DIR
+
+Kinds (the seed paper's figures):
+  paths              the paths travelled in the first runs, coloured by run order, one panel
+                     per planner (Fig. 2)
+  snapshots          the intermediate paths of one run at chosen queries, sensed area shaded
+                     (Fig. 3)
+  success_vs_query   success rate at query n with its 95% Clopper-Pearson band (Fig. 4)
+  success_vs_budget  total success over a set of worlds against the planning budget (Fig. 5)
+Every figure is written as OUT_DIR/<file>.<format> for each format listed in the data.
+Uses Debian's python3-matplotlib (the install script installs it).
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import cm  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.patches import Circle, Rectangle  # noqa: E402
+
+UNSENSED = "#c8c8c8"
+OBSTACLE = "#303030"
+TRAVELLED = "#1a9641"
+PLANNED = "#2b6cb0"
+START = "#006400"
+GOAL = "#d7191c"
+
+
+def draw_world(ax, world, obstacle_alpha=1.0):
+    lox, loy, hix, hiy = world["bounds"]
+    ax.set_xlim(lox, hix)
+    ax.set_ylim(loy, hiy)
+    ax.set_aspect("equal")  # worlds to scale
+    for r in world["rects"]:
+        ax.add_patch(Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1], facecolor=OBSTACLE,
+                               edgecolor="none", alpha=obstacle_alpha, zorder=2))
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+
+
+def mark_start_goal(ax, start, goal, size=6):
+    ax.plot([start[0]], [start[1]], "o", color=START, markersize=size, zorder=6, label="start")
+    ax.plot([goal[0]], [goal[1]], "o", color=GOAL, markersize=size, zorder=6, label="goal")
+
+
+def view_box(world, paths, margin=0.08):
+    """The part of the world the paths use, with a margin, kept square and inside the bounds."""
+    xs = [world["start"][0], world["goal"][0]]
+    ys = [world["start"][1], world["goal"][1]]
+    for p in paths:
+        xs += [q[0] for q in p]
+        ys += [q[1] for q in p]
+    lox, loy, hix, hiy = world["bounds"]
+    x0, x1, y0, y1 = min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
+    side = max(x1 - x0, y1 - y0)
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    side = min(side, hix - lox, hiy - loy)
+    x0 = min(max(cx - side / 2, lox), hix - side)
+    y0 = min(max(cy - side / 2, loy), hiy - side)
+    return x0, x0 + side, y0, y0 + side
+
+
+def panel_grid(n, max_cols=3, size=4.0):
+    cols = min(n, max_cols)
+    rows = int(math.ceil(n / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(size * cols + 0.8, size * rows + 0.9), squeeze=False)
+    for k in range(n, rows * cols):
+        axes[k // cols][k % cols].set_visible(False)
+    return fig, [axes[k // cols][k % cols] for k in range(n)]
+
+
+def fig_paths(f, data):
+    world = data["worlds"][f["world"]]
+    panels = f["panels"]
+    fig, axes = panel_grid(len(panels))
+    all_paths = [r["path"] for p in panels for r in p["runs"]]
+    box = view_box(world, all_paths)
+    cmap = cm.get_cmap("hsv")
+    for ax, panel in zip(axes, panels):
+        draw_world(ax, world)
+        runs = panel["runs"]
+        n = max(1, len(runs))
+        for k, run in enumerate(runs):
+            pts = run["path"]
+            if len(pts) < 2:
+                continue
+            colour = cmap(0.85 * k / max(1, n - 1))
+            style = "-" if run["success"] else ":"
+            ax.plot([q[0] for q in pts], [q[1] for q in pts], style, color=colour, linewidth=1.0,
+                    alpha=0.8, zorder=4)
+        mark_start_goal(ax, world["start"], world["goal"])
+        ax.set_xlim(box[0], box[1])
+        ax.set_ylim(box[2], box[3])
+        median = panel["median_path_length"]
+        median_text = "inf" if median is None else "%.3g" % median
+        ax.set_title("%s\nsuccess %.0f%%, median length %s" % (panel["planner"], 100 * panel["success_rate"],
+                                                              median_text), fontsize=10)
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, max(1, max(len(p["runs"]) for p in panels) - 1) / 0.85))
+    fig.colorbar(sm, ax=axes, shrink=0.8, label="run (order in the experiment)")
+    fig.suptitle(f["title"] + " (first %d runs; dotted = failed)" % max(len(p["runs"]) for p in panels))
+    return fig
+
+
+def fig_snapshots(f, data):
+    world = data["worlds"][f["world"]]
+    panels = f["panels"]
+    radius = f["radius"]
+    fig, axes = panel_grid(len(panels), max_cols=4, size=3.6)
+    paths = [p["travelled"] + p["planned"] for p in panels]
+    box = view_box(world, paths, margin=radius + 0.03)
+    for ax, panel in zip(axes, panels):
+        lox, loy, hix, hiy = world["bounds"]
+        ax.add_patch(Rectangle((lox, loy), hix - lox, hiy - loy, facecolor=UNSENSED, edgecolor="none", zorder=0))
+        discs = [Circle((c[0], c[1]), radius, facecolor="white", edgecolor="#9a9a9a", linewidth=0.4, zorder=1)
+                 for c in panel["discs"]]
+        for d in discs:
+            ax.add_patch(d)
+        # Obstacles: faint where unsensed (the planner assumes free space there), dark where sensed.
+        draw_world(ax, world, obstacle_alpha=0.18)
+        for r in world["rects"]:
+            for c in panel["discs"]:
+                if (max(r[0] - c[0], 0, c[0] - r[2]) ** 2 + max(r[1] - c[1], 0, c[1] - r[3]) ** 2) > radius * radius:
+                    continue
+                patch = Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1], facecolor=OBSTACLE, edgecolor="none", zorder=2)
+                ax.add_patch(patch)
+                patch.set_clip_path(Circle((c[0], c[1]), radius, transform=ax.transData))
+        if len(panel["planned"]) >= 2:
+            ax.plot([q[0] for q in panel["planned"]], [q[1] for q in panel["planned"]], "-", color=PLANNED,
+                    linewidth=1.2, zorder=4, label="planned path")
+        if len(panel["travelled"]) >= 2:
+            ax.plot([q[0] for q in panel["travelled"]], [q[1] for q in panel["travelled"]], "-", color=TRAVELLED,
+                    linewidth=2.0, zorder=5, label="travelled path")
+        ax.plot([panel["start"][0]], [panel["start"][1]], "o", color=START, markersize=6, zorder=6, label="query start")
+        ax.plot([world["goal"][0]], [world["goal"][1]], "o", color=GOAL, markersize=6, zorder=6, label="goal")
+        ax.set_xlim(box[0], box[1])
+        ax.set_ylim(box[2], box[3])
+        ax.set_title("query %d (%d sensed discs)" % (panel["query"], len(panel["discs"])), fontsize=10)
+    handles, labels = axes[0].get_legend_handles_labels()
+    for ax in axes[1:]:
+        h, l = ax.get_legend_handles_labels()
+        for hh, ll in zip(h, l):
+            if ll not in labels:
+                handles.append(hh)
+                labels.append(ll)
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
+    fig.suptitle(f["title"] + "\nwhite: sensed area, grey: unsensed (assumed free)")
+    fig.subplots_adjust(bottom=0.2, top=0.8)
+    return fig
+
+
+def fig_success_vs_query(f, data):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    longest = 1
+    for s in f["series"]:
+        rate = [100 * v for v in s["rate"]]
+        if not rate:
+            continue
+        x = list(range(1, len(rate) + 1))
+        longest = max(longest, len(rate))
+        line, = ax.step(x, rate, where="post", linewidth=1.6, label="%s (%d runs)" % (s["planner"], s["runs"]))
+        ax.fill_between(x, [100 * v for v in s["lo"]], [100 * v for v in s["hi"]], step="post",
+                        color=line.get_color(), alpha=0.15, linewidth=0)
+    ax.set_xlim(1, longest)
+    ax.set_ylim(-2, 102)
+    ax.set_xlabel("query n")
+    ax.set_ylabel("success rate at query n (%)")
+    ax.set_title(f["title"], fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="lower left", fontsize=9)
+    fig.text(0.99, 0.01, "band: Clopper-Pearson 95%; a failed run stays failed", ha="right", fontsize=7, color="#555")
+    fig.tight_layout()
+    return fig
+
+
+def fig_success_vs_budget(f, data):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for s in f["series"]:
+        b = [1e3 * v for v in s["budgets"]]
+        rate = [100 * v for v in s["rate"]]
+        lo = [100 * (r - l) for r, l in zip(s["rate"], s["lo"])]
+        hi = [100 * (h - r) for r, h in zip(s["rate"], s["hi"])]
+        ax.errorbar(b, rate, yerr=[lo, hi], marker="o", capsize=3, linewidth=1.6, label=s["planner"])
+    ax.set_xscale("log")
+    ax.set_xlabel("planning budget per query (ms)")
+    ax.set_ylabel("total success over all runs (%)")
+    ax.set_ylim(-2, 102)
+    ax.set_title(f["title"], fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="lower right", fontsize=9)
+    fig.text(0.99, 0.01, "error bars: Clopper-Pearson 95%", ha="right", fontsize=7, color="#555")
+    fig.tight_layout()
+    return fig
+
+
+KINDS = {"paths": fig_paths, "snapshots": fig_snapshots, "success_vs_query": fig_success_vs_query,
+         "success_vs_budget": fig_success_vs_budget}
+
+
+def main(argv):
+    if len(argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    with open(argv[1]) as fh:
+        data = json.load(fh)
+    out = argv[2]
+    os.makedirs(out, exist_ok=True)
+    formats = data.get("formats", ["png"])
+    for f in data["figures"]:
+        fig = KINDS[f["kind"]](f, data)
+        for fmt in formats:
+            path = os.path.join(out, f["file"] + "." + fmt)
+            tmp = path + ".tmp." + str(os.getpid()) + "." + fmt
+            fig.savefig(tmp, dpi=130, format=fmt)
+            os.replace(tmp, path)  # whole or absent
+        plt.close(fig)
+    print("%d figures in %s" % (len(data["figures"]), out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,399 @@
+#include "replan/experiments/config.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/core/random.hpp"
+#include "replan/environments/builtin_worlds.hpp"
+#include "replan/environments/world_file.hpp"
+
+namespace replan::experiments {
+
+namespace {
+
+// The seed paper's planners, by display name and the command-line name they will carry: a
+// name from this list that the catalog lacks is "not available yet", not "unknown".
+const std::vector<std::pair<std::string, std::string>>& paper_planners() {
+  static const std::vector<std::pair<std::string, std::string>> names{
+      {"RRT-Connect", "rrt-connect"}, {"RRT-Connect (smoothed)", "rrt-connect-smoothed"},
+      {"RRT*", "rrt-star"},           {"EIT*", "eit-star"},
+      {"AORRTC", "aorrtc"},           {"RRT^X", "rrtx"},
+      {"RRT^X (initial)", "rrtx-initial"}, {"oracle", "oracle"}};
+  return names;
+}
+
+std::string available_planners() {
+  std::ostringstream s;
+  bool first = true;
+  for (const auto& p : planner_catalog()) {
+    s << (first ? "" : ", ") << p.display_name << " (" << p.name << ")";
+    first = false;
+  }
+  return s.str();
+}
+
+struct Reader {
+  std::string source;
+
+  [[noreturn]] void fail(const toml::source_region& where, const std::string& key,
+                         const std::string& problem) const {
+    std::ostringstream s;
+    s << "experiment file '" << source << "': ";
+    if (where.begin.line > 0) s << "line " << where.begin.line << ": ";
+    s << "key '" << key << "': " << problem;
+    throw Error(s.str());
+  }
+  [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& problem) const {
+    fail(n.source(), key, problem);
+  }
+
+  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
+                 const std::string& prefix) const {
+    for (const auto& [k, v] : t) {
+      (void)v;
+      const std::string name(k.str());
+      if (allowed.count(name)) continue;
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      fail(k.source(), prefix + name, "unknown key (known: " + known + ")");
+    }
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto v = n.value<double>()) {
+      if (std::isnan(*v)) fail(n, key, "must be a number");
+      return *v;
+    }
+    fail(n, key, "must be a number");
+  }
+  double positive(const toml::node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0.0) || !std::isfinite(v)) fail(n, key, "must be a positive number");
+    return v;
+  }
+  std::int64_t integer(const toml::node& n, const std::string& key, std::int64_t lo,
+                       std::int64_t hi) const {
+    const auto v = n.value_exact<std::int64_t>();
+    if (!v) fail(n, key, "must be an integer");
+    if (*v < lo || *v > hi)
+      fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return *v;
+  }
+  std::string string(const toml::node& n, const std::string& key) const {
+    const auto v = n.value_exact<std::string>();
+    if (!v) fail(n, key, "must be a string");
+    return *v;
+  }
+  const toml::table& table(const toml::node& n, const std::string& key) const {
+    const toml::table* t = n.as_table();
+    if (t == nullptr) fail(n, key, "must be a table");
+    return *t;
+  }
+  const toml::array& array(const toml::node& n, const std::string& key) const {
+    const toml::array* a = n.as_array();
+    if (a == nullptr) fail(n, key, "must be an array");
+    return *a;
+  }
+};
+
+std::string world_label(const std::string& builtin, std::uint64_t seed, const World& w,
+                        const std::string& file) {
+  if (builtin == "random-rectangles") return "random-rectangles #" + std::to_string(seed);
+  if (!builtin.empty()) return builtin;
+  if (!w.name.empty()) return w.name;
+  return std::filesystem::path(file).stem().string();
+}
+
+void parse_planner(const Reader& r, const toml::table& t, const std::string& key, ExperimentConfig& c) {
+  r.only_keys(t, {"name", "label", "params"}, key + ".");
+  const toml::node* name = t.get("name");
+  if (name == nullptr) r.fail(t, key + ".name", "missing");
+  const std::string given = r.string(*name, key + ".name");
+  const PlannerSpec* spec = nullptr;
+  try {
+    spec = &find_planner_by_any_name(given);
+  } catch (const Error& e) {
+    r.fail(*name, key + ".name", e.what());
+  }
+  PlannerConfig p;
+  p.name = spec->name;
+  p.label = spec->display_name;
+  if (const toml::node* l = t.get("label")) p.label = r.string(*l, key + ".label");
+  ParamValues overrides;
+  if (const toml::node* params = t.get("params")) {
+    for (const auto& [k, v] : r.table(*params, key + ".params")) {
+      const std::string pk = key + ".params." + std::string(k.str());
+      overrides[std::string(k.str())] = r.number(v, pk);
+      try {
+        resolve_params(*spec, {{std::string(k.str()), overrides[std::string(k.str())]}});
+      } catch (const Error& e) {
+        r.fail(k.source(), pk, e.what());
+      }
+    }
+  }
+  p.params = resolve_params(*spec, overrides);
+  for (const auto& other : c.planners)
+    if (other.label == p.label)
+      r.fail(t, key + ".label",
+             "two planners are labelled '" + p.label + "' (give one a different 'label')");
+  c.planners.push_back(std::move(p));
+}
+
+void parse_world(const Reader& r, const toml::table& t, const std::string& key,
+                 const std::string& base_dir, ExperimentConfig& c) {
+  r.only_keys(t, {"world", "seeds", "set", "representative", "runs"}, key + ".");
+  const toml::node* wn = t.get("world");
+  if (wn == nullptr) r.fail(t, key + ".world", "missing");
+  const std::string spec = r.string(*wn, key + ".world");
+  std::string builtin, file;
+  if (is_builtin_world(spec)) {
+    builtin = spec;
+  } else {
+    std::filesystem::path p(spec);
+    if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+    if (!std::filesystem::exists(p)) {
+      std::string known;
+      for (const auto& n : builtin_world_names()) known += (known.empty() ? "" : ", ") + n;
+      r.fail(*wn, key + ".world",
+             "unknown world '" + spec + "' (built-in: " + known + "; or a world file, relative to the experiment file)");
+    }
+    file = p.string();
+  }
+  std::vector<std::uint64_t> seeds;
+  const toml::node* sn = t.get("seeds");
+  if (sn != nullptr) {
+    if (builtin != "random-rectangles")
+      r.fail(*sn, key + ".seeds", "only a random-rectangles world takes seeds");
+    if (const toml::array* a = sn->as_array()) {
+      for (std::size_t i = 0; i < a->size(); ++i)
+        seeds.push_back(static_cast<std::uint64_t>(
+            r.integer(*a->get(i), key + ".seeds[" + std::to_string(i) + "]", 1, INT64_MAX)));
+    } else if (const toml::table* st = sn->as_table()) {
+      r.only_keys(*st, {"first", "count"}, key + ".seeds.");
+      const toml::node* f = st->get("first");
+      const toml::node* n = st->get("count");
+      if (f == nullptr) r.fail(*st, key + ".seeds.first", "missing");
+      if (n == nullptr) r.fail(*st, key + ".seeds.count", "missing");
+      const auto first = r.integer(*f, key + ".seeds.first", 1, INT64_MAX / 2);
+      const auto count = r.integer(*n, key + ".seeds.count", 1, 100000);
+      for (std::int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(first + i));
+    } else {
+      r.fail(*sn, key + ".seeds", "must be an array of seeds or a table { first, count }");
+    }
+    if (seeds.empty()) r.fail(*sn, key + ".seeds", "must name at least one seed");
+  } else {
+    seeds.push_back(builtin == "random-rectangles" ? 1 : 0);
+  }
+  int runs = c.runs;
+  if (const toml::node* rn = t.get("runs"))
+    runs = static_cast<int>(r.integer(*rn, key + ".runs", 1, 10000000));
+  std::string set;
+  if (const toml::node* s = t.get("set")) set = r.string(*s, key + ".set");
+  else if (seeds.size() > 1)
+    set = "random-rectangles #" + std::to_string(seeds.front()) + "-#" + std::to_string(seeds.back());
+  std::uint64_t representative = seeds.front();
+  if (const toml::node* rep = t.get("representative")) {
+    representative = static_cast<std::uint64_t>(r.integer(*rep, key + ".representative", 1, INT64_MAX));
+    bool found = false;
+    for (auto s : seeds) found = found || s == representative;
+    if (!found) r.fail(*rep, key + ".representative", "is not one of this entry's seeds");
+  }
+  for (const auto seed : seeds) {
+    WorldConfig w;
+    try {
+      w.world = builtin.empty() ? load_world_file(file) : make_builtin_world(builtin, seed);
+    } catch (const Error& e) {
+      r.fail(*wn, key + ".world", e.what());
+    }
+    w.world_seed = builtin == "random-rectangles" ? seed : 0;
+    w.source = builtin.empty() ? spec : builtin;
+    w.label = world_label(builtin, seed, w.world, file);
+    w.set = set;
+    w.representative = !set.empty() && seed == representative;
+    w.runs = runs;
+    for (const auto& other : c.worlds)
+      if (other.label == w.label)
+        r.fail(*wn, key + ".world", "world '" + w.label + "' is listed twice");
+    c.worlds.push_back(std::move(w));
+  }
+}
+
+}  // namespace
+
+const PlannerSpec& find_planner_by_any_name(const std::string& name) {
+  for (const auto& s : planner_catalog())
+    if (s.name == name || s.display_name == name) return s;
+  for (const auto& [display, cli] : paper_planners())
+    if (name == display || name == cli)
+      throw Error("planner '" + name + "' is not available in this build yet (available: " +
+                  available_planners() + ")");
+  throw Error("unknown planner '" + name + "' (available: " + available_planners() + ")");
+}
+
+ExperimentConfig parse_experiment_toml(const std::string& text, const std::string& source,
+                                       const std::string& base_dir) {
+  Reader r{source};
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << "experiment file '" << source << "': line " << e.source().begin.line << ": "
+      << e.description();
+    throw Error(s.str());
+  }
+  r.only_keys(root, {"name", "description", "seed", "runs", "budgets", "max_queries", "sensor_range",
+                     "tau", "robot_speed", "planners", "worlds", "report"},
+              "");
+  ExperimentConfig c;
+  c.file_path = source;
+  c.file_text = text;
+  c.name = std::filesystem::path(source).stem().string();
+  if (auto n = root.get("name")) c.name = r.string(*n, "name");
+  if (auto n = root.get("description")) c.description = r.string(*n, "description");
+  if (auto n = root.get("seed")) c.seed = static_cast<std::uint64_t>(r.integer(*n, "seed", 0, INT64_MAX));
+  if (auto n = root.get("runs")) c.runs = static_cast<int>(r.integer(*n, "runs", 1, 10000000));
+  if (auto n = root.get("budgets")) {
+    const toml::array& a = r.array(*n, "budgets");
+    if (a.empty()) r.fail(*n, "budgets", "must list at least one budget");
+    c.budgets.clear();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double b = r.positive(*a.get(i), "budgets[" + std::to_string(i) + "]");
+      for (double other : c.budgets)
+        if (other == b) r.fail(*a.get(i), "budgets[" + std::to_string(i) + "]", "listed twice");
+      c.budgets.push_back(b);
+    }
+  }
+  if (auto n = root.get("max_queries"))
+    c.options.max_queries = static_cast<int>(r.integer(*n, "max_queries", 1, 100000000));
+  if (auto n = root.get("sensor_range")) c.options.sensor_range = r.positive(*n, "sensor_range");
+  if (auto n = root.get("tau")) {
+    c.options.tau = r.number(*n, "tau");
+    if (!(c.options.tau > 0.0)) r.fail(*n, "tau", "must be positive (inf = no horizon)");
+  }
+  if (auto n = root.get("robot_speed")) c.options.robot_speed = r.positive(*n, "robot_speed");
+  if (auto n = root.get("report")) {
+    const toml::table& t = r.table(*n, "report");
+    r.only_keys(t, {"path_runs", "snapshot_queries"}, "report.");
+    if (auto m = t.get("path_runs")) c.report.path_runs = static_cast<int>(r.integer(*m, "report.path_runs", 1, 100000));
+    if (auto m = t.get("snapshot_queries"))
+      c.report.snapshot_queries = static_cast<int>(r.integer(*m, "report.snapshot_queries", 1, 12));
+  }
+
+  const toml::node* planners = root.get("planners");
+  if (planners == nullptr) r.fail(root.source(), "planners", "missing (add [[planners]] tables)");
+  const toml::array* pa = planners->as_array();
+  if (pa == nullptr || pa->empty())
+    r.fail(*planners, "planners", "must be an array of tables ([[planners]])");
+  for (std::size_t i = 0; i < pa->size(); ++i) {
+    const std::string key = "planners[" + std::to_string(i) + "]";
+    parse_planner(r, r.table(*pa->get(i), key), key, c);
+  }
+  const toml::node* worlds = root.get("worlds");
+  if (worlds == nullptr) r.fail(root.source(), "worlds", "missing (add [[worlds]] tables)");
+  const toml::array* wa = worlds->as_array();
+  if (wa == nullptr || wa->empty()) r.fail(*worlds, "worlds", "must be an array of tables ([[worlds]])");
+  for (std::size_t i = 0; i < wa->size(); ++i) {
+    const std::string key = "worlds[" + std::to_string(i) + "]";
+    parse_world(r, r.table(*wa->get(i), key), key, base_dir, c);
+  }
+  validate(c.options);
+  return c;
+}
+
+ExperimentConfig load_experiment_file(const std::string& path) {
+  const std::string text = read_file(path);
+  return parse_experiment_toml(text, path, std::filesystem::path(path).parent_path().string());
+}
+
+namespace {
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+// The part of the configuration that decides what runs produce: the hash covers this only,
+// so a changed description or report option does not orphan a database.
+nlohmann::json identity_json(const ExperimentConfig& c) {
+  nlohmann::json j;
+  j["name"] = c.name;
+  j["seed"] = c.seed;
+  j["runs"] = c.runs;
+  j["budgets"] = c.budgets;
+  j["options"] = {{"max_queries", c.options.max_queries},
+                  {"tau", finite_or_null(c.options.tau)},
+                  {"robot_speed", c.options.robot_speed},
+                  {"sensor_range", c.options.sensor_range}};
+  auto planners = nlohmann::json::array();
+  for (const auto& p : c.planners)
+    planners.push_back({{"name", p.name}, {"label", p.label}, {"params", p.params}});
+  j["planners"] = planners;
+  auto worlds = nlohmann::json::array();
+  for (const auto& w : c.worlds)
+    worlds.push_back({{"label", w.label}, {"source", w.source}, {"world_seed", w.world_seed},
+                      {"set", w.set}, {"representative", w.representative}, {"runs", w.runs},
+                      {"world_toml", world_to_toml(w.world)}});
+  j["worlds"] = worlds;
+  return j;
+}
+}  // namespace
+
+nlohmann::json resolved_config_json(const ExperimentConfig& c) {
+  nlohmann::json j = identity_json(c);
+  j["description"] = c.description;
+  j["report"] = {{"path_runs", c.report.path_runs}, {"snapshot_queries", c.report.snapshot_queries}};
+  for (std::size_t i = 0; i < c.planners.size(); ++i)
+    j["planners"][i]["display_name"] = find_planner(c.planners[i].name).display_name;
+  j["config_hash"] = config_hash(c);
+  return j;
+}
+
+std::string config_hash(const ExperimentConfig& c) {
+  const std::string text = identity_json(c).dump();
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (const unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::vector<RunKey> enumerate_runs(const ExperimentConfig& c) {
+  std::vector<RunKey> out;
+  std::int64_t id = 0;
+  for (int b = 0; b < static_cast<int>(c.budgets.size()); ++b)
+    for (int w = 0; w < static_cast<int>(c.worlds.size()); ++w)
+      for (int k = 0; k < c.worlds[static_cast<std::size_t>(w)].runs; ++k)
+        for (int p = 0; p < static_cast<int>(c.planners.size()); ++p)
+          out.push_back({id++, p, w, b, k, derive_seed(c.seed, static_cast<std::uint64_t>(k))});
+  return out;
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto bad = [&]() -> Error {
+    return Error("option '--shard': '" + text + "' must be K/N with 1 <= K <= N (e.g. 3/10)");
+  };
+  if (slash == std::string::npos) throw bad();
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 9 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(a) || !digits(b)) throw bad();
+  Shard s{std::stoi(a), std::stoi(b)};
+  if (s.count < 1 || s.index < 1 || s.index > s.count) throw bad();
+  return s;
+}
+
+bool in_shard(const RunKey& run, const Shard& shard) {
+  return run.id % shard.count == shard.index - 1;
+}
+
+}  // namespace replan::experiments

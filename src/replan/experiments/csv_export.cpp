@@ -1,0 +1,101 @@
+#include "replan/experiments/csv_export.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/experiments/database.hpp"
+
+namespace replan::experiments {
+
+namespace {
+
+std::string exact(double v) {
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string table_csv(Connection& c, const std::string& sql) {
+  auto s = c.prepare(sql);
+  std::ostringstream o;
+  bool header = false;
+  while (s.step()) {
+    const int n = s.column_count();
+    if (!header) {
+      for (int i = 0; i < n; ++i) o << (i ? "," : "") << csv_field(s.column_name(i));
+      o << "\n";
+      header = true;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (i) o << ",";
+      switch (s.column_type(i)) {
+        case Statement::Type::null: break;
+        case Statement::Type::integer: o << s.integer(i); break;
+        case Statement::Type::real: o << exact(s.real(i)); break;
+        case Statement::Type::text: o << csv_field(s.text(i)); break;
+        case Statement::Type::blob: {
+          const auto v = s.blob(i);
+          std::string path;
+          for (std::size_t k = 0; k + 1 < v.size(); k += 2)
+            path += (k ? ";" : "") + exact(v[k]) + " " + exact(v[k + 1]);
+          o << csv_field(path);
+          break;
+        }
+      }
+    }
+    o << "\n";
+  }
+  if (!header) {  // an empty table still gets its header
+    const int n = s.column_count();
+    for (int i = 0; i < n; ++i) o << (i ? "," : "") << csv_field(s.column_name(i));
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::string> export_csv(const std::string& db_path, const std::string& dir) {
+  ResultsDatabase db = ResultsDatabase::open_existing(db_path);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("export: cannot create '" + dir + "': " + ec.message());
+  const std::vector<std::pair<std::string, std::string>> tables{
+      {"experiment", "SELECT * FROM experiment"},
+      {"sessions", "SELECT * FROM sessions ORDER BY id"},
+      {"planners", "SELECT * FROM planners ORDER BY id"},
+      {"planner_params", "SELECT * FROM planner_params ORDER BY planner_id, name"},
+      {"worlds", "SELECT * FROM worlds ORDER BY id"},
+      {"budgets", "SELECT * FROM budgets ORDER BY id"},
+      {"runs", "SELECT r.*, p.label AS planner, w.label AS world, b.seconds AS budget FROM runs r "
+               "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
+               "JOIN budgets b ON b.id = r.budget_id ORDER BY r.id"},
+      {"queries", "SELECT q.*, p.label AS planner, w.label AS world, b.seconds AS budget, "
+                  "r.run_index AS run_index FROM queries q JOIN runs r ON r.id = q.run_id "
+                  "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
+                  "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
+  };
+  std::vector<std::string> written;
+  for (const auto& [name, sql] : tables) {
+    write_file_atomically((std::filesystem::path(dir) / (name + ".csv")).string(),
+                          table_csv(db.connection(), sql));
+    written.push_back(name + ".csv");
+  }
+  return written;
+}
+
+}  // namespace replan::experiments

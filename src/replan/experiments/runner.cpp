@@ -1,0 +1,183 @@
+#include "replan/experiments/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include "replan/core/deadline.hpp"
+#include "replan/core/error.hpp"
+#include "replan/incremental/records_json.hpp"
+
+namespace replan::experiments {
+
+namespace {
+
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const long s = std::lround(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  return buf;
+}
+
+class Progress {
+ public:
+  Progress(const RunnerOptions& o, std::int64_t todo) : o_(o), todo_(todo) {}
+  void update(std::int64_t done, bool final = false) {
+    if (o_.progress == nullptr || todo_ == 0) return;
+    const double t = watch_.seconds();
+    const double eta = done > 0 ? t / static_cast<double>(done) * static_cast<double>(todo_ - done) : NAN;
+    const double frac = static_cast<double>(done) / static_cast<double>(todo_);
+    if (o_.progress_bar) {
+      if (!final && t - last_ < 0.2) return;
+      last_ = t;
+      constexpr int width = 30;
+      const int filled = static_cast<int>(frac * width);
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(width, '.');
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "\r[%s] %lld/%lld runs %3.0f%%  elapsed %s  ETA %s ", bar.c_str(),
+                    static_cast<long long>(done), static_cast<long long>(todo_), 100.0 * frac,
+                    clock_text(t).c_str(), clock_text(eta).c_str());
+      *o_.progress << buf << (final ? "\n" : "") << std::flush;
+      return;
+    }
+    // Plain lines: every 10% or every 30 s, whichever comes first.
+    const std::int64_t step = std::max<std::int64_t>(1, todo_ / 10);
+    if (!final && done % step != 0 && t - last_ < 30.0) return;
+    if (final && done % step == 0) return;  // already printed
+    last_ = t;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %lld/%lld runs (%.0f%%), elapsed %s, ETA %s\n",
+                  static_cast<long long>(done), static_cast<long long>(todo_), 100.0 * frac,
+                  clock_text(t).c_str(), clock_text(eta).c_str());
+    *o_.progress << buf << std::flush;
+  }
+
+ private:
+  const RunnerOptions& o_;
+  std::int64_t todo_;
+  Stopwatch watch_;
+  double last_ = 0.0;
+};
+
+}  // namespace
+
+RunOptima compute_optima(const World& world, const RunRecord& run,
+                         const std::optional<OptimalCost>& world_cost) {
+  RunOptima out;
+  out.world = world_cost;
+  const auto& provider = optimal_cost_provider();
+  if (!provider.query) return out;
+  SensedView view(world.bounds);
+  for (const auto& q : run.query_records) {
+    view.clear();
+    for (int j = q.first_sensed_query; j <= q.index; ++j) {
+      const auto& sensed = run.query_records[static_cast<std::size_t>(j)];
+      const Disc disc{sensed.start, run.sensor_range};
+      for (const auto& o : world.obstacles) view.add(o.at(sensed.robot_time), disc);
+    }
+    out.queries.push_back(provider.query(view, q.start, world.goal));
+  }
+  return out;
+}
+
+RunnerResult run_experiment(const ExperimentConfig& config, const std::string& db_path,
+                            const RunnerOptions& options) {
+  if (options.jobs < 1 || options.jobs > 1024) throw Error("option '--jobs': must be in [1, 1024]");
+  ResultsDatabase db = ResultsDatabase::open_for(db_path, config);
+  const std::vector<RunKey> all = enumerate_runs(config);
+  const std::set<std::int64_t> done = db.finished_run_ids();
+  RunnerResult result;
+  result.runs_total = static_cast<std::int64_t>(all.size());
+  std::vector<RunKey> todo;
+  for (const auto& k : all) {
+    if (!in_shard(k, options.shard)) continue;
+    ++result.runs_in_shard;
+    if (done.count(k.id)) ++result.already_done;
+    else todo.push_back(k);
+  }
+  if (todo.empty()) return result;
+
+  SessionInfo info;
+  info.replan_version = replan_version();
+  info.machine = machine_description();
+  info.jobs = options.jobs;
+  info.shard = options.shard.count > 1 ? std::to_string(options.shard.index) + "/" +
+                                             std::to_string(options.shard.count)
+                                       : "";
+  info.command = options.command;
+  const std::int64_t session = db.start_session(info);
+
+  const auto& provider = optimal_cost_provider();
+  std::map<int, std::optional<OptimalCost>> world_costs;  // computed once per world
+  std::mutex mutex;          // guards the database, world_costs, progress and errors
+  std::atomic<std::size_t> next{0};
+  std::int64_t finished = 0;
+  std::exception_ptr error;
+  Progress progress(options, static_cast<std::int64_t>(todo.size()));
+  const Stopwatch watch;
+
+  auto worker = [&] {
+    std::vector<std::unique_ptr<QueryPlanner2D>> planners;
+    for (const auto& p : config.planners) planners.push_back(make_planner(p.name, p.params));
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= todo.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (error) return;
+      }
+      try {
+        const RunKey& k = todo[i];
+        const auto& w = config.worlds[static_cast<std::size_t>(k.world)];
+        SimulationOptions so = config.options;
+        so.budget = config.budgets[static_cast<std::size_t>(k.budget)];
+        so.record_queries = true;
+        const RunRecord run = simulate_run(w.world, *planners[static_cast<std::size_t>(k.planner)], so, k.seed);
+        std::optional<RunOptima> optima;
+        if (!provider.empty()) {
+          std::optional<OptimalCost> wc;
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            auto it = world_costs.find(k.world);
+            if (it == world_costs.end())
+              it = world_costs.emplace(k.world, provider.world ? provider.world(w.world) : std::nullopt).first;
+            wc = it->second;
+          }
+          optima = compute_optima(w.world, run, wc);
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        db.store_run(k, run, session, options.jobs, optima ? &*optima : nullptr);
+        ++finished;
+        progress.update(finished);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+
+  if (options.jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < options.jobs; ++j) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
+  progress.update(finished, true);
+  if (error) std::rethrow_exception(error);
+  result.ran = finished;
+  result.seconds = watch.seconds();
+  return result;
+}
+
+}  // namespace replan::experiments
