@@ -22,3 +22,19 @@ if(NOT REPLAN_SANITIZE)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 endif()
+
+# The experiment commands end to end; figures only where Debian's matplotlib is installed.
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+                OUTPUT_QUIET ERROR_QUIET)
+if(no_matplotlib EQUAL 0)
+  set(REPLAN_TEST_FIGURES ON)
+else()
+  set(REPLAN_TEST_FIGURES OFF)
+  message(STATUS "python3-matplotlib missing: the experiment pipeline test skips figures")
+endif()
+add_test(NAME experiment_cli.pipeline
+         COMMAND ${CMAKE_COMMAND} -DREPLAN=$<TARGET_FILE:replan_cli>
+                 -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/experiment_tiny.toml
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_pipeline
+                 -DFIGURES=${REPLAN_TEST_FIGURES}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_pipeline.cmake)

@@ -55,3 +55,29 @@ replan_cli_error(report_not_json "^replan: error: summary file '[^']*bad_syntax\
                  report ${REPLAN_TEST_DATA}/bad_syntax.toml)
 replan_cli_error(param_of_other_variant "planner 'rrt-connect': unknown parameter 'smoothing_passes'"
                  run --world wall-gap --planner rrt-connect --param smoothing_passes=1)
+
+# Experiment files: every error names the file, the line and the key.
+replan_cli_error(experiment_unknown_key
+                 "^replan: error: experiment file '[^']*experiment_unknown_key\\.toml': line 3: key 'budget': unknown key \\(known: budgets, "
+                 experiment run ${REPLAN_TEST_DATA}/experiment_unknown_key.toml --db unused.sqlite)
+replan_cli_error(experiment_wrong_type
+                 "^replan: error: experiment file '[^']*experiment_wrong_type\\.toml': line 3: key 'budgets': must be an array$"
+                 experiment run ${REPLAN_TEST_DATA}/experiment_wrong_type.toml --db unused.sqlite)
+replan_cli_error(experiment_unknown_world
+                 "^replan: error: experiment file '[^']*experiment_unknown_world\\.toml': line 7: key 'worlds\\[1\\]\\.world': unknown world 'moon'"
+                 experiment run ${REPLAN_TEST_DATA}/experiment_unknown_world.toml --db unused.sqlite)
+replan_cli_error(experiment_unknown_planner
+                 "^replan: error: experiment file '[^']*experiment_unknown_planner\\.toml': line 5: key 'planners\\[1\\]\\.name': unknown planner 'warp-drive' \\(available: RRT-Connect \\(rrt-connect\\)"
+                 experiment run ${REPLAN_TEST_DATA}/experiment_unknown_planner.toml --db unused.sqlite)
+replan_cli_error(experiment_bad_param
+                 "^replan: error: experiment file '[^']*experiment_bad_param\\.toml': line 4: key 'planners\\[0\\]\\.params\\.range': must be a number$"
+                 experiment run ${REPLAN_TEST_DATA}/experiment_bad_param.toml --db unused.sqlite)
+replan_cli_error(experiment_missing_file "^replan: error: cannot read '[^']*no_such_experiment\\.toml'"
+                 experiment run ${REPLAN_TEST_DATA}/no_such_experiment.toml --db unused.sqlite)
+replan_cli_error(experiment_missing_db "^replan: error: experiment run: option '--db' is required$"
+                 experiment run ${REPLAN_TEST_DATA}/experiment_unknown_key.toml)
+replan_cli_error(experiment_bad_shard "^replan: error: option '--shard': '0/4' must be K/N"
+                 experiment run ${PROJECT_SOURCE_DIR}/experiments/default.toml --db unused.sqlite --shard 0/4)
+replan_cli_error(experiment_report_no_db "^replan: error: results database '[^']*no_such\\.sqlite': no such file$"
+                 experiment report ${REPLAN_TEST_DATA}/no_such.sqlite --out unused)
+replan_cli_error(experiment_unknown_subcommand "^replan: error: experiment: unknown subcommand 'fly'" experiment fly)

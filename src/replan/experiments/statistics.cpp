@@ -19,8 +19,9 @@ double binomial_cdf(long k, long n, double p) {
            std::lgamma(static_cast<double>(n - i) + 1.0) + static_cast<double>(i) * lp +
            static_cast<double>(n - i) * lq;
   };
-  double peak = -std::numeric_limits<double>::infinity();
-  for (long i = 0; i <= n; ++i) peak = std::max(peak, log_pmf(i));
+  // The largest term is at the mode, floor((n + 1) p).
+  const long mode = std::clamp(static_cast<long>(std::floor(static_cast<double>(n + 1) * p)), 0L, n);
+  const double peak = log_pmf(mode);
   double below = 0.0, total = 0.0;
   for (long i = 0; i <= n; ++i) {
     const double t = std::exp(log_pmf(i) - peak);
