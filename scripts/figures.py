@@ -23,7 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib import cm  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
@@ -69,10 +69,11 @@ def view_box(world, paths, margin=0.08):
     return x0, x0 + side, y0, y0 + side
 
 
-def panel_grid(n, max_cols=3, size=4.0):
+def panel_grid(n, max_cols=3, size=4.0, constrained=True):
     cols = min(n, max_cols)
     rows = int(math.ceil(n / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(size * cols + 0.8, size * rows + 0.9), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(size * cols + 1.2, size * rows + 1.0), squeeze=False,
+                             layout="constrained" if constrained else None)
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].set_visible(False)
     return fig, [axes[k // cols][k % cols] for k in range(n)]
@@ -84,16 +85,18 @@ def fig_paths(f, data):
     fig, axes = panel_grid(len(panels))
     all_paths = [r["path"] for p in panels for r in p["runs"]]
     box = view_box(world, all_paths)
-    cmap = cm.get_cmap("hsv")
+    runs_drawn = max(1, max(len(p["runs"]) for p in panels))
+    # Hue by run order (red ... violet), as in the seed paper's Fig. 2.
+    cmap = ListedColormap(plt.get_cmap("hsv")([0.85 * k / 255 for k in range(256)]))
+    norm = plt.Normalize(0, max(1, runs_drawn - 1))
     for ax, panel in zip(axes, panels):
         draw_world(ax, world)
         runs = panel["runs"]
-        n = max(1, len(runs))
         for k, run in enumerate(runs):
             pts = run["path"]
             if len(pts) < 2:
                 continue
-            colour = cmap(0.85 * k / max(1, n - 1))
+            colour = cmap(norm(k))
             style = "-" if run["success"] else ":"
             ax.plot([q[0] for q in pts], [q[1] for q in pts], style, color=colour, linewidth=1.0,
                     alpha=0.8, zorder=4)
@@ -104,9 +107,9 @@ def fig_paths(f, data):
         median_text = "inf" if median is None else "%.3g" % median
         ax.set_title("%s\nsuccess %.0f%%, median length %s" % (panel["planner"], 100 * panel["success_rate"],
                                                               median_text), fontsize=10)
-    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, max(1, max(len(p["runs"]) for p in panels) - 1) / 0.85))
-    fig.colorbar(sm, ax=axes, shrink=0.8, label="run (order in the experiment)")
-    fig.suptitle(f["title"] + " (first %d runs; dotted = failed)" % max(len(p["runs"]) for p in panels))
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
+    fig.colorbar(sm, ax=axes, shrink=0.8, label="run index (order in the experiment)")
+    fig.suptitle(f["title"] + " (first %d runs; dotted = failed)" % runs_drawn)
     return fig
 
 
@@ -114,7 +117,7 @@ def fig_snapshots(f, data):
     world = data["worlds"][f["world"]]
     panels = f["panels"]
     radius = f["radius"]
-    fig, axes = panel_grid(len(panels), max_cols=4, size=3.6)
+    fig, axes = panel_grid(len(panels), max_cols=4, size=3.6, constrained=False)
     paths = [p["travelled"] + p["planned"] for p in panels]
     box = view_box(world, paths, margin=radius + 0.03)
     for ax, panel in zip(axes, panels):
@@ -152,8 +155,8 @@ def fig_snapshots(f, data):
                 handles.append(hh)
                 labels.append(ll)
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
-    fig.suptitle(f["title"] + "\nwhite: sensed area, grey: unsensed (assumed free)")
-    fig.subplots_adjust(bottom=0.2, top=0.8)
+    fig.suptitle(f["title"] + "\nwhite: sensed area, grey: unsensed (assumed free); obstacles dark where sensed, faint where not")
+    fig.subplots_adjust(bottom=0.22, top=0.76, wspace=0.3)
     return fig
 
 

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "replan/core/error.hpp"
@@ -153,6 +156,60 @@ TEST(ExperimentConfig, ShardsPartitionTheRuns) {
     for (const auto& r : runs)
       if (in_shard(r, {k, 3})) ++owner[static_cast<std::size_t>(r.id)];
   for (const int o : owner) EXPECT_EQ(o, 1);
+}
+
+}  // namespace
+}  // namespace replan::experiments
+
+namespace replan::experiments {
+namespace {
+
+// Every shipped experiment file is valid once its planners exist: planners not in this build
+// are stood in for by RRT-Connect under the paper's label.
+TEST(ExperimentConfig, ShippedExperimentFilesAreValid) {
+  const std::filesystem::path dir = std::filesystem::path(REPLAN_SOURCE_DIR) / "experiments";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++files;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    for (const std::string name : {"RRT*", "EIT*", "AORRTC", "RRT^X", "RRT^X (initial)"}) {
+      bool in_catalog = false;
+      for (const auto& p : planner_catalog()) in_catalog = in_catalog || p.display_name == name;
+      const std::string line = "name = \"" + name + "\"\n";
+      if (in_catalog) continue;
+      for (auto at = text.find(line); at != std::string::npos; at = text.find(line))
+        text.replace(at, line.size(), "name = \"rrt-connect\"\nlabel = \"" + name + "\"\n");
+    }
+    const ExperimentConfig c = parse_experiment_toml(text, entry.path().string(), dir.string());
+    EXPECT_FALSE(c.planners.empty()) << entry.path();
+    const std::string stem = entry.path().stem().string();
+    if (stem == "paper-1-diverse-100ms") {
+      EXPECT_EQ(c.planners.size(), 6u);
+      EXPECT_EQ(c.worlds.size(), 42u);
+      EXPECT_EQ(c.budgets, std::vector<double>{0.1});
+      EXPECT_EQ(enumerate_runs(c).size(), 6u * 42u * 100u);
+    }
+    if (stem == "paper-2-representative-50ms") {
+      EXPECT_EQ(c.worlds.size(), 3u);
+      EXPECT_EQ(c.budgets, std::vector<double>{0.05});
+    }
+    if (stem == "paper-3-budgets") {
+      EXPECT_EQ(c.worlds.size(), 100u);
+      EXPECT_EQ(c.runs, 10);
+      EXPECT_EQ(c.budgets, (std::vector<double>{0.01, 0.05, 0.1}));
+    }
+    if (stem == "fast-1ms-1-diverse") {
+      EXPECT_EQ(c.budgets, std::vector<double>{0.001});
+    }
+    if (stem == "fast-0.1ms-3-budgets") {
+      EXPECT_EQ(c.budgets, (std::vector<double>{1e-5, 5e-5, 1e-4}));
+    }
+  }
+  EXPECT_EQ(files, 10);
 }
 
 }  // namespace

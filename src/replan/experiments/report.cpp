@@ -609,7 +609,9 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
           tail = read_file(log.string());
         } catch (const Error&) {
         }
-        if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
+        // The last line of the script's output says what went wrong.
+        while (!tail.empty() && tail.back() == '\n') tail.pop_back();
+        if (const auto nl = tail.rfind('\n'); nl != std::string::npos) tail = tail.substr(nl + 1);
         out.figures_problem = "'" + req.python + " " + req.figures_script + "' failed (exit " +
                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
                               "; is python3-matplotlib installed? see figures/figures.log): " + tail;
