@@ -340,6 +340,22 @@ TEST(ExperimentRunner, ReportHasTableOneAndFigureData) {
   EXPECT_THAT(report, HasSubstr("name = \"tiny\""));  // the experiment file itself
 }
 
+TEST(ExperimentRunner, ReportOfAnUnfinishedExperimentSaysSo) {
+  const std::string dir = scratch("partial");
+  const ExperimentConfig c = write_and_load(dir, tiny_experiment(2));
+  RunnerOptions o;
+  o.shard = {2, 5};
+  const RunnerResult part = run_experiment(c, dir + "/r.sqlite", o);
+  const Results r = load_results(dir + "/r.sqlite");
+  EXPECT_EQ(static_cast<std::int64_t>(r.runs.size()), part.ran);
+  ReportRequest req;
+  req.out_dir = dir + "/out";
+  req.figures = false;
+  const std::string report = read_file(write_report(r, req).report_md);
+  EXPECT_THAT(report, HasSubstr("Runs: " + std::to_string(part.ran) + " of 24 — **incomplete**"));
+  EXPECT_THAT(report, HasSubstr("**Figures are missing**: figures were turned off"));
+}
+
 TEST(ExperimentRunner, OptimalCostHookFillsSuboptimality) {
   const std::string dir = scratch("oracle");
   const ExperimentConfig c = write_and_load(dir, tiny_experiment(2));

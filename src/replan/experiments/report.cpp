@@ -248,6 +248,9 @@ std::string latex_value(const std::string& v) {
     if (v.compare(i, std::string(kInfMd).size(), kInfMd) == 0) {
       out += "$\\infty$";
       i += std::string(kInfMd).size() - 1;
+    } else if (v.compare(i, 3, " us") == 0) {
+      out += " $\\mu$s";
+      i += 2;
     } else if (v[i] == '%') {
       out += "\\%";
     } else if (v.compare(i, 3, "–") == 0) {
@@ -552,10 +555,13 @@ nlohmann::json figure_data(const Results& r, const std::vector<std::string>& for
       nlohmann::json f{{"kind", "success_vs_budget"}, {"file", "success-vs-budget-" + slug(name)},
                        {"title", "Total success against planning budget: " + name}};
       f["series"] = nlohmann::json::array();
+      std::vector<std::vector<SetStats>> by_budget;  // in `order`
+      for (const std::size_t b : order) by_budget.push_back(set_stats(r, ids, static_cast<int>(b)));
       for (std::size_t p = 0; p < r.planners.size(); ++p) {
         nlohmann::json s{{"planner", r.planners[p].label}};
-        for (const std::size_t b : order) {
-          const auto st = set_stats(r, ids, static_cast<int>(b));
+        for (std::size_t bi = 0; bi < order.size(); ++bi) {
+          const std::size_t b = order[bi];
+          const auto& st = by_budget[bi];
           s["budgets"].push_back(r.budgets[b]);
           s["rate"].push_back(st[p].total_success);
           s["lo"].push_back(st[p].total_ci.lo);
