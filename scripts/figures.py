@@ -186,13 +186,22 @@ def fig_success_vs_query(f, data):
 
 def fig_success_vs_budget(f, data):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for s in f["series"]:
-        b = [1e3 * v for v in s["budgets"]]
+    markers = "os^Dvp*hX"
+    count = len(f["series"])
+    for i, s in enumerate(f["series"]):
+        # A small sideways offset per planner (on the log axis) keeps equal values visible.
+        dodge = 1.0 + 0.04 * (i - (count - 1) / 2)
+        b = [1e3 * v * dodge for v in s["budgets"]]
         rate = [100 * v for v in s["rate"]]
         lo = [100 * (r - l) for r, l in zip(s["rate"], s["lo"])]
         hi = [100 * (h - r) for r, h in zip(s["rate"], s["hi"])]
-        ax.errorbar(b, rate, yerr=[lo, hi], marker="o", capsize=3, linewidth=1.6, label=s["planner"])
+        ax.errorbar(b, rate, yerr=[lo, hi], marker=markers[i % len(markers)], capsize=3, linewidth=1.6,
+                    label=s["planner"])
     ax.set_xscale("log")
+    budgets_ms = sorted({1e3 * v for s in f["series"] for v in s["budgets"]})
+    ax.set_xticks(budgets_ms)
+    ax.set_xticklabels(["%g" % v for v in budgets_ms])
+    ax.minorticks_off()
     ax.set_xlabel("planning budget per query (ms)")
     ax.set_ylabel("total success over all runs (%)")
     ax.set_ylim(-2, 102)
