@@ -70,6 +70,8 @@ int run(const std::vector<std::string>& argv) {
   if (o.jobs > 1 && !quiet)
     std::cerr << "experiment run: --jobs " << o.jobs
               << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with every run)\n";
+  // Suboptimality: an installed ex::OptimalCostProvider (experiments/optimal_cost.hpp) fills the
+  // optimal-cost columns; none is installed until the oracle (issue 4) is connected here.
   const ex::RunnerResult r = ex::run_experiment(config, db, o);
   std::cout << config.name << ": " << r.ran << " runs done now, " << r.already_done
             << " found finished, " << r.runs_in_shard << " in "
