@@ -109,7 +109,8 @@ def fig_paths(f, data):
                                                               median_text), fontsize=10)
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
     fig.colorbar(sm, ax=axes, shrink=0.8, label="run index (order in the experiment)")
-    fig.suptitle(f["title"] + " (first %d runs; dotted = failed)" % runs_drawn)
+    moving = "; moving obstacles drawn at time 0" if world.get("moving") else ""
+    fig.suptitle(f["title"] + " (first %d runs; dotted = failed%s)" % (runs_drawn, moving))
     return fig
 
 
@@ -155,7 +156,9 @@ def fig_snapshots(f, data):
                 handles.append(hh)
                 labels.append(ll)
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
-    fig.suptitle(f["title"] + "\nwhite: sensed area, grey: unsensed (assumed free); obstacles dark where sensed, faint where not")
+    moving = "; moving obstacles drawn at time 0" if world.get("moving") else ""
+    fig.suptitle(f["title"] + "\nwhite: sensed area, grey: unsensed (assumed free); obstacles dark where sensed, faint where not"
+                 + moving)
     fig.subplots_adjust(bottom=0.22, top=0.76, wspace=0.3)
     return fig
 

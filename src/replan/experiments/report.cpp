@@ -201,7 +201,7 @@ std::vector<bool> best_of(const Row& row) {
     if (std::isnan(c.key) || (std::isinf(c.key) && !row.higher_is_better)) continue;
     if (std::isnan(b) || (row.higher_is_better ? c.key > b : c.key < b)) b = c.key;
   }
-  if (std::isnan(b)) return best;
+  if (std::isnan(b) || (row.higher_is_better && b <= 0.0)) return best;  // no 0% is "best"
   for (std::size_t i = 0; i < row.cells.size(); ++i) best[i] = row.cells[i].key == b;
   return best;
 }
@@ -428,6 +428,7 @@ nlohmann::json figure_data(const Results& r, const std::vector<std::string>& for
     wj["start"] = {w.world.start[0], w.world.start[1]};
     wj["goal"] = {w.world.goal[0], w.world.goal[1]};
     wj["sensor_range"] = w.sensor_range;
+    wj["moving"] = !w.world.is_static();  // drawn at time 0
     worlds.push_back(wj);
   }
   j["worlds"] = worlds;
