@@ -1,5 +1,6 @@
 // `replan experiment run | report | merge | export | status`: experiment files to a results
 // database, and the database to the seed paper's tables and figures.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -30,7 +31,7 @@ const char* kExperimentHelp =
     "      --jobs N runs N at once (recorded: wall-clock budgets then share the CPU);\n"
     "      --shard K/N runs the runs whose id % N == K - 1 (merge the shards afterwards)\n"
     "  replan experiment report RESULTS.sqlite --out DIR [--no-figures] [--python EXE]\n"
-    "                            [--figures-script FILE]\n"
+    "                            [--figures-script FILE] [--formats png,svg,pdf]\n"
     "      DIR/report.md, Table I per budget (table-*.md, table-*.tex), figures/*.png|svg|pdf\n"
     "  replan experiment merge --out MERGED.sqlite SHARD.sqlite...\n"
     "      combine shard databases of one experiment\n"
@@ -95,7 +96,7 @@ std::string find_figures_script(const std::optional<std::string>& given) {
 }
 
 int report(const std::vector<std::string>& argv) {
-  Args a("experiment report", argv, {"out", "python", "figures-script"}, {"help", "no-figures"});
+  Args a("experiment report", argv, {"out", "python", "figures-script", "formats"}, {"help", "no-figures"});
   if (a.has("help")) {
     std::cout << kExperimentHelp;
     return 0;
@@ -106,6 +107,20 @@ int report(const std::vector<std::string>& argv) {
   req.out_dir = a.require("out");
   req.figures = !a.has("no-figures");
   if (auto p = a.get("python")) req.python = *p;
+  if (auto f = a.get("formats")) {
+    req.formats.clear();
+    std::stringstream list(*f);
+    for (std::string item; std::getline(list, item, ',');) {
+      if (item != "png" && item != "svg" && item != "pdf")
+        throw Error("experiment report: option '--formats': '" + item + "' is not png, svg or pdf");
+      req.formats.push_back(item);
+    }
+    if (req.formats.empty() || req.formats.front() != "png") {
+      // report.md shows the PNGs: keep them first and always drawn.
+      req.formats.erase(std::remove(req.formats.begin(), req.formats.end(), "png"), req.formats.end());
+      req.formats.insert(req.formats.begin(), "png");
+    }
+  }
   req.figures_script = find_figures_script(a.get("figures-script"));
   const ex::Results results = ex::load_results(a.positional()[0]);
   const ex::ReportOutput out = ex::write_report(results, req);

@@ -270,6 +270,19 @@ nlohmann::json points(const Path<2>& p) {
   return a;
 }
 
+// The PNG inline, the other formats as links.
+std::string figure_links(const std::string& title, const std::string& base, const std::vector<std::string>& formats) {
+  std::string s = "![" + title + "](figures/" + base + ".png)\n";
+  std::string others;
+  for (const auto& f : formats)
+    if (f != "png") {
+      std::string upper = f;
+      for (auto& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      others += (others.empty() ? "" : ", ") + ("[" + upper + "](figures/" + base + "." + f + ")");
+    }
+  return s + (others.empty() ? "" : "(" + others + ")\n") + "\n";
+}
+
 }  // namespace
 
 std::string budget_text(double seconds) {
@@ -693,9 +706,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
         if (f["kind"] == "success_vs_budget" || base.size() < bs.size() ||
             base.compare(base.size() - bs.size(), bs.size(), bs) != 0)
           continue;
-        if (drawn.count(base))
-          md << "![" << f["title"].get<std::string>() << "](figures/" << base << ".png)\n"
-             << "([SVG](figures/" << base << ".svg), [PDF](figures/" << base << ".pdf))\n\n";
+        if (drawn.count(base)) md << figure_links(f["title"].get<std::string>(), base, req.formats);
       }
     }
   }
@@ -706,9 +717,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
       const std::string base = f["file"].get<std::string>();
       if (!any) md << "## Success against planning budget\n\n";
       any = true;
-      if (drawn.count(base))
-        md << "![" << f["title"].get<std::string>() << "](figures/" << base << ".png)\n([SVG](figures/"
-           << base << ".svg), [PDF](figures/" << base << ".pdf))\n\n";
+      if (drawn.count(base)) md << figure_links(f["title"].get<std::string>(), base, req.formats);
     }
   }
   if (!out.figures_problem.empty()) md << "**Figures are missing**: " << out.figures_problem << "\n\n";
