@@ -148,10 +148,9 @@ TEST(ExperimentRunner, SameSeedSameContentAndJobsAreRecorded) {
   run_experiment(c, dir + "/b.sqlite", two);
   EXPECT_EQ(count(dir + "/b.sqlite", "SELECT MIN(jobs) FROM runs"), 2);
   EXPECT_EQ(count(dir + "/b.sqlite", "SELECT jobs FROM sessions"), 2);
-  // Iteration-bounded runs are identical whatever ran beside them (jobs column aside).
-  auto strip_jobs = [](std::string s) { return s; };
+  // Iteration-bounded runs are identical whatever ran beside them (the jobs column aside).
   ResultsDatabase::open_existing(dir + "/b.sqlite", true).connection().exec("UPDATE runs SET jobs = 1");
-  EXPECT_EQ(strip_jobs(content(dir + "/a.sqlite")), strip_jobs(content(dir + "/b.sqlite")));
+  EXPECT_EQ(content(dir + "/a.sqlite"), content(dir + "/b.sqlite"));
 }
 
 TEST(ExperimentRunner, ShardsMergedEqualOneRun) {
@@ -243,7 +242,7 @@ TEST(ExperimentRunner, SigkillMidRunLosesNoFinishedRunAndLeavesNoPartialOne) {
     auto s = d.connection().prepare("PRAGMA integrity_check");
     ASSERT_TRUE(s.step());
     EXPECT_EQ(s.text(0), "ok");
-    auto f = d.connection().prepare("SELECT id, finished_utc, session_id, global_path FROM runs ORDER BY id");
+    auto f = d.connection().prepare("SELECT id, finished_utc, session_id FROM runs ORDER BY id");
     while (f.step()) before += std::to_string(f.integer(0)) + f.text(1) + std::to_string(f.integer(2)) + ";";
   }
   // The same command again finishes the experiment and keeps the runs that survived as they were.
@@ -255,7 +254,6 @@ TEST(ExperimentRunner, SigkillMidRunLosesNoFinishedRunAndLeavesNoPartialOne) {
   std::string after;
   {
     ResultsDatabase d = ResultsDatabase::open_existing(db);
-    auto f = d.connection().prepare("SELECT id, finished_utc, session_id, global_path FROM runs WHERE id < ? ORDER BY id");
     std::int64_t n = 0;
     auto ids = d.connection().prepare("SELECT id, finished_utc, session_id FROM runs WHERE session_id = 1 ORDER BY id");
     while (ids.step()) {
