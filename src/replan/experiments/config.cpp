@@ -231,6 +231,11 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key,
 const PlannerSpec& find_planner_by_any_name(const std::string& name) {
   for (const auto& s : planner_catalog())
     if (s.name == name || s.display_name == name) return s;
+  // The paper's name of a planner whose catalog display name is spelled differently.
+  for (const auto& [display, cli] : paper_planners())
+    if (name == display || name == cli)
+      for (const auto& s : planner_catalog())
+        if (s.name == cli) return s;
   for (const auto& [display, cli] : paper_planners())
     if (name == display || name == cli)
       throw Error("planner '" + name + "' is not available in this build yet (available: " +
