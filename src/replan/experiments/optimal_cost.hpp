@@ -8,11 +8,21 @@
 // columns stay NULL and the report leaves suboptimality out. Nothing else in experiments/
 // depends on the oracle, so it can land independently.
 //
-// To connect the visibility-graph oracle (issue 4), once at start-up (e.g. in the CLI):
-//   replan::experiments::set_optimal_cost_provider({
-//       [](const SensedView& v, Vec2 s, Vec2 g) { return exact(optimal_query_cost(v, s, g)); },
-//       [](const World& w) { return exact(optimal_world_cost(w)); }});
-// where exact(c) = OptimalCost{c, c} (or the oracle's own bounds when it reports them).
+// To connect the visibility-graph oracle (issue 4; replan/oracle/oracle.hpp), once at start-up
+// (the CLI marks the place in experiment_command.cpp, before run_experiment):
+//   namespace ex = replan::experiments;
+//   ex::set_optimal_cost_provider({
+//       [](const SensedView& v, const Vec2& s, const Vec2& g) -> std::optional<ex::OptimalCost> {
+//         const OracleResult r = optimal_query_cost(v, s, g);
+//         return ex::OptimalCost{r.lower, r.upper};
+//       },
+//       [](const World& w) -> std::optional<ex::OptimalCost> {
+//         const OracleResult r = optimal_world_cost(w);
+//         return ex::OptimalCost{r.lower, r.upper};
+//       }});
+// `query` is called from the runner's worker threads at once when --jobs > 1, so it must be
+// thread-safe (a free function that builds its own Oracle is); `world` is called once per
+// world, serialised. Suboptimality uses the lower bound: cost / lower >= the true ratio.
 #include <functional>
 #include <optional>
 

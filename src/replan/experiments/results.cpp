@@ -108,7 +108,7 @@ Results load_results(const std::string& db_path) {
       const std::size_t i = position.at(s.integer(0));
       r.query_times[i].push_back(s.real(1));
       r.query_overruns[i].push_back(s.real(2));
-      if (!s.is_null(3) && !s.is_null(4) && s.real(4) > 0.0) r.query_subopt[i].push_back(s.real(3) / s.real(4));
+      if (!s.is_null(3) && !s.is_null(4) && s.real(4) > 0.0 && std::isfinite(s.real(4))) r.query_subopt[i].push_back(s.real(3) / s.real(4));
       ++r.total_queries;
     }
   }
@@ -130,7 +130,7 @@ CellStats cell_stats(const Results& r, int planner, int world, int budget) {
     lengths.push_back(x.success ? x.path_length : kInf);
     times.push_back(x.success ? x.solution_time : kInf);
     queries.push_back(x.success ? x.queries : kInf);
-    if (x.optimal_lower && *x.optimal_lower > 0.0)
+    if (x.optimal_lower && *x.optimal_lower > 0.0 && std::isfinite(*x.optimal_lower))
       subopt.push_back(x.success ? x.path_length / *x.optimal_lower : kInf);
     else all_have_optimum = false;
     // A query-capped run solved all its queries and fails after the last one.
