@@ -11,7 +11,10 @@ packages=(
   libbenchmark-dev       # microbenchmarks
   libtomlplusplus-dev    # world files (TOML)
   nlohmann-json3-dev     # trace and summary files (JSON)
-  libboost-dev           # Boost.Geometry: polygon union/intersection in the oracle
+  libboost-dev           # Boost.Geometry (the oracle's polygons); Boost.Math (statistics tests)
+  libsqlite3-dev         # experiment results databases
+  sqlite3                # the sqlite3 shell, to query results databases by hand
+  python3-matplotlib     # experiment figures (scripts/figures.py, run with /usr/bin/python3)
 )
 
 missing=()

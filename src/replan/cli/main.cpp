@@ -46,6 +46,8 @@ const char* kMainHelp =
     "  replan report SUMMARY.json... [--out FILE]   a Markdown table from summary files\n"
     "  replan bench convergence [options]           single-query convergence of every planner\n"
     "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
+    "  replan experiment run|report|merge|export|status ...   experiment files, results database,\n"
+    "                                               tables and figures ('replan experiment --help')\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
@@ -236,6 +238,7 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "report") return report_command(rest);
   if (argv[0] == "plot") return plot_command(rest);
   if (argv[0] == "bench") return bench_command(rest);
+  if (argv[0] == "experiment") return experiment_command(rest);
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 
