@@ -303,48 +303,7 @@ TEST(AsaoPlanners, ReusedPlannerMatchesAFreshOne) {
   }
 }
 
-// --- one implementation in any dimension: the planners in 7-D around a ball -------------------
-
-struct BallChecker7 {
-  Vec<7> centre{};
-  double radius = 0.5;
-  bool state_valid(const Vec<7>& p) const { return squared_distance(p, centre) > radius * radius; }
-  bool motion_valid(const Vec<7>& a, const Vec<7>& b) const {
-    const Vec<7> d = b - a;
-    const double dd = squared_norm(d);
-    const double t = dd > 0 ? std::clamp(dot(centre - a, d) / dd, 0.0, 1.0) : 0.0;
-    return squared_distance(a + d * t, centre) > radius * radius;
-  }
-};
-
-template <class Planner>
-void plan_in_7d(Planner planner, const char* name) {
-  Box<7> bounds;
-  for (int i = 0; i < 7; ++i) {
-    bounds.lo[i] = -1.0;
-    bounds.hi[i] = 1.0;
-  }
-  Vec<7> start{}, goal{};
-  start[0] = -0.9;
-  goal[0] = 0.9;
-  const Problem<7> problem{EuclideanSpace<7>(bounds), start, goal};
-  const BallChecker7 checker;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Rng rng(seed);
-    const PlanResult<7> r = planner.solve(problem, checker, Deadline::in(0.05), rng);
-    ASSERT_TRUE(r.solved()) << name << " seed " << seed;
-    for (std::size_t i = 1; i < r.path.size(); ++i)
-      for (int k = 0; k <= 200; ++k)
-        ASSERT_TRUE(checker.state_valid(lerp(r.path[i - 1], r.path[i], k / 200.0))) << name;
-    EXPECT_GT(r.cost, distance(start, goal)) << name;  // it went around the ball
-  }
-}
-
-TEST(AsaoPlanners, SameCodePlansIn7D) {
-  plan_in_7d(RrtStar<7, BallChecker7>{}, "rrt-star");
-  plan_in_7d(EitStar<7, BallChecker7>{}, "eit-star");
-  plan_in_7d(Aorrtc<7, BallChecker7>{}, "aorrtc");
-}
+// (One implementation in any dimension: tests/dimension_test.cpp plans in 7-D with each.)
 
 // --- the k-d tree against brute force --------------------------------------------------------
 

@@ -1,8 +1,11 @@
-// The planner code is one template for every dimension: RRT-Connect in 7-D (the arm's
+// The planner code is one template for every dimension: every planner in 7-D (the arm's
 // configuration-space dimension) against a simple checker, re-checked independently.
 #include <gtest/gtest.h>
 
+#include "replan/planners/aorrtc.hpp"
+#include "replan/planners/eit_star.hpp"
 #include "replan/planners/rrt_connect.hpp"
+#include "replan/planners/rrt_star.hpp"
 
 namespace replan {
 namespace {
@@ -30,7 +33,8 @@ bool path_clear(const Path<7>& path, const BallChecker& c) {
   return true;
 }
 
-TEST(Dimension, RrtConnectPlansAroundABallIn7D) {
+// From one side of the ball to the other: the straight line is blocked.
+Problem<7> around_the_ball() {
   Box<7> bounds;
   for (int i = 0; i < 7; ++i) {
     bounds.lo[i] = -1.0;
@@ -39,25 +43,44 @@ TEST(Dimension, RrtConnectPlansAroundABallIn7D) {
   Vec<7> start{}, goal{};
   start[0] = -0.9;
   goal[0] = 0.9;
-  const Problem<7> problem{EuclideanSpace<7>(bounds), start, goal};
+  return {EuclideanSpace<7>(bounds), start, goal};
+}
+
+template <class Planner>
+void expect_plans_around_the_ball(Planner& planner, const std::string& name, int seeds,
+                                  double seconds) {
+  const Problem<7> problem = around_the_ball();
   const BallChecker checker;
-  ASSERT_FALSE(checker.motion_valid(start, goal));  // the straight line is blocked
+  ASSERT_FALSE(checker.motion_valid(problem.start, problem.goal));
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    Rng rng(seed);
+    const PlanResult<7> r = planner.solve(problem, checker, Deadline::in(seconds), rng);
+    ASSERT_TRUE(r.solved()) << name << " seed " << seed;
+    EXPECT_EQ(r.path.front(), problem.start) << name;
+    EXPECT_EQ(r.path.back(), problem.goal) << name;
+    EXPECT_TRUE(path_clear(r.path, checker)) << name << " seed " << seed;
+    // Around the ball: longer than the straight line, and within the space.
+    EXPECT_GT(r.cost, distance(problem.start, problem.goal)) << name;
+    for (const auto& q : r.path) EXPECT_TRUE(problem.space.contains(q)) << name;
+  }
+}
+
+TEST(Dimension, RrtConnectPlansAroundABallIn7D) {
   for (bool simplify : {false, true}) {
     RrtConnectParams p;
     p.simplify = simplify;
     RrtConnect<7, BallChecker> planner(p);
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      Rng rng(seed);
-      const PlanResult<7> r = planner.solve(problem, checker, Deadline::in(5.0), rng);
-      ASSERT_TRUE(r.solved()) << "seed " << seed;
-      EXPECT_EQ(r.path.front(), start);
-      EXPECT_EQ(r.path.back(), goal);
-      EXPECT_TRUE(path_clear(r.path, checker)) << "seed " << seed;
-      // Around the ball: longer than the straight line, and within the space.
-      EXPECT_GT(r.cost, distance(start, goal));
-      for (const auto& q : r.path) EXPECT_TRUE(bounds.contains(q));
-    }
+    expect_plans_around_the_ball(planner, simplify ? "smoothed" : "plain", 10, 5.0);
   }
+}
+
+TEST(Dimension, AsaoPlannersPlanAroundABallIn7D) {
+  RrtStar<7, BallChecker> rrt_star;
+  EitStar<7, BallChecker> eit_star;
+  Aorrtc<7, BallChecker> aorrtc;
+  expect_plans_around_the_ball(rrt_star, "rrt-star", 3, 0.05);
+  expect_plans_around_the_ball(eit_star, "eit-star", 3, 0.05);
+  expect_plans_around_the_ball(aorrtc, "aorrtc", 3, 0.05);
 }
 
 }  // namespace

@@ -57,12 +57,7 @@ class EitStar {
                       Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result;
-    if (!endpoints_valid(problem, checker, result)) return result;
-    if (checker.motion_valid(problem.start, problem.goal)) {
-      result.path = {problem.start, problem.goal};
-      record_improvement(result, clock);
-      return result;
-    }
+    if (answered_without_search(problem, checker, result, clock)) return result;
     Search s{*this, problem, checker, deadline, rng, result, clock};
     s.run();
     return result;

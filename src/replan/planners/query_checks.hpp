@@ -19,6 +19,13 @@ bool endpoints_valid(const Problem<D>& problem, const Checker& checker, PlanResu
   return true;
 }
 
+// The answers that need no search: true when `result` is final, either because start or goal
+// is invalid (status set) or because the straight start-goal motion is free (the optimum:
+// path and improvement recorded).
+template <int D, MotionValidator<D> Checker>
+bool answered_without_search(const Problem<D>& problem, const Checker& checker,
+                             PlanResult<D>& result, const Stopwatch& clock);
+
 // A cost that no path between start and goal can beat (up to rounding): the straight line.
 template <int D>
 bool reaches_lower_bound(const Problem<D>& problem, double cost) {
@@ -33,6 +40,16 @@ void record_improvement(PlanResult<D>& result, const Stopwatch& clock) {
   result.cost = path_length(result.path);
   if (result.improvements.empty() || result.cost < result.improvements.back().cost)
     result.improvements.push_back({clock.seconds(), result.cost});
+}
+
+template <int D, MotionValidator<D> Checker>
+bool answered_without_search(const Problem<D>& problem, const Checker& checker,
+                             PlanResult<D>& result, const Stopwatch& clock) {
+  if (!endpoints_valid(problem, checker, result)) return true;
+  if (!checker.motion_valid(problem.start, problem.goal)) return false;
+  result.path = {problem.start, problem.goal};
+  record_improvement(result, clock);
+  return true;
 }
 
 }  // namespace replan

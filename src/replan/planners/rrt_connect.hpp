@@ -42,11 +42,7 @@ class RrtConnect {
                       Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result;
-    if (!endpoints_valid(problem, checker, result)) return result;
-    if (checker.motion_valid(problem.start, problem.goal)) {
-      result.path = {problem.start, problem.goal};
-      return finish(result, checker, deadline, clock);
-    }
+    if (answered_without_search(problem, checker, result, clock)) return result;
     trees_[0].clear();
     trees_[1].clear();
     trees_[0].add(problem.start, Tree<D>::no_parent);

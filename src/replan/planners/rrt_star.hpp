@@ -49,12 +49,7 @@ class RrtStar {
                       Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result;
-    if (!endpoints_valid(problem, checker, result)) return result;
-    if (checker.motion_valid(problem.start, problem.goal)) {
-      result.path = {problem.start, problem.goal};
-      record_improvement(result, clock);
-      return result;
-    }
+    if (answered_without_search(problem, checker, result, clock)) return result;
     tree_.clear();
     index_.clear();
     index_.insert(problem.start, tree_.add_root(problem.start));
