@@ -68,6 +68,7 @@ RunRecord run_from(const nlohmann::json& j) {
     r.sensor_range = qj.at("sensed").at("radius").get<double>();
     q.sensed_pieces = qj.at("sensed").at("pieces").get<std::size_t>();
     q.planning_time = qj.at("planning_time").get<double>();
+    q.uncounted_time = qj.value("uncounted_time", 0.0);  // absent in older traces
     q.overrun = qj.at("overrun").get<double>();
     q.status = status_from(qj.at("status").get<std::string>());
     q.iterations = qj.at("iterations").get<std::uint64_t>();
@@ -144,6 +145,7 @@ nlohmann::json run_json(const RunRecord& r) {
         {"sensed", {{"first_query", q.first_sensed_query}, {"last_query", q.index},
                     {"radius", r.sensor_range}, {"pieces", q.sensed_pieces}}},
         {"planning_time", q.planning_time},
+        {"uncounted_time", q.uncounted_time},
         {"overrun", q.overrun},
         {"status", std::string(to_string(q.status))},
         {"success", q.status == PlanStatus::solved},

@@ -60,6 +60,7 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
   run.seed = seed;
   run.sensor_range = options.sensor_range > 0.0 ? options.sensor_range : world.sensor_range;
   Rng rng(seed);
+  planner.begin_run();
   SensedView view(world.bounds);
   Problem<2> problem{EuclideanSpace<2>(world.bounds), world.start, world.goal};
 
@@ -100,7 +101,7 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     const Stopwatch watch;  // before the deadline, so a timed-out query measures >= budget
     const Deadline deadline = Deadline::in(options.budget);
     PlanResult<2> result = planner.solve(problem, view, deadline, rng);
-    const double elapsed = watch.seconds();
+    const double elapsed = watch.seconds() - result.uncounted_seconds;
 
     QueryRecord q;
     q.index = i;
@@ -109,6 +110,7 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     q.first_sensed_query = first;
     q.sensed_pieces = view.piece_count();
     q.planning_time = elapsed;
+    q.uncounted_time = result.uncounted_seconds;
     q.overrun = std::max(0.0, elapsed - options.budget);
     q.status = result.status;
     q.iterations = result.iterations;

@@ -33,7 +33,8 @@ struct QueryRecord {
   double robot_time = 0.0;      // robot time when the query was posed
   int first_sensed_query = 0;   // the sensed area is the discs of queries [first, index]
   std::size_t sensed_pieces = 0;
-  double planning_time = 0.0;   // wall time of the planner call, seconds
+  double planning_time = 0.0;   // wall time of the planner call, seconds, less uncounted_time
+  double uncounted_time = 0.0;  // planner time the budget does not count (RRT^X change detection)
   double overrun = 0.0;         // planning_time - budget when positive
   PlanStatus status = PlanStatus::timeout;
   std::uint64_t iterations = 0;

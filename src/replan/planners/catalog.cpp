@@ -11,7 +11,7 @@ const std::vector<PlannerEntry>& planner_entries() {
   static const std::vector<PlannerEntry> entries = [] {
     std::vector<PlannerEntry> all;
     // One line per planner family, in the order `replan --help` lists them.
-    for (auto family : {rrt_connect_entries, asao_entries})
+    for (auto family : {rrt_connect_entries, asao_entries, rrtx_entries})
       for (auto& e : family()) all.push_back(std::move(e));
     return all;
   }();

@@ -37,6 +37,10 @@ using ParamValues = std::map<std::string, double>;
 class QueryPlanner2D {
  public:
   virtual ~QueryPlanner2D() = default;
+  // Called by simulate_run before the first query of each run. Planners that reuse their
+  // state across the queries of a run (RRT^X) forget the previous run here; the others keep
+  // nothing between queries and ignore it.
+  virtual void begin_run() {}
   virtual PlanResult<2> solve(const Problem<2>& problem, const SensedView& view,
                               const Deadline& deadline, Rng& rng) = 0;
 };
@@ -51,6 +55,7 @@ struct PlannerEntry {
 };
 std::vector<PlannerEntry> rrt_connect_entries();
 std::vector<PlannerEntry> asao_entries();  // RRT*, EIT*, AORRTC
+std::vector<PlannerEntry> rrtx_entries();  // RRT^X, RRT^X (initial)
 
 const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();

@@ -97,6 +97,9 @@ struct PlanResult {
   Path<D> path;                  // start ... goal when solved
   double cost = 0.0;             // path length of `path`
   std::uint64_t iterations = 0;  // samples drawn
+  // Wall time the planner spent that the budget does not count (RRT^X's change detection,
+  // by default); the simulator subtracts it from the query's planning time.
+  double uncounted_seconds = 0.0;
   bool solved() const { return status == PlanStatus::solved; }
 };
 

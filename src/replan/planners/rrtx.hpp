@@ -1,0 +1,686 @@
+#pragma once
+// RRT^X (Otte & Frazzoli, WAFR 2014 / IJRR 2016): asymptotically optimal replanning with plan
+// reuse. The graph is rooted at the goal and its state persists across the queries of a run:
+//
+// - Every vertex v has a cost-to-goal g(v), a look-ahead cost lmc(v) (one step through its
+//   best out-neighbour), a parent and children (the shortest-path tree). Its neighbour sets are
+//   the original ones (the valid edges to its neighbours when it was inserted; never culled)
+//   and the running ones (edges made later, by vertices inserted near it). Running
+//   out-neighbours farther than the current neighbourhood radius are culled; in-neighbours are
+//   kept. Every edge is stored once, with both directions (the motion is symmetric).
+// - A vertex is inconsistent when g(v) - lmc(v) > epsilon; inconsistent vertices wait in a
+//   binary heap keyed by (min(g, lmc), g). reduce_inconsistency pops them, lets each take its
+//   best out-neighbour as parent and offer itself to its in-neighbours (rewiring), until the
+//   robot vertex is consistent and no queued key is smaller than its own.
+// - Each query first finds what changed in the known obstacles since the last query (for a
+//   SensedView: the pieces added and removed; any other checker: everything), rechecks the
+//   edges near those regions, and marks the edges that now collide (their length becomes
+//   infinite) or that are free again. Vertices whose parent edge collides are orphaned with
+//   their whole subtree (g = lmc = inf), their remaining out-neighbours are queued with
+//   g = inf (so they offer themselves again), and freed edges lower the lmc of their ends.
+// - The robot vertex then moves to the query's start: a new vertex there joined to its
+//   neighbours (or the vertex already at that state).
+// - Then the usual RRT^X iteration until the budget ends: sample (with probability goal_bias
+//   the robot's state, steered from the nearest vertex with a path: the tree grows from the
+//   goal, so this is the goal bias of a start-rooted tree), steer to at most `range` from the
+//   nearest vertex, insert with the best parent among its neighbours and every valid edge,
+//   rewire its in-neighbours, and reduce inconsistency. With stop_at_first_solution
+//   ("RRT^X (initial)") a query returns as soon as the robot vertex has a path.
+//
+// Neighbourhoods (the RRT^X rules, k-nearest form): the k(n) = ceil(f * 2^(d+1) e (1 + 1/d)
+// ln n) nearest vertices, none farther than `range` (RRT^X's r = min(delta, ...)); running
+// out-neighbours are culled beyond r(n) = min(range, (k(n) mu(X) / (zeta_d n))^(1/d)), the
+// radius of a ball expected to hold k(n) of n uniform samples.
+//
+// Cost of change detection: finding the edges whose validity changed is timed on its own and
+// reported in PlanResult::uncounted_seconds; by default (as in the seed paper) the deadline is
+// extended by that time, so it does not count against the budget. count_change_detection
+// counts it instead.
+//
+// A new vertex enters with g = inf, rewires its in-neighbours, and is then made consistent
+// (g = lmc: its lmc is already the minimum over its out-neighbours); the robot vertex too.
+// reduce_inconsistency polls the deadline, so a long rewiring cascade does not overrun the
+// budget: the queue simply carries over to the next iteration or query. Parent edges are
+// always free (a collision orphans the subtree before anything else runs) and lmc only falls
+// except by orphaning, so parent chains never cycle.
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "replan/core/deadline.hpp"
+#include "replan/core/random.hpp"
+#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/query_checks.hpp"
+#include "replan/planners/rrt_star.hpp"  // rrt_star_k_constant
+
+namespace replan {
+
+struct RrtXParams {
+  double range = 0.3;                 // delta: longest edge, steering distance
+  double rewire_factor = 1.1;         // f in k = ceil(f * k_rrt * ln n) (OMPL's RRTXstatic default)
+  double epsilon = 0.0;               // consistency threshold (the seed paper: 0)
+  double goal_bias = 0.05;            // probability that a sample is the robot's state
+  bool stop_at_first_solution = false;  // "RRT^X (initial)"
+  bool count_change_detection = false;  // count the edge rechecks against the budget
+  std::uint64_t max_iterations = 0;   // samples per query; 0 = only the deadline
+};
+
+// A checker that lists its known obstacles as (rectangle ∩ disc) pieces, like SensedView:
+// RRT^X then rechecks only the edges near the pieces that appeared or disappeared.
+template <class C>
+concept PieceListView = requires(const C& c, std::size_t i) {
+  { c.piece_count() } -> std::convertible_to<std::size_t>;
+  { c.piece(i).rect } -> std::convertible_to<Box2>;
+  { c.piece(i).disc } -> std::convertible_to<Disc>;
+  { c.piece(i).whole } -> std::convertible_to<bool>;
+};
+
+template <int D, MotionValidator<D> Checker>
+class RrtX {
+ public:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  explicit RrtX(RrtXParams params = {}) : params_(params) {}
+  const RrtXParams& params() const { return params_; }
+
+  // Forget the graph: the next solve() starts a new run (from a graph holding only the goal).
+  void begin_run() { fresh_ = true; }
+
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
+                      Rng& rng) {
+    const Stopwatch clock;
+    PlanResult<D> result;
+    if (!endpoints_valid(problem, checker, result)) return result;
+    if (fresh_ || !(problem.goal == goal_state_) || !(problem.space.bounds() == bounds_))
+      reset(problem);
+
+    const Stopwatch detect;
+    find_changes(checker);
+    const double detect_seconds = detect.seconds();
+    last_change_detection_seconds_ = detect_seconds;
+    Deadline budget = deadline;
+    if (!params_.count_change_detection) {
+      result.uncounted_seconds = detect_seconds;
+      if (deadline.end() != Clock::time_point::max())
+        budget = Deadline::in(seconds_between(Clock::now(), deadline.end()) + detect_seconds);
+    }
+    apply_changes();
+    move_robot(problem.start, checker);
+    reduce_inconsistency(budget);
+
+    double best = inf;
+    note_solution(result, clock, best);
+    const double k_constant = params_.rewire_factor * rrt_star_k_constant(D);
+    for (;;) {
+      if (best < inf && (params_.stop_at_first_solution || reaches_lower_bound(problem, best))) break;
+      if (budget.expired()) break;
+      if (params_.max_iterations != 0 && result.iterations >= params_.max_iterations) break;
+      ++result.iterations;
+      const auto n = static_cast<double>(size() + 1);
+      k_ = static_cast<std::size_t>(std::ceil(k_constant * std::log(n)));
+      cull_radius_ = std::min(params_.range, std::pow(static_cast<double>(k_) * space_measure_ /
+                                                          (unit_ball_volume() * n), 1.0 / D));
+
+      Vec<D> sample;
+      std::uint32_t from;
+      if (rng.uniform01() < params_.goal_bias) {
+        sample = state_[robot_];
+        from = index_.nearest_if(sample, [&](std::uint32_t v, const Vec<D>&) { return lmc_[v] < inf; });
+      } else {
+        sample = problem.space.sample_uniform(rng);
+        from = index_.nearest(sample);
+      }
+      if (from == none) continue;
+      const double d = distance(state_[from], sample);
+      if (d == 0.0) continue;  // a vertex is there already
+      const Vec<D> x = d <= params_.range ? sample : lerp(state_[from], sample, params_.range / d);
+      if (x == state_[robot_] || !checker.state_valid(x)) continue;
+      const std::uint32_t v = extend(x, checker, false);
+      if (v == none) continue;
+      rewire_neighbours(v);
+      set_g(v, lmc_[v]);
+      reduce_inconsistency(budget);
+      note_solution(result, clock, best);
+    }
+    if (best < inf) {
+      extract_path(result.path);  // later rewiring may have shortened it
+      result.cost = path_length(result.path);
+      result.status = PlanStatus::solved;
+    } else {
+      result.status = params_.max_iterations != 0 && result.iterations >= params_.max_iterations
+                          ? PlanStatus::iteration_cap
+                          : PlanStatus::timeout;
+    }
+    return result;
+  }
+
+  // Inspection, for tests and benchmarks.
+  std::size_t size() const { return state_.size(); }
+  std::size_t edge_count() const { return edge_a_.size(); }
+  const Vec<D>& state(std::uint32_t v) const { return state_[v]; }
+  double g(std::uint32_t v) const { return g_[v]; }
+  double lmc(std::uint32_t v) const { return lmc_[v]; }
+  std::uint32_t parent(std::uint32_t v) const { return parent_[v]; }
+  bool queued(std::uint32_t v) const { return heap_pos_[v] != none; }
+  std::size_t queue_size() const { return heap_.size(); }
+  std::uint32_t robot_vertex() const { return robot_; }
+  static constexpr std::uint32_t goal_vertex() { return 0; }
+  std::uint32_t edge_a(std::uint32_t e) const { return edge_a_[e]; }
+  std::uint32_t edge_b(std::uint32_t e) const { return edge_b_[e]; }
+  bool edge_blocked(std::uint32_t e) const { return blocked_[e] != 0; }
+  // Wall time of the last query's change detection, counted or not.
+  double last_change_detection_seconds() const { return last_change_detection_seconds_; }
+  // Edges whose validity the last query rechecked.
+  std::size_t last_rechecked_edges() const { return rechecked_; }
+
+ private:
+  struct HeapEntry {
+    double k1, k2;  // (min(g, lmc), g)
+    std::uint32_t v;
+  };
+  static bool key_less(double a1, double a2, double b1, double b2) {
+    return a1 < b1 || (a1 == b1 && a2 < b2);
+  }
+  // Running neighbours live in linked blocks of one pool: appending never moves other lists.
+  static constexpr int kRunBlock = 14;
+  struct RunBlock {
+    std::uint32_t edge[kRunBlock];
+    std::uint32_t count;
+    std::uint32_t next;
+  };
+  struct KnownPiece {
+    Box2 rect;
+    Disc disc;
+    bool whole;
+    bool operator==(const KnownPiece&) const = default;
+  };
+
+  static double unit_ball_volume() {
+    return std::pow(std::numbers::pi, D / 2.0) / std::tgamma(D / 2.0 + 1.0);
+  }
+
+  void reset(const Problem<D>& problem) {
+    fresh_ = false;
+    goal_state_ = problem.goal;
+    bounds_ = problem.space.bounds();
+    space_measure_ = 1.0;
+    for (int i = 0; i < D; ++i) space_measure_ *= bounds_.hi[i] - bounds_.lo[i];
+    for (auto* a : {&g_, &lmc_}) a->clear();
+    for (auto* a : {&parent_, &parent_edge_, &first_child_, &next_sibling_, &orig_begin_,
+                    &orig_end_, &run_head_, &run_tail_, &heap_pos_})
+      a->clear();
+    state_.clear();
+    orphan_.clear();
+    edge_a_.clear();
+    edge_b_.clear();
+    edge_len_.clear();
+    blocked_.clear();
+    culled_.clear();
+    stamp_.clear();
+    pool_.clear();
+    heap_.clear();
+    index_.clear();
+    known_.clear();
+    max_edge_ = 0.0;
+    robot_ = add_vertex(problem.goal);  // vertex 0: the root
+    g_[0] = lmc_[0] = 0.0;
+  }
+
+  std::uint32_t add_vertex(const Vec<D>& x) {
+    const auto v = static_cast<std::uint32_t>(state_.size());
+    state_.push_back(x);
+    g_.push_back(inf);
+    lmc_.push_back(inf);
+    parent_.push_back(none);
+    parent_edge_.push_back(none);
+    first_child_.push_back(none);
+    next_sibling_.push_back(none);
+    const auto e = static_cast<std::uint32_t>(edge_a_.size());
+    orig_begin_.push_back(e);
+    orig_end_.push_back(e);
+    run_head_.push_back(none);
+    run_tail_.push_back(none);
+    heap_pos_.push_back(none);
+    orphan_.push_back(0);
+    index_.insert(x, v);
+    return v;
+  }
+
+  // --- edges and neighbour sets -------------------------------------------------------------
+  // Edge e joins a = the vertex whose insertion made it (original for a) and an older b
+  // (running for b).
+  double edge_cost(std::uint32_t e) const { return blocked_[e] ? inf : edge_len_[e]; }
+
+  void add_running(std::uint32_t v, std::uint32_t e) {
+    std::uint32_t t = run_tail_[v];
+    if (t == none || pool_[t].count == kRunBlock) {
+      const auto b = static_cast<std::uint32_t>(pool_.size());
+      pool_.push_back(RunBlock{{}, 0, none});
+      if (t == none) run_head_[v] = b;
+      else pool_[t].next = b;
+      run_tail_[v] = t = b;
+    }
+    pool_[t].edge[pool_[t].count++] = e;
+  }
+
+  // f(u, e) for every out-neighbour u of v (possible parents): original and unculled running.
+  template <class F>
+  void for_each_out(std::uint32_t v, F&& f) const {
+    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edge_b_[e], e);
+    for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
+      for (std::uint32_t i = 0; i < pool_[b].count; ++i) {
+        const std::uint32_t e = pool_[b].edge[i];
+        if (!culled_[e]) f(edge_a_[e], e);
+      }
+  }
+  // f(u, e) for every in-neighbour u of v (possible children): original and running.
+  template <class F>
+  void for_each_in(std::uint32_t v, F&& f) const {
+    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edge_b_[e], e);
+    for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
+      for (std::uint32_t i = 0; i < pool_[b].count; ++i) f(edge_a_[pool_[b].edge[i]], pool_[b].edge[i]);
+  }
+
+  // Running out-neighbours beyond the current radius stop being parent candidates.
+  void cull_neighbours(std::uint32_t v) {
+    for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
+      for (std::uint32_t i = 0; i < pool_[b].count; ++i) {
+        const std::uint32_t e = pool_[b].edge[i];
+        if (!culled_[e] && edge_len_[e] > cull_radius_ && parent_edge_[v] != e) culled_[e] = 1;
+      }
+  }
+
+  // --- the shortest-path tree ---------------------------------------------------------------
+  void make_parent(std::uint32_t v, std::uint32_t p, std::uint32_t e) {
+    unlink(v);
+    parent_[v] = p;
+    parent_edge_[v] = e;
+    next_sibling_[v] = first_child_[p];
+    first_child_[p] = v;
+  }
+  void unlink(std::uint32_t v) {
+    const std::uint32_t p = parent_[v];
+    if (p == none) return;
+    std::uint32_t* at = &first_child_[p];
+    while (*at != v) at = &next_sibling_[*at];
+    *at = next_sibling_[v];
+    next_sibling_[v] = none;
+    parent_[v] = none;
+    parent_edge_[v] = none;
+  }
+
+  // --- the queue: an indexed binary heap ----------------------------------------------------
+  void set_g(std::uint32_t v, double x) {
+    g_[v] = x;
+    if (heap_pos_[v] != none) rekey(v);
+  }
+  void set_lmc(std::uint32_t v, double x) {
+    lmc_[v] = x;
+    if (heap_pos_[v] != none) rekey(v);
+  }
+  bool heap_less(std::size_t i, std::size_t j) const {
+    return key_less(heap_[i].k1, heap_[i].k2, heap_[j].k1, heap_[j].k2);
+  }
+  void heap_swap(std::size_t i, std::size_t j) {
+    std::swap(heap_[i], heap_[j]);
+    heap_pos_[heap_[i].v] = static_cast<std::uint32_t>(i);
+    heap_pos_[heap_[j].v] = static_cast<std::uint32_t>(j);
+  }
+  void sift_up(std::size_t i) {
+    while (i > 0 && heap_less(i, (i - 1) / 2)) {
+      heap_swap(i, (i - 1) / 2);
+      i = (i - 1) / 2;
+    }
+  }
+  void sift_down(std::size_t i) {
+    for (;;) {
+      std::size_t m = i;
+      const std::size_t l = 2 * i + 1, r = l + 1;
+      if (l < heap_.size() && heap_less(l, m)) m = l;
+      if (r < heap_.size() && heap_less(r, m)) m = r;
+      if (m == i) return;
+      heap_swap(i, m);
+      i = m;
+    }
+  }
+  void rekey(std::uint32_t v) {
+    const std::size_t i = heap_pos_[v];
+    heap_[i].k1 = std::min(g_[v], lmc_[v]);
+    heap_[i].k2 = g_[v];
+    sift_up(i);
+    sift_down(heap_pos_[v]);
+  }
+  // verrifyQueue: insert v, or update its key.
+  void verify_queue(std::uint32_t v) {
+    if (heap_pos_[v] != none) return rekey(v);
+    heap_pos_[v] = static_cast<std::uint32_t>(heap_.size());
+    heap_.push_back({std::min(g_[v], lmc_[v]), g_[v], v});
+    sift_up(heap_.size() - 1);
+  }
+  void queue_remove(std::uint32_t v) {
+    const std::size_t i = heap_pos_[v];
+    if (i == none) return;
+    const std::size_t last = heap_.size() - 1;
+    if (i != last) heap_swap(i, last);
+    heap_.pop_back();
+    heap_pos_[v] = none;
+    if (i != last) {  // the entry moved into slot i may belong higher or lower
+      const std::uint32_t moved = heap_[i].v;
+      sift_up(i);
+      sift_down(heap_pos_[moved]);
+    }
+  }
+  std::uint32_t queue_pop() {
+    const std::uint32_t v = heap_.front().v;
+    queue_remove(v);
+    return v;
+  }
+
+  // --- the RRT^X procedures -----------------------------------------------------------------
+  // The k(n) nearest vertices within range of x, in near_.
+  void near(const Vec<D>& x) {
+    index_.within(x, params_.range, near_);
+    if (near_.size() > k_) {
+      std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(k_), near_.end());
+      near_.resize(k_);
+    }
+  }
+
+  // Inserts a vertex at x with its best parent and every valid edge to its neighbours. Without
+  // `force`, a state no neighbour can lead to the goal from is dropped (returns none).
+  std::uint32_t extend(const Vec<D>& x, const Checker& checker, bool force) {
+    near(x);
+    valid_.clear();
+    double best = inf;
+    std::uint32_t parent_at = none;
+    for (std::size_t i = 0; i < near_.size(); ++i) {
+      const std::uint32_t u = near_[i].id;
+      const bool ok = checker.motion_valid(x, state_[u]);
+      valid_.push_back(ok);
+      const double c = std::sqrt(near_[i].squared_distance) + lmc_[u];
+      if (ok && c < best) {
+        best = c;
+        parent_at = static_cast<std::uint32_t>(i);
+      }
+    }
+    if (parent_at == none && !force) return none;
+    const std::uint32_t v = add_vertex(x);
+    for (std::size_t i = 0; i < near_.size(); ++i) {
+      if (!valid_[i]) continue;
+      const auto e = static_cast<std::uint32_t>(edge_a_.size());
+      const double len = std::sqrt(near_[i].squared_distance);
+      edge_a_.push_back(v);
+      edge_b_.push_back(near_[i].id);
+      edge_len_.push_back(len);
+      blocked_.push_back(0);
+      culled_.push_back(0);
+      stamp_.push_back(0);
+      max_edge_ = std::max(max_edge_, len);
+      add_running(near_[i].id, e);
+      if (i == parent_at) {
+        lmc_[v] = best;
+        make_parent(v, near_[i].id, e);
+      }
+    }
+    orig_end_[v] = static_cast<std::uint32_t>(edge_a_.size());
+    return v;
+  }
+
+  // v takes its best out-neighbour as parent (only ever lowers lmc(v)).
+  void update_lmc(std::uint32_t v) {
+    cull_neighbours(v);
+    double best = lmc_[v];
+    std::uint32_t p = none, pe = none;
+    for_each_out(v, [&](std::uint32_t u, std::uint32_t e) {
+      if (orphan_[u] || parent_[u] == v) return;
+      const double c = edge_cost(e) + lmc_[u];
+      if (c < best) {
+        best = c;
+        p = u;
+        pe = e;
+      }
+    });
+    if (p != none) {
+      make_parent(v, p, pe);
+      set_lmc(v, best);
+    }
+  }
+
+  // v offers itself as parent to its in-neighbours.
+  void rewire_neighbours(std::uint32_t v) {
+    if (!(g_[v] - lmc_[v] > params_.epsilon)) return;
+    cull_neighbours(v);
+    for_each_in(v, [&](std::uint32_t u, std::uint32_t e) {
+      if (u == parent_[v]) return;
+      const double c = edge_cost(e) + lmc_[v];
+      if (lmc_[u] > c) {
+        make_parent(u, v, e);
+        set_lmc(u, c);
+        if (g_[u] - lmc_[u] > params_.epsilon) verify_queue(u);
+      }
+    });
+  }
+
+  bool robot_settled() const {
+    const std::uint32_t r = robot_;
+    if (heap_pos_[r] != none || g_[r] == inf || lmc_[r] != g_[r]) return false;
+    const HeapEntry& top = heap_.front();
+    return !key_less(top.k1, top.k2, std::min(g_[r], lmc_[r]), g_[r]);
+  }
+
+  void reduce_inconsistency(const Deadline& deadline) {
+    std::uint32_t pops = 0;
+    while (!heap_.empty() && !robot_settled()) {
+      if ((++pops & 7u) == 0 && deadline.expired()) return;  // the queue carries over
+      const std::uint32_t v = queue_pop();
+      if (g_[v] - lmc_[v] > params_.epsilon) {
+        update_lmc(v);
+        rewire_neighbours(v);
+      }
+      set_g(v, lmc_[v]);
+    }
+  }
+
+  // --- obstacle changes ---------------------------------------------------------------------
+  // Timed apart (the uncounted part): which edges changed validity, into now_blocked_ and
+  // now_free_.
+  void find_changes(const Checker& checker) {
+    now_blocked_.clear();
+    now_free_.clear();
+    rechecked_ = 0;
+    regions_.clear();
+    bool everything = true;
+    if constexpr (D == 2 && PieceListView<Checker>) {
+      everything = false;
+      const std::size_t n = checker.piece_count();
+      current_.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto p = checker.piece(i);
+        current_.push_back({p.rect, p.disc, p.whole});
+      }
+      std::size_t same = 0;  // a static world only appends pieces
+      while (same < known_.size() && same < n && known_[same] == current_[same]) ++same;
+      const auto region = [&](const KnownPiece& p) {
+        Box2 b = p.whole ? p.rect : intersection(p.rect, p.disc.bounds());
+        for (int i = 0; i < 2; ++i) {  // room for rounding: the recheck itself is exact
+          b.lo[i] -= 1e-9;
+          b.hi[i] += 1e-9;
+        }
+        regions_.push_back(b);
+      };
+      const auto contains = [](const std::vector<KnownPiece>& list, std::size_t from, const KnownPiece& p) {
+        return std::find(list.begin() + static_cast<std::ptrdiff_t>(from), list.end(), p) != list.end();
+      };
+      for (std::size_t i = same; i < known_.size(); ++i)
+        if (!contains(current_, same, known_[i])) region(known_[i]);  // removed
+      for (std::size_t i = same; i < n; ++i)
+        if (same == known_.size() || !contains(known_, same, current_[i])) region(current_[i]);
+      std::swap(known_, current_);
+    }
+    if (edge_a_.empty()) return;
+    if (++epoch_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      epoch_ = 1;
+    }
+    const auto recheck = [&](std::uint32_t e) {
+      stamp_[e] = epoch_;
+      ++rechecked_;
+      const bool free = checker.motion_valid(state_[edge_a_[e]], state_[edge_b_[e]]);
+      if (free && blocked_[e]) now_free_.push_back(e);
+      if (!free && !blocked_[e]) now_blocked_.push_back(e);
+    };
+    if (everything) {
+      for (std::uint32_t e = 0; e < edge_a_.size(); ++e) recheck(e);
+      return;
+    }
+    for (const Box<D>& box : regions_) {
+      // An edge meeting the box has both ends within (half diagonal + longest edge) of its
+      // centre; each edge is listed once, among its original vertex's edges.
+      const Vec<D> c = box.center();
+      const double reach = 0.5 * distance(box.lo, box.hi) + max_edge_;
+      index_.within(c, reach, candidates_);
+      for (const auto& nb : candidates_) {
+        const std::uint32_t a = nb.id;
+        for (std::uint32_t e = orig_begin_[a]; e < orig_end_[a]; ++e) {
+          if (stamp_[e] == epoch_) continue;
+          const Vec<D>& p = state_[a];
+          const Vec<D>& q = state_[edge_b_[e]];
+          bool meets = true;
+          for (int i = 0; i < D && meets; ++i)
+            meets = std::min(p[i], q[i]) <= box.hi[i] && std::max(p[i], q[i]) >= box.lo[i];
+          if (meets) recheck(e);
+        }
+      }
+    }
+  }
+
+  // addNewObstacle / removeObstacle / propogateDescendants, with the changes found.
+  void apply_changes() {
+    orphans_.clear();
+    for (const std::uint32_t e : now_blocked_) {
+      blocked_[e] = 1;
+      for (const std::uint32_t v : {edge_a_[e], edge_b_[e]})
+        if (parent_edge_[v] == e && !orphan_[v]) {
+          orphan_[v] = 1;
+          queue_remove(v);
+          orphans_.push_back(v);
+        }
+    }
+    if (!orphans_.empty()) propagate_descendants();
+    for (const std::uint32_t e : now_free_) {
+      blocked_[e] = 0;
+      for (const std::uint32_t v : {edge_a_[e], edge_b_[e]}) {
+        update_lmc(v);
+        if (lmc_[v] != g_[v]) verify_queue(v);
+      }
+    }
+  }
+
+  void propagate_descendants() {
+    for (std::size_t i = 0; i < orphans_.size(); ++i)
+      for (std::uint32_t c = first_child_[orphans_[i]]; c != none; c = next_sibling_[c])
+        if (!orphan_[c]) {
+          orphan_[c] = 1;
+          queue_remove(c);
+          orphans_.push_back(c);
+        }
+    // Their remaining neighbours must offer themselves again: make them look inconsistent.
+    const auto requeue = [&](std::uint32_t u) {
+      if (u == none || orphan_[u]) return;
+      set_g(u, inf);
+      verify_queue(u);
+    };
+    for (const std::uint32_t v : orphans_) {
+      for_each_out(v, [&](std::uint32_t u, std::uint32_t) { requeue(u); });
+      requeue(parent_[v]);
+    }
+    for (const std::uint32_t v : orphans_) {
+      orphan_[v] = 0;
+      g_[v] = lmc_[v] = inf;
+      unlink(v);
+    }
+  }
+
+  // --- the robot ----------------------------------------------------------------------------
+  void move_robot(const Vec<D>& start, const Checker& checker) {
+    const std::uint32_t at = index_.nearest(start);
+    if (state_[at] == start) {
+      robot_ = at;
+    } else {
+      const auto n = static_cast<double>(size() + 1);
+      k_ = static_cast<std::size_t>(std::ceil(params_.rewire_factor * rrt_star_k_constant(D) * std::log(n)));
+      robot_ = extend(start, checker, true);
+      rewire_neighbours(robot_);
+      set_g(robot_, lmc_[robot_]);
+    }
+    verify_queue(robot_);
+  }
+
+  // Records a better path from the robot vertex, if there is one.
+  void note_solution(PlanResult<D>& result, const Stopwatch& clock, double& best) {
+    if (!(lmc_[robot_] < best)) return;
+    if (!extract_path(result.path)) return;
+    best = lmc_[robot_];
+    record_improvement(result, clock);
+  }
+
+  // robot ... goal along parents; false when the chain does not reach the goal.
+  bool extract_path(Path<D>& out) const {
+    out.clear();
+    std::uint32_t v = robot_;
+    if (v == goal_vertex()) {
+      out = {state_[v], state_[v]};
+      return true;
+    }
+    for (std::size_t steps = 0; v != none && steps <= size(); ++steps) {
+      out.push_back(state_[v]);
+      if (v == goal_vertex()) return true;
+      v = parent_[v];
+    }
+    out.clear();
+    return false;
+  }
+
+  RrtXParams params_;
+  bool fresh_ = true;
+  Vec<D> goal_state_{};
+  Box<D> bounds_{};
+  double space_measure_ = 1.0;
+  std::size_t k_ = 1;
+  double cull_radius_ = inf;
+  std::uint32_t robot_ = 0;
+
+  // Vertices.
+  std::vector<Vec<D>> state_;
+  std::vector<double> g_, lmc_;
+  std::vector<std::uint32_t> parent_, parent_edge_, first_child_, next_sibling_;
+  std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_, heap_pos_;
+  std::vector<std::uint8_t> orphan_;
+  KdTree<D> index_;
+  // Edges.
+  std::vector<std::uint32_t> edge_a_, edge_b_, stamp_;
+  std::vector<double> edge_len_;
+  std::vector<std::uint8_t> blocked_, culled_;
+  std::vector<RunBlock> pool_;
+  double max_edge_ = 0.0;
+  // The queue.
+  std::vector<HeapEntry> heap_;
+  // Change detection.
+  std::vector<KnownPiece> known_, current_;
+  std::vector<Box<D>> regions_;
+  std::vector<std::uint32_t> now_blocked_, now_free_, orphans_;
+  std::uint32_t epoch_ = 0;
+  std::size_t rechecked_ = 0;
+  double last_change_detection_seconds_ = 0.0;
+  // Scratch.
+  std::vector<typename KdTree<D>::Neighbour> near_, candidates_;
+  std::vector<std::uint8_t> valid_;
+};
+
+}  // namespace replan
