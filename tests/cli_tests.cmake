@@ -30,8 +30,8 @@ replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
 replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
                  run --world wall-gap --planner rrt-connect --budget -1)
 replan_cli_error(unknown_planner
-                 "^replan: error: unknown planner 'rrt-star' \\(known: rrt-connect rrt-connect-smoothed\\)$"
-                 run --world wall-gap --planner rrt-star)
+                 "^replan: error: unknown planner 'rrt-magic' \\(known: rrt-connect rrt-connect-smoothed .*rrtx rrtx-initial\\)$"
+                 run --world wall-gap --planner rrt-magic)
 replan_cli_error(unknown_option "^replan: error: run: unknown option '--bogus'"
                  run --world wall-gap --planner rrt-connect --bogus 1)
 replan_cli_error(unknown_world "^replan: error: unknown world 'moon' "
@@ -55,3 +55,14 @@ replan_cli_error(report_not_json "^replan: error: summary file '[^']*bad_syntax\
                  report ${REPLAN_TEST_DATA}/bad_syntax.toml)
 replan_cli_error(param_of_other_variant "planner 'rrt-connect': unknown parameter 'smoothing_passes'"
                  run --world wall-gap --planner rrt-connect --param smoothing_passes=1)
+
+# RRT^X runs from the command line, full and initial, with a parameter; the trace records the
+# uncounted change-detection time of every query.
+foreach(planner rrtx rrtx-initial)
+  set(trace ${CMAKE_CURRENT_BINARY_DIR}/cli_run_${planner}.trace.json)
+  add_test(NAME cli.run_${planner}
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>run$<SEMICOLON>--world$<SEMICOLON>wall-gap$<SEMICOLON>--planner$<SEMICOLON>${planner}$<SEMICOLON>--runs$<SEMICOLON>3$<SEMICOLON>--budget$<SEMICOLON>0.001$<SEMICOLON>--param$<SEMICOLON>epsilon=0.01$<SEMICOLON>--quiet$<SEMICOLON>--trace$<SEMICOLON>${trace}"
+                   "-DREGEX=^wall-gap [|] RRT\\^X[^|]* [|] budget 0.001 s [|] 3 runs [|] success"
+                   -DFILE=${trace} "-DFILE_REGEX=\"uncounted_time\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+endforeach()

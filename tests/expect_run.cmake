@@ -1,0 +1,20 @@
+# Runs a command that must succeed: exit status 0 and stdout matching REGEX; with FILE and
+# FILE_REGEX, the file it wrote must match FILE_REGEX too.
+#   cmake "-DCMD=prog;arg;..." "-DREGEX=..." [-DFILE=path "-DFILE_REGEX=..."] -P expect_run.cmake
+if(NOT DEFINED CMD OR NOT DEFINED REGEX)
+  message(FATAL_ERROR "expect_run.cmake: CMD and REGEX are required")
+endif()
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REPLACE ";" " " shown "${CMD}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "'${shown}': expected exit status 0, got '${rc}'\nstderr: ${err}")
+endif()
+if(NOT out MATCHES "${REGEX}")
+  message(FATAL_ERROR "'${shown}': stdout\n  ${out}\ndoes not match\n  ${REGEX}")
+endif()
+if(DEFINED FILE)
+  file(READ "${FILE}" content)
+  if(NOT content MATCHES "${FILE_REGEX}")
+    message(FATAL_ERROR "'${shown}': ${FILE} does not match ${FILE_REGEX}")
+  endif()
+endif()
