@@ -88,6 +88,8 @@ class RrtX {
 
   explicit RrtX(RrtXParams params = {}) : params_(params) {}
   const RrtXParams& params() const { return params_; }
+  // Parameters may change between queries; the graph is kept.
+  void set_params(const RrtXParams& params) { params_ = params; }
 
   // Forget the graph: the next solve() starts a new run (from a graph holding only the goal).
   void begin_run() { fresh_ = true; }
