@@ -54,6 +54,7 @@
 
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
+#include "replan/planners/chunked_vector.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_star.hpp"  // rrt_star_k_constant
@@ -164,7 +165,7 @@ class RrtX {
 
   // Inspection, for tests and benchmarks.
   std::size_t size() const { return state_.size(); }
-  std::size_t edge_count() const { return edge_a_.size(); }
+  std::size_t edge_count() const { return edges_.size(); }
   const Vec<D>& state(std::uint32_t v) const { return state_[v]; }
   double g(std::uint32_t v) const { return g_[v]; }
   double lmc(std::uint32_t v) const { return lmc_[v]; }
@@ -173,9 +174,9 @@ class RrtX {
   std::size_t queue_size() const { return heap_.size(); }
   std::uint32_t robot_vertex() const { return robot_; }
   static constexpr std::uint32_t goal_vertex() { return 0; }
-  std::uint32_t edge_a(std::uint32_t e) const { return edge_a_[e]; }
-  std::uint32_t edge_b(std::uint32_t e) const { return edge_b_[e]; }
-  bool edge_blocked(std::uint32_t e) const { return blocked_[e] != 0; }
+  std::uint32_t edge_a(std::uint32_t e) const { return edges_[e].a; }
+  std::uint32_t edge_b(std::uint32_t e) const { return edges_[e].b; }
+  bool edge_blocked(std::uint32_t e) const { return edges_[e].blocked != 0; }
   // Wall time of the last query's change detection, counted or not.
   double last_change_detection_seconds() const { return last_change_detection_seconds_; }
   // Edges whose validity the last query rechecked.
@@ -189,6 +190,14 @@ class RrtX {
   static bool key_less(double a1, double a2, double b1, double b2) {
     return a1 < b1 || (a1 == b1 && a2 < b2);
   }
+  // Edge e joins a = the vertex whose insertion made it (original for a) and an older b
+  // (running for b). Blocked: it collides with the known obstacles (cost inf). Culled: b no
+  // longer takes a as a parent candidate. stamp: last change detection that rechecked it.
+  struct Edge {
+    std::uint32_t a, b, stamp;
+    std::uint8_t blocked, culled;
+    double len;
+  };
   // Running neighbours live in linked blocks of one pool: appending never moves other lists.
   static constexpr int kRunBlock = 14;
   struct RunBlock {
@@ -219,12 +228,7 @@ class RrtX {
       a->clear();
     state_.clear();
     orphan_.clear();
-    edge_a_.clear();
-    edge_b_.clear();
-    edge_len_.clear();
-    blocked_.clear();
-    culled_.clear();
-    stamp_.clear();
+    edges_.clear();
     pool_.clear();
     heap_.clear();
     index_.clear();
@@ -243,7 +247,7 @@ class RrtX {
     parent_edge_.push_back(none);
     first_child_.push_back(none);
     next_sibling_.push_back(none);
-    const auto e = static_cast<std::uint32_t>(edge_a_.size());
+    const auto e = static_cast<std::uint32_t>(edges_.size());
     orig_begin_.push_back(e);
     orig_end_.push_back(e);
     run_head_.push_back(none);
@@ -255,9 +259,7 @@ class RrtX {
   }
 
   // --- edges and neighbour sets -------------------------------------------------------------
-  // Edge e joins a = the vertex whose insertion made it (original for a) and an older b
-  // (running for b).
-  double edge_cost(std::uint32_t e) const { return blocked_[e] ? inf : edge_len_[e]; }
+  double edge_cost(std::uint32_t e) const { return edges_[e].blocked ? inf : edges_[e].len; }
 
   void add_running(std::uint32_t v, std::uint32_t e) {
     std::uint32_t t = run_tail_[v];
@@ -274,19 +276,19 @@ class RrtX {
   // f(u, e) for every out-neighbour u of v (possible parents): original and unculled running.
   template <class F>
   void for_each_out(std::uint32_t v, F&& f) const {
-    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edge_b_[e], e);
+    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edges_[e].b, e);
     for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
       for (std::uint32_t i = 0; i < pool_[b].count; ++i) {
         const std::uint32_t e = pool_[b].edge[i];
-        if (!culled_[e]) f(edge_a_[e], e);
+        if (!edges_[e].culled) f(edges_[e].a, e);
       }
   }
   // f(u, e) for every in-neighbour u of v (possible children): original and running.
   template <class F>
   void for_each_in(std::uint32_t v, F&& f) const {
-    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edge_b_[e], e);
+    for (std::uint32_t e = orig_begin_[v]; e < orig_end_[v]; ++e) f(edges_[e].b, e);
     for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
-      for (std::uint32_t i = 0; i < pool_[b].count; ++i) f(edge_a_[pool_[b].edge[i]], pool_[b].edge[i]);
+      for (std::uint32_t i = 0; i < pool_[b].count; ++i) f(edges_[pool_[b].edge[i]].a, pool_[b].edge[i]);
   }
 
   // Running out-neighbours beyond the current radius stop being parent candidates.
@@ -294,7 +296,7 @@ class RrtX {
     for (std::uint32_t b = run_head_[v]; b != none; b = pool_[b].next)
       for (std::uint32_t i = 0; i < pool_[b].count; ++i) {
         const std::uint32_t e = pool_[b].edge[i];
-        if (!culled_[e] && edge_len_[e] > cull_radius_ && parent_edge_[v] != e) culled_[e] = 1;
+        if (!edges_[e].culled && edges_[e].len > cull_radius_ && parent_edge_[v] != e) edges_[e].culled = 1;
       }
   }
 
@@ -415,14 +417,9 @@ class RrtX {
     const std::uint32_t v = add_vertex(x);
     for (std::size_t i = 0; i < near_.size(); ++i) {
       if (!valid_[i]) continue;
-      const auto e = static_cast<std::uint32_t>(edge_a_.size());
+      const auto e = static_cast<std::uint32_t>(edges_.size());
       const double len = std::sqrt(near_[i].squared_distance);
-      edge_a_.push_back(v);
-      edge_b_.push_back(near_[i].id);
-      edge_len_.push_back(len);
-      blocked_.push_back(0);
-      culled_.push_back(0);
-      stamp_.push_back(0);
+      edges_.push_back({v, near_[i].id, 0, 0, 0, len});
       max_edge_ = std::max(max_edge_, len);
       add_running(near_[i].id, e);
       if (i == parent_at) {
@@ -430,7 +427,7 @@ class RrtX {
         make_parent(v, near_[i].id, e);
       }
     }
-    orig_end_[v] = static_cast<std::uint32_t>(edge_a_.size());
+    orig_end_[v] = static_cast<std::uint32_t>(edges_.size());
     return v;
   }
 
@@ -525,20 +522,20 @@ class RrtX {
         if (same == known_.size() || !contains(known_, same, current_[i])) region(current_[i]);
       std::swap(known_, current_);
     }
-    if (edge_a_.empty()) return;
+    if (edges_.empty()) return;
     if (++epoch_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      for (std::size_t e = 0; e < edges_.size(); ++e) edges_[e].stamp = 0;
       epoch_ = 1;
     }
     const auto recheck = [&](std::uint32_t e) {
-      stamp_[e] = epoch_;
+      edges_[e].stamp = epoch_;
       ++rechecked_;
-      const bool free = checker.motion_valid(state_[edge_a_[e]], state_[edge_b_[e]]);
-      if (free && blocked_[e]) now_free_.push_back(e);
-      if (!free && !blocked_[e]) now_blocked_.push_back(e);
+      const bool free = checker.motion_valid(state_[edges_[e].a], state_[edges_[e].b]);
+      if (free && edges_[e].blocked) now_free_.push_back(e);
+      if (!free && !edges_[e].blocked) now_blocked_.push_back(e);
     };
     if (everything) {
-      for (std::uint32_t e = 0; e < edge_a_.size(); ++e) recheck(e);
+      for (std::uint32_t e = 0; e < edges_.size(); ++e) recheck(e);
       return;
     }
     for (const Box<D>& box : regions_) {
@@ -550,9 +547,9 @@ class RrtX {
       for (const auto& nb : candidates_) {
         const std::uint32_t a = nb.id;
         for (std::uint32_t e = orig_begin_[a]; e < orig_end_[a]; ++e) {
-          if (stamp_[e] == epoch_) continue;
+          if (edges_[e].stamp == epoch_) continue;
           const Vec<D>& p = state_[a];
-          const Vec<D>& q = state_[edge_b_[e]];
+          const Vec<D>& q = state_[edges_[e].b];
           bool meets = true;
           for (int i = 0; i < D && meets; ++i)
             meets = std::min(p[i], q[i]) <= box.hi[i] && std::max(p[i], q[i]) >= box.lo[i];
@@ -566,8 +563,8 @@ class RrtX {
   void apply_changes() {
     orphans_.clear();
     for (const std::uint32_t e : now_blocked_) {
-      blocked_[e] = 1;
-      for (const std::uint32_t v : {edge_a_[e], edge_b_[e]})
+      edges_[e].blocked = 1;
+      for (const std::uint32_t v : {edges_[e].a, edges_[e].b})
         if (parent_edge_[v] == e && !orphan_[v]) {
           orphan_[v] = 1;
           queue_remove(v);
@@ -576,8 +573,8 @@ class RrtX {
     }
     if (!orphans_.empty()) propagate_descendants();
     for (const std::uint32_t e : now_free_) {
-      blocked_[e] = 0;
-      for (const std::uint32_t v : {edge_a_[e], edge_b_[e]}) {
+      edges_[e].blocked = 0;
+      for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
         update_lmc(v);
         if (lmc_[v] != g_[v]) verify_queue(v);
       }
@@ -665,11 +662,10 @@ class RrtX {
   std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_, heap_pos_;
   std::vector<std::uint8_t> orphan_;
   KdTree<D> index_;
-  // Edges.
-  std::vector<std::uint32_t> edge_a_, edge_b_, stamp_;
-  std::vector<double> edge_len_;
-  std::vector<std::uint8_t> blocked_, culled_;
-  std::vector<RunBlock> pool_;
+  // Edges and running neighbour blocks: millions at large budgets, so chunked (growth copies
+  // nothing).
+  ChunkedVector<Edge> edges_;
+  ChunkedVector<RunBlock> pool_;
   double max_edge_ = 0.0;
   // The queue.
   std::vector<HeapEntry> heap_;
