@@ -222,7 +222,7 @@ class RrtX {
     bounds_ = problem.space.bounds();
     space_measure_ = 1.0;
     for (int i = 0; i < D; ++i) space_measure_ *= bounds_.hi[i] - bounds_.lo[i];
-    for (auto* a : {&g_, &lmc_}) a->clear();
+    for (auto* a : {&g_, &lmc_, &orig_reach_}) a->clear();
     for (auto* a : {&parent_, &parent_edge_, &first_child_, &next_sibling_, &orig_begin_,
                     &orig_end_, &run_head_, &run_tail_, &heap_pos_})
       a->clear();
@@ -250,6 +250,7 @@ class RrtX {
     const auto e = static_cast<std::uint32_t>(edges_.size());
     orig_begin_.push_back(e);
     orig_end_.push_back(e);
+    orig_reach_.push_back(0.0);
     run_head_.push_back(none);
     run_tail_.push_back(none);
     heap_pos_.push_back(none);
@@ -415,12 +416,14 @@ class RrtX {
     }
     if (parent_at == none && !force) return none;
     const std::uint32_t v = add_vertex(x);
+    double reach = 0.0;  // its longest original edge
     for (std::size_t i = 0; i < near_.size(); ++i) {
       if (!valid_[i]) continue;
       const auto e = static_cast<std::uint32_t>(edges_.size());
       const double len = std::sqrt(near_[i].squared_distance);
       edges_.push_back({v, near_[i].id, 0, 0, 0, len});
       max_edge_ = std::max(max_edge_, len);
+      reach = std::max(reach, len);
       add_running(near_[i].id, e);
       if (i == parent_at) {
         lmc_[v] = best;
@@ -428,6 +431,7 @@ class RrtX {
       }
     }
     orig_end_[v] = static_cast<std::uint32_t>(edges_.size());
+    orig_reach_[v] = reach;
     return v;
   }
 
@@ -546,6 +550,12 @@ class RrtX {
       index_.within(c, reach, candidates_);
       for (const auto& nb : candidates_) {
         const std::uint32_t a = nb.id;
+        double gap = 0.0;  // squared distance from a to the box: no shorter edge reaches it
+        for (int i = 0; i < D; ++i) {
+          const double d = std::max({box.lo[i] - state_[a][i], 0.0, state_[a][i] - box.hi[i]});
+          gap += d * d;
+        }
+        if (gap > orig_reach_[a] * orig_reach_[a]) continue;
         for (std::uint32_t e = orig_begin_[a]; e < orig_end_[a]; ++e) {
           if (edges_[e].stamp == epoch_) continue;
           const Vec<D>& p = state_[a];
@@ -657,7 +667,7 @@ class RrtX {
 
   // Vertices.
   std::vector<Vec<D>> state_;
-  std::vector<double> g_, lmc_;
+  std::vector<double> g_, lmc_, orig_reach_;  // orig_reach_: longest original edge
   std::vector<std::uint32_t> parent_, parent_edge_, first_child_, next_sibling_;
   std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_, heap_pos_;
   std::vector<std::uint8_t> orphan_;
