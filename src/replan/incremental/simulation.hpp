@@ -2,7 +2,8 @@
 // The incremental planning loop of the seed paper (Algorithm 1). The robot knows the obstacles
 // inside the union of the sensor discs B(r_s, x_j) centred at its replanning points (only
 // those sensed within the retrospective horizon tau of robot time); unsensed space is free.
-// Each query plans from x_i to the goal with a fresh (cleared) planner and the budget; the
+// Each query plans from x_i to the goal with a fresh (cleared) planner and the budget (RRT^X
+// alone keeps its graph between the queries of a run: begin_run() starts each run); the
 // robot follows the path until it first leaves B(r_s, x_i) or reaches the goal, senses there,
 // and plans again. A failed query fails the run; so does reaching the query cap.
 #include <cstdint>
