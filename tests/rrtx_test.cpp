@@ -3,6 +3,7 @@
 // a static world it converges to a closed-form optimum like RRT*.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -354,6 +355,74 @@ TEST(RrtX, ReportsInvalidEndpoints) {
   EXPECT_EQ(rrtx.solve({EuclideanSpace<2>(view.bounds()), {-0.6, 0.0}, {0.1, 0.1}}, view,
                        Deadline::never(), rng).status,
             PlanStatus::invalid_goal);
+}
+
+// A checker that lists no pieces (here 3-D balls that appear and vanish between queries):
+// RRT^X rechecks every edge at each query. Motions are checked exactly (closest point).
+struct Balls3 {
+  struct Ball {
+    Vec<3> centre;
+    double radius;
+  };
+  std::vector<Ball> balls;
+  bool state_valid(const Vec<3>& p) const {
+    for (const auto& b : balls)
+      if (squared_distance(p, b.centre) <= b.radius * b.radius) return false;
+    return true;
+  }
+  bool motion_valid(const Vec<3>& a, const Vec<3>& b) const {
+    const Vec<3> d = b - a;
+    const double dd = squared_norm(d);
+    for (const auto& o : balls) {
+      const double t = dd > 0 ? std::clamp(dot(o.centre - a, d) / dd, 0.0, 1.0) : 0.0;
+      if (squared_distance(a + d * t, o.centre) <= o.radius * o.radius) return false;
+    }
+    return true;
+  }
+};
+
+TEST(RrtX, AnyCheckerAnyDimensionObstaclesAppearAndVanish) {
+  Box<3> bounds{{-1, -1, -1}, {1, 1, 1}};
+  const Problem<3> problem{EuclideanSpace<3>(bounds), {-0.8, 0, 0}, {0.8, 0, 0}};
+  Balls3 world{{{{0, 0, 0}, 0.3}}};
+  RrtX<3, Balls3> rrtx(capped(600));
+  Rng rng(5);
+  const auto check = [&](const PlanResult<3>& r) {
+    ASSERT_TRUE(r.solved());
+    EXPECT_EQ(r.path.front(), problem.start);
+    EXPECT_EQ(r.path.back(), problem.goal);
+    for (std::size_t i = 1; i < r.path.size(); ++i)  // independent: dense points
+      for (int k = 0; k <= 200; ++k)
+        EXPECT_TRUE(world.state_valid(lerp(r.path[i - 1], r.path[i], k / 200.0)));
+    std::size_t wrong = 0, cost_errors = 0;
+    for (std::uint32_t e = 0; e < rrtx.edge_count(); ++e)
+      if (rrtx.edge_blocked(e) == world.motion_valid(rrtx.state(rrtx.edge_a(e)), rrtx.state(rrtx.edge_b(e))))
+        ++wrong;
+    for (std::uint32_t v = 0; v < rrtx.size(); ++v) {
+      const std::uint32_t p = rrtx.parent(v);
+      if (p == RrtX<3, Balls3>::none) continue;
+      const double d = distance(rrtx.state(v), rrtx.state(p));
+      if (rrtx.lmc(v) < d + rrtx.lmc(p) - kTol) ++cost_errors;
+      if (!rrtx.queued(p) && rrtx.lmc(v) > d + rrtx.lmc(p) + kTol) ++cost_errors;
+      if (!world.motion_valid(rrtx.state(v), rrtx.state(p))) ++cost_errors;
+    }
+    EXPECT_EQ(wrong, 0u);
+    EXPECT_EQ(cost_errors, 0u);
+  };
+  const PlanResult<3> first = rrtx.solve(problem, world, Deadline::never(), rng);
+  check(first);
+  ASSERT_GE(first.path.size(), 3u);
+  // A ball appears on the first path (away from start and goal): the path must change.
+  world.balls.push_back({first.path[first.path.size() / 2], 0.12});
+  ASSERT_TRUE(world.state_valid(problem.start) && world.state_valid(problem.goal));
+  const PlanResult<3> second = rrtx.solve(problem, world, Deadline::never(), rng);
+  check(second);
+  EXPECT_GT(rrtx.last_rechecked_edges(), 0u);
+  // It vanishes again: freed edges come back.
+  world.balls.pop_back();
+  const PlanResult<3> third = rrtx.solve(problem, world, Deadline::never(), rng);
+  check(third);
+  EXPECT_LE(third.cost, second.cost + 1e-9);
 }
 
 TEST(RrtX, CatalogEntries) {
