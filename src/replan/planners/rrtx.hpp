@@ -152,8 +152,8 @@ class RrtX {
       note_solution(result, clock, best);
     }
     if (best < inf) {
-      extract_path(result.path);  // later rewiring may have shortened it
-      result.cost = path_length(result.path);
+      if (extract_path(final_path_)) std::swap(result.path, final_path_);  // rewiring since
+      result.cost = path_length(result.path);                             // the last record
       result.status = PlanStatus::solved;
     } else {
       result.status = params_.max_iterations != 0 && result.iterations >= params_.max_iterations
@@ -689,6 +689,7 @@ class RrtX {
   // Scratch.
   std::vector<typename KdTree<D>::Neighbour> near_, candidates_;
   std::vector<std::uint8_t> valid_;
+  Path<D> final_path_;
 };
 
 }  // namespace replan
