@@ -30,8 +30,8 @@ replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
 replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
                  run --world wall-gap --planner rrt-connect --budget -1)
 replan_cli_error(unknown_planner
-                 "^replan: error: unknown planner 'rrt-starr' \\(known: rrt-connect rrt-connect-smoothed rrt-star [^)]*\\)$"
-                 run --world wall-gap --planner rrt-starr)
+                 "^replan: error: unknown planner 'rrt-magic' \\(known: rrt-connect rrt-connect-smoothed rrt-star .*rrtx rrtx-initial oracle\\)$"
+                 run --world wall-gap --planner rrt-magic)
 replan_cli_error(asao_bad_parameter
                  "^replan: error: planner 'eit-star': parameter 'repair_factor' = 0.5 is out of range"
                  run --world wall-gap --planner eit-star --param repair_factor=0.5)
@@ -93,3 +93,13 @@ replan_cli_error(experiment_bad_shard "^replan: error: option '--shard': '0/4' m
 replan_cli_error(experiment_report_no_db "^replan: error: results database '[^']*no_such\\.sqlite': no such file$"
                  experiment report ${REPLAN_TEST_DATA}/no_such.sqlite --out unused)
 replan_cli_error(experiment_unknown_subcommand "^replan: error: experiment: unknown subcommand 'fly'" experiment fly)
+# RRT^X runs from the command line, full and initial, with a parameter; the trace records the
+# uncounted change-detection time of every query.
+foreach(planner rrtx rrtx-initial)
+  set(trace ${CMAKE_CURRENT_BINARY_DIR}/cli_run_${planner}.trace.json)
+  add_test(NAME cli.run_${planner}
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>run$<SEMICOLON>--world$<SEMICOLON>wall-gap$<SEMICOLON>--planner$<SEMICOLON>${planner}$<SEMICOLON>--runs$<SEMICOLON>3$<SEMICOLON>--budget$<SEMICOLON>0.001$<SEMICOLON>--param$<SEMICOLON>epsilon=0.01$<SEMICOLON>--quiet$<SEMICOLON>--trace$<SEMICOLON>${trace}"
+                   "-DREGEX=^wall-gap [|] RRT\\^X[^|]* [|] budget 0.001 s [|] 3 runs [|] success"
+                   -DFILE=${trace} "-DFILE_REGEX=\"uncounted_time\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+endforeach()

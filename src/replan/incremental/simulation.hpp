@@ -2,7 +2,8 @@
 // The incremental planning loop of the seed paper (Algorithm 1). The robot knows the obstacles
 // inside the union of the sensor discs B(r_s, x_j) centred at its replanning points (only
 // those sensed within the retrospective horizon tau of robot time); unsensed space is free.
-// Each query plans from x_i to the goal with a fresh (cleared) planner and the budget; the
+// Each query plans from x_i to the goal with a fresh (cleared) planner and the budget (RRT^X
+// alone keeps its graph between the queries of a run: begin_run() starts each run); the
 // robot follows the path until it first leaves B(r_s, x_i) or reaches the goal, senses there,
 // and plans again. A failed query fails the run; so does reaching the query cap.
 #include <cstdint>
@@ -33,7 +34,8 @@ struct QueryRecord {
   double robot_time = 0.0;      // robot time when the query was posed
   int first_sensed_query = 0;   // the sensed area is the discs of queries [first, index]
   std::size_t sensed_pieces = 0;
-  double planning_time = 0.0;   // wall time of the planner call, seconds
+  double planning_time = 0.0;   // wall time of the planner call, seconds, less uncounted_time
+  double uncounted_time = 0.0;  // planner time the budget does not count (RRT^X change detection)
   double overrun = 0.0;         // planning_time - budget when positive
   PlanStatus status = PlanStatus::timeout;
   std::uint64_t iterations = 0;
