@@ -16,6 +16,8 @@ option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # Dependencies: Debian packages only (scripts/install-deps.sh installs them).
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)   # URDF and SRDF robot models
+find_package(yaml-cpp REQUIRED)   # MoveIt planning-scene YAML
 
 # Version recorded with every result: project version plus the git commit, when known.
 set(REPLAN_VERSION_STRING "${PROJECT_VERSION}")
@@ -53,7 +55,8 @@ target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
                                          $<INSTALL_INTERFACE:include>)
 target_compile_features(replan PUBLIC cxx_std_20)
 target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
-                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus)
+                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus
+                      tinyxml2::tinyxml2 yaml-cpp)
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 

@@ -11,6 +11,9 @@ packages=(
   libbenchmark-dev       # microbenchmarks
   libtomlplusplus-dev    # world files (TOML)
   nlohmann-json3-dev     # trace and summary files (JSON)
+  libtinyxml2-dev        # robot models (URDF, SRDF)
+  libyaml-cpp-dev        # MoveIt planning scenes (YAML)
+  libeigen3-dev          # independent forward-kinematics reference in the arm tests
 )
 
 missing=()

@@ -1,0 +1,198 @@
+#pragma once
+// The arm's motion validator: a SphereRobot against a CollisionEnvironment, W configurations
+// per SIMD block. Per block: forward kinematics of all lanes, then per link its bounding
+// sphere against each obstacle (nearest first) before the link's own spheres, the point
+// cloud through CAPT, and the SRDF's self-collision pairs (bounding spheres first); the first
+// colliding lane ends the check. Motions are checked as a rake: the W lanes start spread
+// evenly along the whole edge and step together. Satisfies MotionValidator<D>
+// (planners/problem.hpp) and allocates nothing per call.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "replan/collision/environment.hpp"
+#include "replan/core/error.hpp"
+#include "replan/geometry/vec.hpp"
+#include "replan/robots/sphere_robot.hpp"
+
+namespace replan {
+
+struct ArmCheckerParams {
+  double resolution = 32.0;      // motion checks per unit of configuration-space distance
+  bool self_collision = true;    // check the robot's self-collision pairs
+};
+
+template <int D, int W = simd::kNativeLanes>
+class ArmChecker {
+ public:
+  using F = simd::F<W>;
+  using Block = ConfigBlock<W>;
+  static constexpr int lanes = W;
+
+  ArmChecker(const RobotModel& model, const Scene& scene, ArmCheckerParams params = {})
+      : robot_(model), params_(params) {
+    if (model.dof() != D)
+      throw Error("robot '" + model.name + "' has " + std::to_string(model.dof()) + " movable joints, the checker " +
+                  std::to_string(D));
+    if (!(params.resolution > 0.0) || !std::isfinite(params.resolution))
+      throw Error("arm checker: parameter 'resolution' must be positive and finite");
+    env_ = CollisionEnvironment(scene, robot_.min_radius, robot_.max_radius);
+  }
+
+  const SphereRobot& robot() const { return robot_; }
+  const CollisionEnvironment& environment() const { return env_; }
+  const ArmCheckerParams& params() const { return params_; }
+
+  bool in_limits(const Vec<D>& q) const {
+    for (int j = 0; j < D; ++j)
+      if (!(q[j] >= robot_.lower[static_cast<std::size_t>(j)] && q[j] <= robot_.upper[static_cast<std::size_t>(j)]))
+        return false;
+    return true;
+  }
+
+  // Within the joint limits and free of collision.
+  bool state_valid(const Vec<D>& q) const {
+    if (!in_limits(q)) return false;
+    Block b;
+    for (int j = 0; j < D; ++j) b.q[j] = simd::broadcast<W>(static_cast<float>(q[j]));
+    return !block_collides(b);
+  }
+
+  // Both ends within the limits (so is the whole segment) and every rake point free: points
+  // t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1).
+  bool motion_valid(const Vec<D>& a, const Vec<D>& b) const {
+    if (!in_limits(a) || !in_limits(b)) return false;
+    const double len = distance(a, b);
+    const double steps = std::ceil(len * params_.resolution);
+    const int n = std::max(1, steps > 1e9 ? 1000000000 : static_cast<int>(steps));
+    const int per_lane = (n + 1 + W - 1) / W;  // points each lane visits
+    const F lane_start = simd::iota<W>() * static_cast<float>(per_lane);
+    const F last = simd::broadcast<W>(static_cast<float>(n));
+    const float inv_n = 1.0f / static_cast<float>(n);
+    float base[D], delta[D];
+    for (int j = 0; j < D; ++j) {
+      base[j] = static_cast<float>(a[j]);
+      delta[j] = static_cast<float>(b[j] - a[j]);
+    }
+    for (int s = 0; s < per_lane; ++s) {
+      const F k = simd::min<W>(lane_start + static_cast<float>(s), last);
+      const F t = k * inv_n;
+      Block blk;
+      for (int j = 0; j < D; ++j) blk.q[j] = base[j] + t * delta[j];
+      if (block_collides(blk)) return false;
+    }
+    return true;
+  }
+
+  // Block level: does any lane collide (joint limits not checked)?
+  bool block_collides(const Block& q) const { return check<true>(q) != 0; }
+  // Block level: one bit per colliding lane.
+  std::uint32_t block_collision_mask(const Block& q) const { return check<false>(q); }
+
+  static void set_lane(Block& b, int lane, const Vec<D>& q) {
+    for (int j = 0; j < D; ++j) b.q[j][lane] = static_cast<float>(q[j]);
+  }
+
+ private:
+  struct Workspace {
+    BodyFrames<W> frames;
+    F sx[kMaxArmSpheres], sy[kMaxArmSpheres], sz[kMaxArmSpheres];
+    bool done[kMaxArmLinks];
+  };
+
+  void link_spheres(Workspace& ws, int l) const {
+    if (ws.done[l]) return;
+    const SphereRobot::Link& link = robot_.links[static_cast<std::size_t>(l)];
+    for (int i = link.first; i < link.first + link.count; ++i) {
+      const SphereRobot::Sphere& s = robot_.spheres[static_cast<std::size_t>(i)];
+      const float v[3] = {s.x, s.y, s.z};
+      body_point<W>(ws.frames, link.body, v, ws.sx[i], ws.sy[i], ws.sz[i]);
+    }
+    ws.done[l] = true;
+  }
+
+  // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
+  template <bool kAny>
+  std::uint32_t check(const Block& q) const {
+    constexpr std::uint32_t kAll = simd::all_bits<W>();
+    Workspace ws;
+    forward_kinematics<W>(robot_, q, ws.frames);
+    const int nlinks = static_cast<int>(robot_.links.size());
+    std::fill(ws.done, ws.done + nlinks, false);
+    std::uint32_t hit = 0;
+    const auto& obstacles = env_.obstacles();
+    const Capt* cloud = env_.cloud();
+
+    for (int l = 0; l < nlinks; ++l) {
+      const SphereRobot::Link& link = robot_.links[static_cast<std::size_t>(l)];
+      F bx, by, bz;
+      body_point<W>(ws.frames, link.body, link.bc, bx, by, bz);
+      const F br = simd::broadcast<W>(link.br);
+      for (const PackedObstacle& o : obstacles) {
+        std::uint32_t near = simd::bits<W>(sphere_hits<W>(o, bx, by, bz, br)) & ~hit;
+        if (near == 0) continue;
+        link_spheres(ws, l);
+        for (int i = link.first; i < link.first + link.count; ++i) {
+          const F r = simd::broadcast<W>(robot_.spheres[static_cast<std::size_t>(i)].r);
+          const std::uint32_t h = simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r)) & near;
+          if (h == 0) continue;
+          if constexpr (kAny) return h;
+          hit |= h;
+          near &= ~h;
+          if (hit == kAll) return hit;
+          if (near == 0) break;
+        }
+      }
+      if (cloud != nullptr) {
+        link_spheres(ws, l);
+        for (int i = link.first; i < link.first + link.count; ++i) {
+          const float r = robot_.spheres[static_cast<std::size_t>(i)].r;
+          for (int lane = 0; lane < W; ++lane) {
+            if (hit & (1u << lane)) continue;
+            if (cloud->collides(ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r)) {
+              if constexpr (kAny) return 1u << lane;
+              hit |= 1u << lane;
+            }
+          }
+          if (hit == kAll) return hit;
+        }
+      }
+    }
+
+    if (!params_.self_collision) return hit;
+    for (const auto& [la, lb] : robot_.self_pairs) {
+      const SphereRobot::Link& a = robot_.links[static_cast<std::size_t>(la)];
+      const SphereRobot::Link& b = robot_.links[static_cast<std::size_t>(lb)];
+      F ax, ay, az, bx, by, bz;
+      body_point<W>(ws.frames, a.body, a.bc, ax, ay, az);
+      body_point<W>(ws.frames, b.body, b.bc, bx, by, bz);
+      const F dx = ax - bx, dy = ay - by, dz = az - bz;
+      const float rr = a.br + b.br;
+      std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
+      if (near == 0) continue;
+      link_spheres(ws, la);
+      link_spheres(ws, lb);
+      for (int i = a.first; i < a.first + a.count && near != 0; ++i) {
+        const float ri = robot_.spheres[static_cast<std::size_t>(i)].r;
+        for (int k = b.first; k < b.first + b.count; ++k) {
+          const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
+          const float s = ri + robot_.spheres[static_cast<std::size_t>(k)].r;
+          const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= s * s) & near;
+          if (h == 0) continue;
+          if constexpr (kAny) return h;
+          hit |= h;
+          near &= ~h;
+          if (hit == kAll) return hit;
+          if (near == 0) break;
+        }
+      }
+    }
+    return hit;
+  }
+
+  SphereRobot robot_;
+  CollisionEnvironment env_;
+  ArmCheckerParams params_;
+};
+
+}  // namespace replan
