@@ -3,3 +3,4 @@ file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_b
 add_executable(replan_bench ${REPLAN_BENCH_SOURCES})
 target_link_libraries(replan_bench PRIVATE replan::replan replan_warnings benchmark::benchmark
                       benchmark::benchmark_main)
+target_compile_definitions(replan_bench PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -107,7 +107,12 @@ class ReferenceRobot {
   // World centres of every sphere, in URDF document order.
   std::vector<Eigen::Vector3d> centres(const std::map<std::string, double>& q) const {
     std::vector<Eigen::Vector3d> out;
-    for (const auto& s : spheres_) out.push_back(link_pose(s.link, q) * s.centre);
+    std::map<std::string, Eigen::Isometry3d> poses;
+    for (const auto& s : spheres_) {
+      auto it = poses.find(s.link);
+      if (it == poses.end()) it = poses.emplace(s.link, link_pose(s.link, q)).first;
+      out.push_back(it->second * s.centre);
+    }
     return out;
   }
 
@@ -128,6 +133,12 @@ class ReferenceRobot {
   double clearance(const std::map<std::string, double>& q, const Scene& scene, bool self) const {
     const auto c = centres(q);
     double best = 1e300;
+    if (self && checked_.empty()) {
+      checked_.assign(spheres_.size() * spheres_.size(), 0);
+      for (std::size_t i = 0; i < spheres_.size(); ++i)
+        for (std::size_t k = 0; k < spheres_.size(); ++k)
+          checked_[i * spheres_.size() + k] = pair_checked(spheres_[i].link, spheres_[k].link);
+    }
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
       const Vec3 p{{c[i].x(), c[i].y(), c[i].z()}};
       const double r = spheres_[i].radius;
@@ -139,7 +150,7 @@ class ReferenceRobot {
       for (const auto& o : scene.points) consider(std::pow(std::max(0.0, distance(p, o) - scene.point_radius), 2));
       if (!self) continue;
       for (std::size_t k = i + 1; k < spheres_.size(); ++k)
-        if (pair_checked(spheres_[i].link, spheres_[k].link))
+        if (checked_[i * spheres_.size() + k])
           best = std::min(best, (c[i] - c[k]).norm() - r - spheres_[k].radius);
     }
     return best;
@@ -173,6 +184,7 @@ class ReferenceRobot {
   std::vector<Joint> joints_;
   std::map<std::string, std::size_t> parent_joint_;
   std::set<std::pair<std::string, std::string>> disabled_;
+  mutable std::vector<char> checked_;  // sphere pair i, k checked for self collision
 };
 
 }  // namespace replan::test

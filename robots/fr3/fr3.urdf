@@ -42,8 +42,6 @@
     <collision><origin xyz="0 0.04 -0.16"/><geometry><sphere radius="0.055"/></geometry></collision>
     <collision><origin xyz="0 0.05 -0.1"/><geometry><sphere radius="0.05"/></geometry></collision>
     <collision><origin xyz="0 0.06 -0.05"/><geometry><sphere radius="0.045"/></geometry></collision>
-    <collision><origin xyz="0 0.015 -0.02"/><geometry><sphere radius="0.058"/></geometry></collision>
-    <collision><origin xyz="0 0 0.04"/><geometry><sphere radius="0.055"/></geometry></collision>
   </link>
   <link name="fr3_link6">
     <collision><origin xyz="0 0 -0.01"/><geometry><sphere radius="0.065"/></geometry></collision>
@@ -52,7 +50,7 @@
     <collision><origin xyz="0.088 0.03 0"/><geometry><sphere radius="0.058"/></geometry></collision>
   </link>
   <link name="fr3_link7">
-    <collision><origin xyz="0 0 0"/><geometry><sphere radius="0.055"/></geometry></collision>
+    <collision><origin xyz="0 0 0.02"/><geometry><sphere radius="0.045"/></geometry></collision>
     <collision><origin xyz="0 0 0.06"/><geometry><sphere radius="0.05"/></geometry></collision>
     <collision><origin xyz="0.035 0.035 0.075"/><geometry><sphere radius="0.035"/></geometry></collision>
   </link>

@@ -75,7 +75,7 @@ inline F<W> max(F<W> a, F<W> b) {
 template <int W>
 inline F<W> sqrt(F<W> v) {
 #if defined(__AVX512F__)
-  if constexpr (W == 16) return reinterpret_cast<F<W>>(_mm512_sqrt_ps(reinterpret_cast<__m512>(v)));
+  if constexpr (W == 16) return reinterpret_cast<F<W>>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));  // (maskz: no gcc 12 false warning)
 #endif
 #if defined(__AVX__)
   if constexpr (W == 8) return reinterpret_cast<F<W>>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));

@@ -1,0 +1,180 @@
+// Arm collision checking: FK + full check of one SIMD block of Panda configurations against a
+// MotionBenchMaker scene, CAPT build on ~3.6k points, CAPT query per sphere. Uses the shared
+// Panda model and MBM scenes (../shared, REPLAN_SHARED_DIR); skips when they are absent.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "replan/collision/arm_checker.hpp"
+#include "replan/collision/point_cloud.hpp"
+#include "replan/collision/scene_yaml.hpp"
+#include "replan/core/random.hpp"
+
+namespace replan {
+namespace {
+
+std::string shared(const std::string& rel) {
+  namespace fs = std::filesystem;
+  std::string dir;
+  if (const char* e = std::getenv("REPLAN_SHARED_DIR")) dir = e;
+  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared")) dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
+  else dir = "/work/shared";
+  const std::string p = dir + "/" + rel;
+  return fs::exists(p) ? p : "";
+}
+
+struct PandaScene {
+  RobotModel model;
+  Scene scene;
+  bool ok = false;
+};
+
+const PandaScene& panda_scene() {
+  static const PandaScene s = [] {
+    PandaScene p;
+    const std::string urdf = shared("robots/panda/panda_spherized.urdf");
+    const std::string srdf = shared("robots/panda/panda.srdf");
+    const std::string yaml = shared("mbm/panda/table_pick/scene0001.yaml");
+    if (urdf.empty() || srdf.empty() || yaml.empty()) return p;
+    p.model = load_robot(urdf, srdf);
+    p.scene = load_moveit_scene(yaml);
+    p.ok = true;
+    return p;
+  }();
+  return s;
+}
+
+Vec<7> random_q(const RobotModel& m, Rng& rng) {
+  Vec<7> q;
+  for (int j = 0; j < 7; ++j) q[j] = rng.uniform(m.joints[static_cast<std::size_t>(j)].lower, m.joints[static_cast<std::size_t>(j)].upper);
+  return q;
+}
+
+// mode 0: random configurations (early exit as in planning); 1: collision-free
+// configurations only, so every check runs to the end.
+template <int W>
+void BM_ArmBlock(benchmark::State& state) {
+  const PandaScene& ps = panda_scene();
+  if (!ps.ok) {
+    state.SkipWithError("shared Panda model or MBM scene not found");
+    return;
+  }
+  const bool free_only = state.range(0) == 1;
+  ArmChecker<7, W> checker(ps.model, ps.scene);
+  Rng rng(1);
+  std::vector<ConfigBlock<W>> blocks(64);
+  for (auto& b : blocks)
+    for (int lane = 0; lane < W; ++lane) {
+      Vec<7> q = random_q(ps.model, rng);
+      while (free_only && !checker.state_valid(q)) q = random_q(ps.model, rng);
+      ArmChecker<7, W>::set_lane(b, lane, q);
+    }
+  std::size_t i = 0, colliding = 0;
+  for (auto _ : state) {
+    const bool c = checker.block_collides(blocks[i]);
+    colliding += c;
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) % blocks.size();
+  }
+  state.counters["lanes"] = W;
+  // Seconds per 8 configurations (the peers' block size), whatever the lane count.
+  state.counters["per_8_configs"] = benchmark::Counter(static_cast<double>(state.iterations()) * W / 8.0,
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["colliding_fraction"] = static_cast<double>(colliding) / static_cast<double>(state.iterations());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * W);
+}
+BENCHMARK_TEMPLATE(BM_ArmBlock, 1)->ArgName("free_only")->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_ArmBlock, 8)->ArgName("free_only")->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_ArmBlock, 16)->ArgName("free_only")->Arg(0)->Arg(1);
+
+template <int W>
+void BM_ArmFkBlock(benchmark::State& state) {
+  const PandaScene& ps = panda_scene();
+  if (!ps.ok) {
+    state.SkipWithError("shared Panda model not found");
+    return;
+  }
+  const SphereRobot robot(ps.model);
+  Rng rng(2);
+  ConfigBlock<W> b;
+  for (int lane = 0; lane < W; ++lane) ArmChecker<7, W>::set_lane(b, lane, random_q(ps.model, rng));
+  BodyFrames<W> f;
+  std::vector<simd::F<W>> x(robot.spheres.size()), y(x.size()), z(x.size());
+  for (auto _ : state) {
+    forward_kinematics<W>(robot, b, f);
+    sphere_centres<W>(robot, f, x.data(), y.data(), z.data());
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * W);
+}
+BENCHMARK_TEMPLATE(BM_ArmFkBlock, 8);
+BENCHMARK_TEMPLATE(BM_ArmFkBlock, 16);
+
+// The scene's surfaces sampled at 1 cm and thinned to a minimum spacing chosen to leave
+// about 3.6k points (the peers' cloud size).
+const std::vector<Vec3>& panda_cloud() {
+  static const std::vector<Vec3> cloud = [] {
+    const PandaScene& ps = panda_scene();
+    if (!ps.ok) return std::vector<Vec3>{};
+    Rng rng(3);
+    const auto raw = sample_scene_surface(ps.scene, 0.01, rng);
+    PointCloudFilter f;
+    f.min_spacing = 0.032;
+    return filter_point_cloud(raw, f);
+  }();
+  return cloud;
+}
+
+void BM_CaptBuild(benchmark::State& state) {
+  const auto& cloud = panda_cloud();
+  if (cloud.empty()) {
+    state.SkipWithError("shared MBM scene not found");
+    return;
+  }
+  const SphereRobot robot(panda_scene().model);
+  std::size_t afforded = 0;
+  for (auto _ : state) {
+    Capt capt(cloud, robot.min_radius, robot.max_radius);
+    afforded = capt.afforded_total();
+    benchmark::DoNotOptimize(afforded);
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+  state.counters["afforded"] = static_cast<double>(afforded);
+}
+BENCHMARK(BM_CaptBuild)->Unit(benchmark::kMillisecond);
+
+void BM_CaptQuery(benchmark::State& state) {
+  const auto& cloud = panda_cloud();
+  if (cloud.empty()) {
+    state.SkipWithError("shared MBM scene not found");
+    return;
+  }
+  const SphereRobot robot(panda_scene().model);
+  const Capt capt(cloud, robot.min_radius, robot.max_radius);
+  // Spheres around the cloud: within its bounding box grown by 10 cm.
+  Vec3 lo = cloud[0], hi = cloud[0];
+  for (const auto& p : cloud)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+  Rng rng(4);
+  std::vector<std::array<float, 4>> q(4096);
+  for (auto& s : q)
+    s = {static_cast<float>(rng.uniform(lo[0] - 0.1, hi[0] + 0.1)), static_cast<float>(rng.uniform(lo[1] - 0.1, hi[1] + 0.1)),
+         static_cast<float>(rng.uniform(lo[2] - 0.1, hi[2] + 0.1)),
+         static_cast<float>(rng.uniform(robot.min_radius, robot.max_radius))};
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const auto& s = q[i];
+    const bool c = capt.collides(s[0], s[1], s[2], s[3]);
+    hits += c;
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & 4095;
+  }
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_CaptQuery);
+
+}  // namespace
+}  // namespace replan

@@ -1,0 +1,126 @@
+// CAPT against brute force on random and near-contact queries: zero false negatives, and a
+// measured false-positive rate. Also the point-cloud filter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "replan/collision/capt.hpp"
+#include "replan/collision/point_cloud.hpp"
+#include "replan/core/error.hpp"
+#include "replan/core/random.hpp"
+
+namespace replan {
+namespace {
+
+bool brute(const std::vector<Vec3>& pts, const Vec3& c, double r, double pr) {
+  for (const auto& p : pts)
+    if (distance(p, c) <= r + pr) return true;
+  return false;
+}
+
+Vec3 unit(Rng& rng) {
+  while (true) {
+    const Vec3 v{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}};
+    const double n = norm(v);
+    if (n > 0.1 && n <= 1.0) return v * (1.0 / n);
+  }
+}
+
+struct Counts {
+  long queries = 0, colliding = 0, false_negative = 0, false_positive = 0;
+};
+
+void run(const std::vector<Vec3>& pts, double r_min, double r_max, double pr, Rng& rng, Counts& k) {
+  const Capt capt(pts, r_min, r_max, pr);
+  Vec3 lo = pts[0], hi = pts[0];
+  for (const auto& p : pts)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+  auto check = [&](const Vec3& c, double r) {
+    // The query is made in float: the brute force judges the same float centre.
+    const Vec3 cf{{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])}};
+    const float rf = static_cast<float>(r);
+    const bool want = brute(pts, cf, rf, pr);
+    const bool got = capt.collides(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), rf);
+    ++k.queries;
+    k.colliding += want;
+    if (want && !got) ++k.false_negative;
+    if (!want && got) ++k.false_positive;
+  };
+  for (int i = 0; i < 4000; ++i) {  // random spheres around the cloud
+    Vec3 c;
+    for (int d = 0; d < 3; ++d) c[d] = rng.uniform(lo[d] - r_max, hi[d] + r_max);
+    check(c, rng.uniform(r_min, r_max));
+  }
+  for (int i = 0; i < 4000; ++i) {  // near contact with a random point: just inside, just outside
+    const Vec3& p = pts[static_cast<std::size_t>(rng.next() % pts.size())];
+    const double r = rng.uniform(r_min, r_max);
+    const double eps = (i % 2 == 0 ? -1.0 : 1.0) * rng.uniform(1e-5, 1e-3);
+    check(p + unit(rng) * (r + pr + eps), r);
+  }
+}
+
+TEST(ArmCapt, MatchesBruteForceWithNoFalseNegatives) {
+  Rng rng(21);
+  Counts k;
+  // A uniform random cloud, a clustered one, a surface cloud, and sizes that are not powers
+  // of two; radius ranges like a robot's.
+  for (int n : {1, 2, 3, 17, 300, 1000, 3600}) {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < n; ++i) pts.push_back(Vec3{{rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0, 1)}});
+    run(pts, 0.01, 0.08, 0.0, rng, k);
+  }
+  std::vector<Vec3> cluster;
+  for (int i = 0; i < 2000; ++i) cluster.push_back(Vec3{{0.3, 0.1, 0.5}} + unit(rng) * rng.uniform(0.0, 0.05));
+  run(cluster, 0.012, 0.08, 0.002, rng, k);
+  Scene s;
+  s.boxes.push_back(BoxObstacle{Vec3{{0.5, 0.0, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.7), Vec3{{0.2, 0.3, 0.01}}});
+  s.cylinders.push_back(CylinderObstacle{Vec3{{0.2, 0.3, 0.4}}, Vec3{{0, 0, 1}}, 0.15, 0.04});
+  const auto surface = filter_point_cloud(sample_scene_surface(s, 0.005, rng), PointCloudFilter{0.02, {}, 0.0, 1e300});
+  run(surface, 0.012, 0.08, 0.0, rng, k);
+  EXPECT_EQ(k.false_negative, 0) << "of " << k.colliding << " colliding queries";
+  EXPECT_GT(k.colliding, k.queries / 10);
+  const double fp_rate = static_cast<double>(k.false_positive) / static_cast<double>(k.queries - k.colliding);
+  ::testing::Test::RecordProperty("false_positive_rate", std::to_string(fp_rate));
+  std::printf("CAPT: %ld queries, %ld colliding, %ld false negatives, %ld false positives (rate %.2e)\n", k.queries,
+              k.colliding, k.false_negative, k.false_positive, fp_rate);
+  // Exact up to float rounding: false positives only for queries within ~1e-6 of contact.
+  EXPECT_LT(fp_rate, 1e-3);
+}
+
+TEST(ArmCapt, EmptyCloudAndBadParameters) {
+  const Capt empty(std::vector<Vec3>{}, 0.01, 0.1);
+  EXPECT_FALSE(empty.collides(0, 0, 0, 0.05f));
+  EXPECT_THROW(Capt({Vec3{}}, 0.2, 0.1), Error);
+  EXPECT_THROW(Capt({Vec3{{0, 0, std::nan("")}}}, 0.01, 0.1), Error);
+}
+
+TEST(ArmPointCloudFilter, SpacingCoverageAndRange) {
+  Rng rng(22);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 3000; ++i) pts.push_back(Vec3{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}});
+  PointCloudFilter f;
+  f.min_spacing = 0.1;
+  f.min_range = 0.2;
+  f.max_range = 0.9;
+  const auto kept = filter_point_cloud(pts, f);
+  ASSERT_FALSE(kept.empty());
+  EXPECT_LT(kept.size(), pts.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const double r = norm(kept[i]);
+    EXPECT_GE(r, 0.2);
+    EXPECT_LE(r, 0.9);
+    for (std::size_t j = i + 1; j < kept.size(); ++j) EXPECT_GE(distance(kept[i], kept[j]), 0.1);
+  }
+  // Every in-range point lies within the spacing of a kept one.
+  for (const auto& p : pts) {
+    const double r = norm(p);
+    if (r < 0.2 || r > 0.9) continue;
+    double best = 1e300;
+    for (const auto& k : kept) best = std::min(best, distance(p, k));
+    EXPECT_LT(best, 0.1);
+  }
+  EXPECT_THROW(filter_point_cloud(pts, PointCloudFilter{-1.0, {}, 0.0, 1.0}), Error);
+}
+
+}  // namespace
+}  // namespace replan
