@@ -62,7 +62,8 @@ void BM_ArmBlock(benchmark::State& state) {
     return;
   }
   const bool free_only = state.range(0) == 1;
-  ArmChecker<7, W> checker(ps.model, ps.scene);
+  const int parts = static_cast<int>(state.range(1));  // 0 all, 1 scene only, 2 self only
+  ArmChecker<7, W> checker(ps.model, parts == 2 ? Scene{} : ps.scene, ArmCheckerParams{32.0, parts != 1});
   Rng rng(1);
   std::vector<ConfigBlock<W>> blocks(64);
   for (auto& b : blocks)
@@ -85,9 +86,12 @@ void BM_ArmBlock(benchmark::State& state) {
   state.counters["colliding_fraction"] = static_cast<double>(colliding) / static_cast<double>(state.iterations());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * W);
 }
-BENCHMARK_TEMPLATE(BM_ArmBlock, 1)->ArgName("free_only")->Arg(0)->Arg(1);
-BENCHMARK_TEMPLATE(BM_ArmBlock, 8)->ArgName("free_only")->Arg(0)->Arg(1);
-BENCHMARK_TEMPLATE(BM_ArmBlock, 16)->ArgName("free_only")->Arg(0)->Arg(1);
+// Args: free_only (0 random, 1 free configurations), parts (0 scene and self collision,
+// 1 scene only, 2 self collision only).
+#define REPLAN_ARM_BLOCK_ARGS ArgNames({"free_only", "parts"})->Args({0, 0})->Args({1, 0})->Args({1, 1})->Args({1, 2})
+BENCHMARK_TEMPLATE(BM_ArmBlock, 1)->REPLAN_ARM_BLOCK_ARGS;
+BENCHMARK_TEMPLATE(BM_ArmBlock, 8)->REPLAN_ARM_BLOCK_ARGS;
+BENCHMARK_TEMPLATE(BM_ArmBlock, 16)->REPLAN_ARM_BLOCK_ARGS;
 
 template <int W>
 void BM_ArmFkBlock(benchmark::State& state) {

@@ -97,6 +97,7 @@ class ArmChecker {
   struct Workspace {
     BodyFrames<W> frames;
     F sx[kMaxArmSpheres], sy[kMaxArmSpheres], sz[kMaxArmSpheres];
+    F bx[kMaxArmLinks], by[kMaxArmLinks], bz[kMaxArmLinks];  // link bounding sphere centres
     bool done[kMaxArmLinks];
   };
 
@@ -125,10 +126,11 @@ class ArmChecker {
 
     for (int l = 0; l < nlinks; ++l) {
       const SphereRobot::Link& link = robot_.links[static_cast<std::size_t>(l)];
-      F bx, by, bz;
-      body_point<W>(ws.frames, link.body, link.bc, bx, by, bz);
+      body_point<W>(ws.frames, link.body, link.bc, ws.bx[l], ws.by[l], ws.bz[l]);
+      const F bx = ws.bx[l], by = ws.by[l], bz = ws.bz[l];
       const F br = simd::broadcast<W>(link.br);
       for (const PackedObstacle& o : obstacles) {
+        if ((simd::bits<W>(sphere_near<W>(o, bx, by, bz, br)) & ~hit) == 0) continue;
         std::uint32_t near = simd::bits<W>(sphere_hits<W>(o, bx, by, bz, br)) & ~hit;
         if (near == 0) continue;
         link_spheres(ws, l);
@@ -163,27 +165,29 @@ class ArmChecker {
     for (const auto& [la, lb] : robot_.self_pairs) {
       const SphereRobot::Link& a = robot_.links[static_cast<std::size_t>(la)];
       const SphereRobot::Link& b = robot_.links[static_cast<std::size_t>(lb)];
-      F ax, ay, az, bx, by, bz;
-      body_point<W>(ws.frames, a.body, a.bc, ax, ay, az);
-      body_point<W>(ws.frames, b.body, b.bc, bx, by, bz);
-      const F dx = ax - bx, dy = ay - by, dz = az - bz;
+      const F dx = ws.bx[la] - ws.bx[lb], dy = ws.by[la] - ws.by[lb], dz = ws.bz[la] - ws.bz[lb];
       const float rr = a.br + b.br;
-      std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
+      const std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
       if (near == 0) continue;
       link_spheres(ws, la);
       link_spheres(ws, lb);
-      for (int i = a.first; i < a.first + a.count && near != 0; ++i) {
+      // Each sphere of a against b's bounding sphere, then against b's spheres.
+      for (int i = a.first; i < a.first + a.count; ++i) {
         const float ri = robot_.spheres[static_cast<std::size_t>(i)].r;
+        const F cx = ws.sx[i] - ws.bx[lb], cy = ws.sy[i] - ws.by[lb], cz = ws.sz[i] - ws.bz[lb];
+        const float rb = ri + b.br;
+        std::uint32_t close = simd::bits<W>(cx * cx + cy * cy + cz * cz <= rb * rb) & near & ~hit;
+        if (close == 0) continue;
         for (int k = b.first; k < b.first + b.count; ++k) {
           const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
-          const float s = ri + robot_.spheres[static_cast<std::size_t>(k)].r;
-          const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= s * s) & near;
+          const float rs = ri + robot_.spheres[static_cast<std::size_t>(k)].r;
+          const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= rs * rs) & close;
           if (h == 0) continue;
           if constexpr (kAny) return h;
           hit |= h;
-          near &= ~h;
+          close &= ~h;
           if (hit == kAll) return hit;
-          if (near == 0) break;
+          if (close == 0) break;
         }
       }
     }

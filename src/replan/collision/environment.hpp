@@ -18,6 +18,7 @@ enum class ObstacleKind : std::uint8_t { sphere, capsule, cylinder, box };
 // e: sphere radius; capsule radius, 1/|b-a|^2; cylinder half height, radius; box half sizes.
 struct PackedObstacle {
   ObstacleKind kind = ObstacleKind::sphere;
+  float bound[4] = {0, 0, 0, 0};  // a bounding sphere (centre, radius): the cheap first test
   float c[3] = {0, 0, 0};
   float u[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   float e[3] = {0, 0, 0};
@@ -39,6 +40,13 @@ class CollisionEnvironment {
   std::vector<PackedObstacle> obstacles_;
   std::optional<Capt> cloud_;
 };
+
+// Which lanes' spheres may touch the obstacle (its bounding sphere test).
+template <int W>
+inline simd::M<W> sphere_near(const PackedObstacle& o, simd::F<W> x, simd::F<W> y, simd::F<W> z, simd::F<W> r) {
+  const simd::F<W> vx = x - o.bound[0], vy = y - o.bound[1], vz = z - o.bound[2], rr = r + o.bound[3];
+  return vx * vx + vy * vy + vz * vz <= rr * rr;
+}
 
 // Which lanes' spheres (centre x, y, z, radius r) touch or overlap the obstacle.
 template <int W>

@@ -73,6 +73,7 @@ inline Mat3 rotation_about(const Vec3& u, double angle) {
 
 // A rotation whose third column is the unit vector z_axis (any such rotation).
 inline Mat3 rotation_with_z_axis(const Vec3& z_axis) {
+  if (squared_distance(z_axis, Vec3{{0, 0, 1}}) < 1e-24) return Mat3{};  // keep z joints' frames as they are
   const Vec3 helper = std::abs(z_axis[0]) < 0.9 ? Vec3{{1, 0, 0}} : Vec3{{0, 1, 0}};
   Vec3 x = cross(helper, z_axis);
   x *= 1.0 / norm(x);

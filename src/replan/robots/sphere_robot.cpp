@@ -1,6 +1,7 @@
 #include "replan/robots/sphere_robot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "replan/core/error.hpp"
@@ -19,6 +20,21 @@ SphereRobot::SphereRobot(const RobotModel& model, double margin) : dof(model.dof
     for (int k = 0; k < 9; ++k) c.r[k] = static_cast<float>(j.origin.rotation.m[static_cast<std::size_t>(k)]);
     for (int k = 0; k < 3; ++k) c.t[k] = static_cast<float>(j.origin.translation[k]);
     c.prismatic = j.type == JointType::prismatic;
+    c.permutation = true;
+    for (int b = 0; b < 3; ++b) {
+      int nonzero = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double v = j.origin.rotation(a, b);
+        if (std::abs(std::abs(v) - 1.0) < 1e-12) {
+          c.perm[b] = a;
+          c.sign[b] = v > 0 ? 1.0f : -1.0f;
+          ++nonzero;
+        } else if (std::abs(v) > 1e-12) {
+          nonzero = 2;
+        }
+      }
+      if (nonzero != 1) c.permutation = false;
+    }
     joints.push_back(c);
     lower.push_back(j.lower);
     upper.push_back(j.upper);

@@ -23,6 +23,11 @@ struct SphereRobot {
     float r[9];  // body j -> joint frame rotation (row-major)
     float t[3];
     bool prismatic;
+    // When r is a signed permutation (DH-style frames: every rpy a multiple of pi/2), column
+    // b of r is sign[b] times unit vector perm[b]: FK then needs no multiply by r.
+    bool permutation;
+    int perm[3];
+    float sign[3];
   };
   struct Link {
     int body;
@@ -66,6 +71,21 @@ inline void forward_kinematics(const SphereRobot& robot, const ConfigBlock<W>& q
     if (j == 0) {
       for (int k = 0; k < 9; ++k) r[k] = simd::broadcast<W>(jt.r[k]);
       for (int k = 0; k < 3; ++k) p[k] = simd::broadcast<W>(jt.t[k]);
+    } else if (jt.permutation && !jt.prismatic) {
+      // r = parent * r0 * Rz(q), with r0's columns picked from the parent's: 18 operations.
+      const F* pr = f.r[j];
+      const F* pp = f.p[j];
+      F s, c;
+      simd::sincos<W>(q.q[j], s, c);
+      const F c0 = c * jt.sign[0], s0 = s * jt.sign[0], c1 = c * jt.sign[1], s1 = s * jt.sign[1];
+      for (int a = 0; a < 3; ++a) {
+        const F x = pr[3 * a + jt.perm[0]], y = pr[3 * a + jt.perm[1]];
+        p[a] = pp[a] + pr[3 * a] * jt.t[0] + pr[3 * a + 1] * jt.t[1] + pr[3 * a + 2] * jt.t[2];
+        r[3 * a] = x * c0 + y * s1;
+        r[3 * a + 1] = y * c1 - x * s0;
+        r[3 * a + 2] = jt.sign[2] > 0 ? pr[3 * a + jt.perm[2]] : -pr[3 * a + jt.perm[2]];
+      }
+      continue;
     } else {
       const F* pr = f.r[j];
       const F* pp = f.p[j];
