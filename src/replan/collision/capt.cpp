@@ -141,6 +141,9 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
   leaf_start_.reserve(leaves_ + 1);
   leaf_start_.push_back(0);
   b.scratch.resize(static_cast<std::size_t>(depth_) + 1);
+  for (auto& level : b.scratch) level.reserve(pts.size());
+  // Room for a typical affordance set per leaf, so the arrays rarely move while growing.
+  for (auto* v : {&xs_, &ys_, &zs_}) v->reserve(leaves_ * 64);
   std::vector<std::uint32_t>& all = b.scratch[0];
   for (std::uint32_t i = 0; i < pts.size(); ++i) all.push_back(i);
   std::vector<std::uint32_t> own(leaves_);
