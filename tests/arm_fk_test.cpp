@@ -95,6 +95,7 @@ void check_robot(const std::string& urdf, const std::string& srdf) {
   const double e1 = simd_error<1>(m, ref, qs), e8 = simd_error<8>(m, ref, qs), e16 = simd_error<16>(m, ref, qs);
   const double en = simd_error<simd::kNativeLanes>(m, ref, qs);
   ::testing::Test::RecordProperty("float_fk_error_m", std::to_string(std::max({e1, e8, e16, en})));
+  std::printf("float FK: largest sphere-centre error %.2e m (widths 1, 8, 16, native)\n", std::max({e1, e8, e16, en}));
   // The requirement is 1e-5 m; the float margin of the checker must also cover the error.
   for (double e : {e1, e8, e16, en}) {
     EXPECT_LT(e, 1e-5);

@@ -125,9 +125,12 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
       hi_[d] = std::max(hi_[d], p[static_cast<std::size_t>(d)]);
     }
   }
+  // A few points per leaf: a shallower tree (the descent is a chain of dependent loads) for
+  // slightly larger affordance sets.
+  const std::size_t per_leaf = 8;
   leaves_ = 1;
   depth_ = 0;
-  while (leaves_ < pts.size()) leaves_ *= 2, ++depth_;
+  while (leaves_ * per_leaf < pts.size()) leaves_ *= 2, ++depth_;
 
   // The float query compares |c - p|^2 <= (r + pr)^2 in float; a guard keeps every point that
   // float rounding could make touch a cell's sphere.
@@ -146,8 +149,8 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
   for (auto* v : {&xs_, &ys_, &zs_}) v->reserve(leaves_ * 64);
   std::vector<std::uint32_t>& all = b.scratch[0];
   for (std::uint32_t i = 0; i < pts.size(); ++i) all.push_back(i);
-  std::vector<std::uint32_t> own(leaves_);
-  for (std::size_t i = 0; i < leaves_; ++i) own[i] = static_cast<std::uint32_t>(std::min(i, pts.size() - 1));
+  std::vector<std::uint32_t> own(leaves_ * per_leaf);
+  for (std::size_t i = 0; i < own.size(); ++i) own[i] = static_cast<std::uint32_t>(std::min(i, pts.size() - 1));
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
     lo[d] = -std::numeric_limits<double>::infinity();

@@ -1,8 +1,8 @@
 #pragma once
 // CAPT, a collision-affording point tree (after Ramsey et al., RSS 2024), replan's own code.
-// An implicit complete k-d tree over the cloud (padded to a power of two, median splits
-// cycling x, y, z). Each leaf cell keeps every point within r_max + point_radius of the cell
-// (its affordance set), so a sphere of radius <= r_max centred in the cell can only touch
+// An implicit complete k-d tree over the cloud (8 points per leaf cell, padded to a power of
+// two, median splits cycling x, y, z). Each leaf cell keeps every point within
+// r_max + point_radius of the cell (its affordance set), so a sphere of radius <= r_max centred in the cell can only touch
 // those: a query descends branch-free to one leaf and scans its set with SIMD. The split
 // step sends every point within reach of the split plane to BOTH children, so the answer is
 // exactly the brute-force answer (no false negatives); a cell that one point covers for
