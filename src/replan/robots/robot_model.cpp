@@ -227,17 +227,27 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     }
     link.sphere_count = static_cast<int>(model.spheres.size()) - link.first_sphere;
     if (link.sphere_count > 0) {
-      // Bounding sphere: centred at the mean of the centres (not minimal, but tight enough).
-      Vec3 mean{};
-      for (int i = 0; i < link.sphere_count; ++i) mean += model.spheres[static_cast<std::size_t>(link.first_sphere + i)].centre;
-      mean *= 1.0 / link.sphere_count;
-      double br = 0.0;
+      // Bounding sphere: the smaller of the ones centred at the mean of the centres and at
+      // the middle of the spheres' box (not minimal, but tight enough).
+      Vec3 mean{}, lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
       for (int i = 0; i < link.sphere_count; ++i) {
         const RobotSphere& s = model.spheres[static_cast<std::size_t>(link.first_sphere + i)];
-        br = std::max(br, distance(mean, s.centre) + s.radius);
+        mean += s.centre;
+        for (int d = 0; d < 3; ++d) {
+          lo[d] = std::min(lo[d], s.centre[d] - s.radius);
+          hi[d] = std::max(hi[d], s.centre[d] + s.radius);
+        }
       }
-      link.bound_centre = mean;
-      link.bound_radius = br;
+      mean *= 1.0 / link.sphere_count;
+      link.bound_radius = 1e300;
+      for (const Vec3& centre : {mean, 0.5 * (lo + hi)}) {
+        double br = 0.0;
+        for (int i = 0; i < link.sphere_count; ++i) {
+          const RobotSphere& s = model.spheres[static_cast<std::size_t>(link.first_sphere + i)];
+          br = std::max(br, distance(centre, s.centre) + s.radius);
+        }
+        if (br < link.bound_radius) link.bound_centre = centre, link.bound_radius = br;
+      }
     }
     model.links.push_back(link);
 
