@@ -72,6 +72,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/replan/robots)  # the FR3 model
 install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
 configure_package_config_file(cmake/replanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/replanConfig.cmake

@@ -5,6 +5,12 @@
 // every target (gcc splits or merges registers), so tests instantiate all of them.
 #include <cstdint>
 
+// Passing 32- and 64-byte vectors by value on a target without AVX makes gcc note an ABI
+// difference (-Wpsabi); all such functions here are inline and never cross a library
+// boundary, so the note does not apply. Left on for the including file as well, whose SIMD
+// helpers (sphere tests, FK) are inline too.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #if defined(__AVX512F__) || defined(__AVX2__) || defined(__AVX__) || defined(__SSE2__)
 #include <immintrin.h>
 #endif
