@@ -141,14 +141,15 @@ void BM_CaptBuild(benchmark::State& state) {
   const SphereRobot robot(panda_scene().model);
   std::size_t afforded = 0;
   for (auto _ : state) {
-    Capt capt(cloud, robot.min_radius, robot.max_radius);
+    Capt capt(cloud, robot.min_radius, robot.max_radius, 0.0, static_cast<int>(state.range(0)));
     afforded = capt.afforded_total();
     benchmark::DoNotOptimize(afforded);
   }
   state.counters["points"] = static_cast<double>(cloud.size());
   state.counters["afforded"] = static_cast<double>(afforded);
 }
-BENCHMARK(BM_CaptBuild)->Unit(benchmark::kMillisecond);
+// Arg: points per leaf cell.
+BENCHMARK(BM_CaptBuild)->ArgName("leaf_points")->Arg(8)->Arg(4)->Unit(benchmark::kMillisecond);
 
 void BM_CaptQuery(benchmark::State& state) {
   const auto& cloud = panda_cloud();
@@ -157,7 +158,7 @@ void BM_CaptQuery(benchmark::State& state) {
     return;
   }
   const SphereRobot robot(panda_scene().model);
-  const Capt capt(cloud, robot.min_radius, robot.max_radius);
+  const Capt capt(cloud, robot.min_radius, robot.max_radius, 0.0, static_cast<int>(state.range(0)));
   // Spheres around the cloud: within its bounding box grown by 10 cm.
   Vec3 lo = cloud[0], hi = cloud[0];
   for (const auto& p : cloud)
@@ -178,7 +179,7 @@ void BM_CaptQuery(benchmark::State& state) {
   }
   state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_CaptQuery);
+BENCHMARK(BM_CaptQuery)->ArgName("leaf_points")->Arg(8)->Arg(4);
 
 }  // namespace
 }  // namespace replan

@@ -31,7 +31,7 @@ struct Counts {
 };
 
 void run(const std::vector<Vec3>& pts, double r_min, double r_max, double pr, Rng& rng, Counts& k) {
-  const Capt capt(pts, r_min, r_max, pr);
+  const Capt capt(pts, r_min, r_max, pr, static_cast<int>(1 + rng.next() % 8));
   Vec3 lo = pts[0], hi = pts[0];
   for (const auto& p : pts)
     for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
@@ -91,6 +91,7 @@ TEST(ArmCapt, EmptyCloudAndBadParameters) {
   const Capt empty(std::vector<Vec3>{}, 0.01, 0.1);
   EXPECT_FALSE(empty.collides(0, 0, 0, 0.05f));
   EXPECT_THROW(Capt({Vec3{}}, 0.2, 0.1), Error);
+  EXPECT_THROW(Capt({Vec3{}}, 0.01, 0.1, 0.0, 0), Error);
   EXPECT_THROW(Capt({Vec3{{0, 0, std::nan("")}}}, 0.01, 0.1), Error);
 }
 

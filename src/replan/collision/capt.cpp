@@ -40,27 +40,34 @@ struct Builder {
       chi[d] = std::min(hi[d], clip_hi[d]);
     }
     const double reach2 = reach * reach, cover2 = cover * cover;
-    bool covered = false;
+    // One point can cover the cell only if the cell fits in a ball of radius `cover`.
+    double half_diag2 = 0.0;
+    for (int d = 0; d < 3; ++d) half_diag2 += 0.25 * (chi[d] - clo[d]) * (chi[d] - clo[d]);
+    const bool may_cover = half_diag2 <= cover2;
     for (std::uint32_t p : cand) {
-      double near2 = 0.0, far2 = 0.0;
+      double near2 = 0.0;
       for (int d = 0; d < 3; ++d) {
-        const double v = pts[p][d];
+        const double v = pts[p][static_cast<std::size_t>(d)];
         const double below = lo[d] - v, above = v - hi[d];
-        const double out = std::max({below, above, 0.0});
+        const double out = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
         near2 += out * out;
-        const double f = std::max(std::abs(v - clo[d]), std::abs(v - chi[d]));
-        far2 += f * f;
       }
       if (near2 > reach2) continue;
-      if (far2 <= cover2) {  // p alone decides every query of radius >= r_min in this cell
-        xs.resize(first), ys.resize(first), zs.resize(first);
-        emit(p);
-        covered = true;
-        break;
+      if (may_cover) {
+        double far2 = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const double v = pts[p][d];
+          const double f = std::max(std::abs(v - clo[d]), std::abs(v - chi[d]));
+          far2 += f * f;
+        }
+        if (far2 <= cover2) {  // p alone decides every query of radius >= r_min in this cell
+          xs.resize(first), ys.resize(first), zs.resize(first);
+          emit(p);
+          break;
+        }
       }
       emit(p);
     }
-    (void)covered;
     // Pad to whole SIMD vectors with points no sphere reaches.
     while ((xs.size() - first) % Capt::kLanes != 0) {
       xs.push_back(1e18f);
@@ -106,10 +113,11 @@ struct Builder {
 
 }  // namespace
 
-Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double point_radius)
+Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double point_radius, int leaf_points)
     : point_count_(points.size()), r_min_(r_min), r_max_(r_max), point_radius_(static_cast<float>(point_radius)) {
   if (!(r_min >= 0.0 && r_min <= r_max) || !(point_radius >= 0.0))
     throw Error("CAPT: need 0 <= r_min <= r_max and point_radius >= 0");
+  if (leaf_points < 1) throw Error("CAPT: leaf_points must be at least 1");
   if (points.empty()) return;
   std::vector<P3> pts(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -126,8 +134,8 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
     }
   }
   // A few points per leaf: a shallower tree (the descent is a chain of dependent loads) for
-  // slightly larger affordance sets.
-  const std::size_t per_leaf = 8;
+  // larger affordance sets.
+  const std::size_t per_leaf = static_cast<std::size_t>(leaf_points);
   leaves_ = 1;
   depth_ = 0;
   while (leaves_ * per_leaf < pts.size()) leaves_ *= 2, ++depth_;

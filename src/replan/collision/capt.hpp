@@ -1,7 +1,7 @@
 #pragma once
 // CAPT, a collision-affording point tree (after Ramsey et al., RSS 2024), replan's own code.
-// An implicit complete k-d tree over the cloud (8 points per leaf cell, padded to a power of
-// two, median splits cycling x, y, z). Each leaf cell keeps every point within
+// An implicit complete k-d tree over the cloud (leaf_points points per leaf cell, padded to a
+// power of two, median splits cycling x, y, z). Each leaf cell keeps every point within
 // r_max + point_radius of the cell (its affordance set), so a sphere of radius <= r_max centred in the cell can only touch
 // those: a query descends branch-free to one leaf and scans its set with SIMD. The split
 // step sends every point within reach of the split plane to BOTH children, so the answer is
@@ -19,7 +19,9 @@ class Capt {
  public:
   Capt() = default;
   // Query spheres must have radius in [r_min, r_max]; points have radius point_radius.
-  Capt(const std::vector<Vec3>& points, double r_min, double r_max, double point_radius = 0.0);
+  // leaf_points trades query time (fewer levels, longer scans) against build time and
+  // memory: 8 builds ~3.7k points in 2.4 ms for 34 ns queries, 4 in 3.9 ms for 29 ns.
+  Capt(const std::vector<Vec3>& points, double r_min, double r_max, double point_radius = 0.0, int leaf_points = 8);
 
   // Does the sphere (x, y, z, r) touch a point? r must lie in [r_min, r_max].
   bool collides(float x, float y, float z, float r) const {
@@ -29,13 +31,19 @@ class Capt {
     if (x < lo_[0] - reach || y < lo_[1] - reach || z < lo_[2] - reach || x > hi_[0] + reach ||
         y > hi_[1] + reach || z > hi_[2] + reach)
       return false;
-    const float c[3] = {x, y, z};
+    const float c[5] = {x, y, z, x, y};  // c[level % 3], c[level % 3 + 1] without a modulo
     std::uint32_t node = 0;
-    int dim = 0;
-    for (int level = 0; level < depth_; ++level) {
-      node = 2 * node + 1 + static_cast<std::uint32_t>(c[dim] >= splits_[node]);
-      dim = dim == 2 ? 0 : dim + 1;
+    int level = 0, dim = 0;
+    // Two levels per step: the node's split and both children's splits load together, so the
+    // chain of dependent loads is half as long.
+    for (; level + 1 < depth_; level += 2) {
+      const float s = splits_[node], s0 = splits_[2 * node + 1], s1 = splits_[2 * node + 2];
+      const bool up = c[dim] >= s;
+      const std::uint32_t child = 2 * node + 1 + static_cast<std::uint32_t>(up);
+      node = 2 * child + 1 + static_cast<std::uint32_t>(c[dim + 1] >= (up ? s1 : s0));
+      dim = dim == 0 ? 2 : dim - 1;  // (dim + 2) % 3
     }
+    if (level < depth_) node = 2 * node + 1 + static_cast<std::uint32_t>(c[dim] >= splits_[node]);
     const std::uint32_t leaf = node - static_cast<std::uint32_t>(leaves_ - 1);
     return scan(leaf_start_[leaf], leaf_start_[leaf + 1], x, y, z, reach * reach);
   }
@@ -53,9 +61,9 @@ class Capt {
     using F = simd::F<kLanes>;
     for (std::uint32_t i = begin; i < end; i += kLanes) {
       F px, py, pz;
-      __builtin_memcpy(&px, &xs_[i], sizeof(F));
-      __builtin_memcpy(&py, &ys_[i], sizeof(F));
-      __builtin_memcpy(&pz, &zs_[i], sizeof(F));
+      __builtin_memcpy(&px, xs_.data() + i, sizeof(F));
+      __builtin_memcpy(&py, ys_.data() + i, sizeof(F));
+      __builtin_memcpy(&pz, zs_.data() + i, sizeof(F));
       const F dx = px - x, dy = py - y, dz = pz - z;
       if (simd::any<kLanes>(dx * dx + dy * dy + dz * dz <= rr)) return true;
     }
