@@ -124,7 +124,8 @@ class ArmChecker {
     const auto& obstacles = env_.obstacles();
     const Capt* cloud = env_.cloud();
 
-    for (int l = 0; l < nlinks; ++l) {
+    // Tip links first: they reach into the scene, so they collide most often.
+    for (int l = nlinks - 1; l >= 0; --l) {
       const SphereRobot::Link& link = robot_.links[static_cast<std::size_t>(l)];
       body_point<W>(ws.frames, link.body, link.bc, ws.bx[l], ws.by[l], ws.bz[l]);
       const F bx = ws.bx[l], by = ws.by[l], bz = ws.bz[l];
