@@ -55,8 +55,8 @@ target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
                                          $<INSTALL_INTERFACE:include>)
 target_compile_features(replan PUBLIC cxx_std_20)
 target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
-                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus
-                      tinyxml2::tinyxml2 yaml-cpp)
+                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus)
+target_link_libraries(replan PRIVATE tinyxml2::tinyxml2 yaml-cpp)  # robot models, MoveIt scenes
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 
