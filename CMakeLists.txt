@@ -19,6 +19,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED)  # header-only Boost.Geometry (the oracle's polygon operations)
 find_package(SQLite3 REQUIRED)   # experiment results databases (libsqlite3-dev)
 find_package(Threads REQUIRED)   # experiment run --jobs N
+find_package(tinyxml2 REQUIRED)   # URDF and SRDF robot models
+find_package(yaml-cpp REQUIRED)   # MoveIt planning-scene YAML
 
 # Version recorded with every result: project version plus the git commit, when known.
 set(REPLAN_VERSION_STRING "${PROJECT_VERSION}")
@@ -59,6 +61,7 @@ target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus
                               Boost::headers)
 target_link_libraries(replan PRIVATE SQLite::SQLite3 Threads::Threads)
+target_link_libraries(replan PRIVATE tinyxml2::tinyxml2 yaml-cpp)  # robot models, MoveIt scenes
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 
@@ -75,6 +78,7 @@ install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/replan)
 install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/replan/robots)  # the FR3 model
 install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
 configure_package_config_file(cmake/replanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/replanConfig.cmake

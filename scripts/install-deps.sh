@@ -15,6 +15,9 @@ packages=(
   libsqlite3-dev         # experiment results databases
   sqlite3                # the sqlite3 shell, to query results databases by hand
   python3-matplotlib     # experiment figures (scripts/figures.py, run with /usr/bin/python3)
+  libtinyxml2-dev        # robot models (URDF, SRDF)
+  libyaml-cpp-dev        # MoveIt planning scenes (YAML)
+  libeigen3-dev          # independent forward-kinematics reference in the arm tests
 )
 
 missing=()
