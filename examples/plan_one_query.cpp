@@ -19,15 +19,18 @@ int main() {
   RrtConnect<2, SensedView> planner;  // the template: any dimension, any MotionValidator
   Rng rng(1);
   const Problem<2> problem{EuclideanSpace<2>(world.bounds), world.start, world.goal};
-  const PlanResult<2> result = planner.solve(problem, view, Deadline::in(0.001), rng);
+  // RRT-Connect returns at its first path; the generous deadline only guards against a loaded
+  // machine.
+  const PlanResult<2> result = planner.solve(problem, view, Deadline::in(1.0), rng);
   std::printf("query: %s, %zu waypoints, cost %.3f, %llu samples\n",
               std::string(to_string(result.status)).c_str(), result.path.size(), result.cost,
               static_cast<unsigned long long>(result.iterations));
 
   // Whole incremental runs through the planner catalog.
-  auto smoothed = make_planner("rrt-connect-smoothed", {});
+  // Iteration-capped with a generous budget, so every machine computes the same runs.
+  auto smoothed = make_planner("rrt-connect-smoothed", {{"max_iterations", 100000}});
   SimulationOptions options;
-  options.budget = 0.001;
+  options.budget = 1.0;
   std::vector<RunRecord> runs;
   for (int k = 0; k < 20; ++k) runs.push_back(simulate_run(world, *smoothed, options, derive_seed(1, k)));
   const Summary s = summarize(runs);
