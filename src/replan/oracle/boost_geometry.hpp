@@ -10,6 +10,8 @@
 // clearance. Without rescaling the points are exact up to double rounding. (Later Boost
 // versions made this the default.)
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
+// Boost 1.74's own headers include its deprecated ones; silence those notes.
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
