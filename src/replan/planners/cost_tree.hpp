@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "replan/planners/child_lists.hpp"
 #include "replan/planners/problem.hpp"
 
 namespace replan {
@@ -81,16 +82,10 @@ class CostTree {
     return static_cast<std::uint32_t>(states_.size() - 1);
   }
   void link(std::uint32_t v, std::uint32_t parent) {
-    next_sibling_[v] = first_child_[parent];
-    first_child_[parent] = v;
+    link_child(first_child_, next_sibling_, v, parent);
   }
   void unlink(std::uint32_t v) {
-    const std::uint32_t p = parent_[v];
-    if (p == none) return;
-    std::uint32_t* at = &first_child_[p];
-    while (*at != v) at = &next_sibling_[*at];
-    *at = next_sibling_[v];
-    next_sibling_[v] = none;
+    if (parent_[v] != none) unlink_child(first_child_, next_sibling_, v, parent_[v], none);
   }
 
   std::vector<Vec<D>> states_;

@@ -54,6 +54,7 @@
 
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
+#include "replan/planners/child_lists.hpp"
 #include "replan/planners/chunked_vector.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
@@ -306,16 +307,12 @@ class RrtX {
     unlink(v);
     parent_[v] = p;
     parent_edge_[v] = e;
-    next_sibling_[v] = first_child_[p];
-    first_child_[p] = v;
+    link_child(first_child_, next_sibling_, v, p);
   }
   void unlink(std::uint32_t v) {
     const std::uint32_t p = parent_[v];
     if (p == none) return;
-    std::uint32_t* at = &first_child_[p];
-    while (*at != v) at = &next_sibling_[*at];
-    *at = next_sibling_[v];
-    next_sibling_[v] = none;
+    unlink_child(first_child_, next_sibling_, v, p, none);
     parent_[v] = none;
     parent_edge_[v] = none;
   }
