@@ -119,6 +119,7 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (argv[0] == "convergence") return convergence(rest);
+  if (argv[0] == "mbm") return bench_mbm_command(rest);
   throw Error("bench: unknown benchmark '" + argv[0] + "' (convergence)");
 }
 

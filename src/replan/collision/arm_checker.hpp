@@ -20,6 +20,16 @@ namespace replan {
 struct ArmCheckerParams {
   double resolution = 32.0;      // motion checks per unit of configuration-space distance
   bool self_collision = true;    // check the robot's self-collision pairs
+  // Metres added to every robot sphere (and link bound, and the CAPT radius range) when it is
+  // checked against obstacles (never for self collision), at every state and rake point:
+  // what point-cloud planning needs to cover the gaps between the cloud's points.
+  double padding = 0.0;
+  // Metres added on top at the interior rake points of a motion (0 < t < 1) only: a margin
+  // for the motion between rake points. States and motion end points are checked without it,
+  // so a start or goal near contact stays valid.
+  double motion_padding = 0.0;
+  double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0
+  int end_refinement = 8;             // with motion_padding: first and last steps split this finely
 };
 
 template <int D, int W = simd::kNativeLanes>
@@ -30,13 +40,22 @@ class ArmChecker {
   static constexpr int lanes = W;
 
   ArmChecker(const RobotModel& model, const Scene& scene, ArmCheckerParams params = {})
-      : robot_(model), params_(params) {
+      : robot_(model),
+        params_(params),
+        pad_(static_cast<float>(checked_padding(params.padding, "padding"))),
+        motion_pad_(pad_ + static_cast<float>(checked_padding(params.motion_padding, "motion_padding"))) {
     if (model.dof() != D)
       throw Error("robot '" + model.name + "' has " + std::to_string(model.dof()) + " movable joints, the checker " +
                   std::to_string(D));
     if (!(params.resolution > 0.0) || !std::isfinite(params.resolution))
       throw Error("arm checker: parameter 'resolution' must be positive and finite");
-    env_ = CollisionEnvironment(scene, robot_.min_radius, robot_.max_radius);
+    if (!(params.motion_padding_taper >= 1.0) || !std::isfinite(params.motion_padding_taper))
+      throw Error("arm checker: parameter 'motion_padding_taper' must be at least 1");
+    if (params.end_refinement < 0 || params.end_refinement > 64)
+      throw Error("arm checker: parameter 'end_refinement' must be in [0, 64]");
+    inv_taper_ = static_cast<float>(1.0 / params.motion_padding_taper);
+    env_ = CollisionEnvironment(scene, robot_.min_radius + params.padding,
+                                robot_.max_radius + params.padding + params.motion_padding);
   }
 
   const SphereRobot& robot() const { return robot_; }
@@ -59,7 +78,9 @@ class ArmChecker {
   }
 
   // Both ends within the limits (so is the whole segment) and every rake point free: points
-  // t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1).
+  // t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1). With motion_padding, the
+  // padding of a point u rake steps from the nearer end is motion_padding * min(1, u / taper),
+  // and the first and last steps are also checked at end_refinement - 1 points between.
   bool motion_valid(const Vec<D>& a, const Vec<D>& b) const {
     if (!in_limits(a) || !in_limits(b)) return false;
     const double len = distance(a, b);
@@ -68,32 +89,85 @@ class ArmChecker {
     const int per_lane = (n + 1 + W - 1) / W;  // points each lane visits
     const F lane_start = simd::iota<W>() * static_cast<float>(per_lane);
     const F last = simd::broadcast<W>(static_cast<float>(n));
-    const float inv_n = 1.0f / static_cast<float>(n);
-    float base[D], delta[D];
+    Segment seg;
+    seg.n = static_cast<float>(n);
+    seg.inv_n = 1.0f / seg.n;
     for (int j = 0; j < D; ++j) {
-      base[j] = static_cast<float>(a[j]);
-      delta[j] = static_cast<float>(b[j] - a[j]);
+      seg.base[j] = static_cast<float>(a[j]);
+      seg.delta[j] = static_cast<float>(b[j] - a[j]);
     }
-    for (int s = 0; s < per_lane; ++s) {
-      const F k = simd::min<W>(lane_start + static_cast<float>(s), last);
-      const F t = k * inv_n;
-      Block blk;
-      for (int j = 0; j < D; ++j) blk.q[j] = base[j] + t * delta[j];
-      if (block_collides(blk)) return false;
+    for (int s = 0; s < per_lane; ++s)
+      if (points_collide(seg, simd::min<W>(lane_start + static_cast<float>(s), last))) return false;
+    // The end steps, finer: u = i / E and n - i / E, i = 1..E-1 (lanes past the end repeat).
+    const int e = params_.motion_padding > 0.0 ? params_.end_refinement : 0;
+    if (e > 1) {
+      const int count = 2 * (e - 1);
+      for (int first = 0; first < count; first += W) {
+        F u{};
+        for (int lane = 0; lane < W; ++lane) {
+          const int idx = std::min(first + lane, count - 1);
+          const float off = static_cast<float>(idx % (e - 1) + 1) / static_cast<float>(e);
+          u[lane] = idx < e - 1 ? std::min(off, seg.n) : std::max(seg.n - off, 0.0f);
+        }
+        if (points_collide(seg, u)) return false;
+      }
     }
     return true;
   }
 
+  // The motion at k evenly spaced interior points t = i / (k + 1), i = 1..k, W at a time (a
+  // sparse check for EIT*: false means the motion certainly collides).
+  bool motion_valid_at(const Vec<D>& a, const Vec<D>& b, int k) const {
+    if (!in_limits(a) || !in_limits(b)) return false;
+    const float inv = 1.0f / static_cast<float>(k + 1);
+    for (int first = 1; first <= k; first += W) {
+      const F i = simd::min<W>(simd::iota<W>() + static_cast<float>(first), simd::broadcast<W>(static_cast<float>(k)));
+      const F t = i * inv;
+      Block blk;
+      for (int j = 0; j < D; ++j)
+        blk.q[j] = static_cast<float>(a[j]) + t * static_cast<float>(b[j] - a[j]);
+      if (check<true>(blk, simd::broadcast<W>(motion_pad_)) != 0) return false;
+    }
+    return true;
+  }
+
+  // What a full motion check costs, in rake points (EIT*'s effort heuristic).
+  double motion_effort(const Vec<D>& a, const Vec<D>& b) const {
+    return std::max(1.0, std::ceil(distance(a, b) * params_.resolution)) + 1.0;
+  }
+
   // Block level: does any lane collide (joint limits not checked)?
-  bool block_collides(const Block& q) const { return check<true>(q) != 0; }
+  bool block_collides(const Block& q) const { return check<true>(q, simd::broadcast<W>(pad_)) != 0; }
   // Block level: one bit per colliding lane.
-  std::uint32_t block_collision_mask(const Block& q) const { return check<false>(q); }
+  std::uint32_t block_collision_mask(const Block& q) const { return check<false>(q, simd::broadcast<W>(pad_)); }
 
   static void set_lane(Block& b, int lane, const Vec<D>& q) {
     for (int j = 0; j < D; ++j) b.q[j][lane] = static_cast<float>(q[j]);
   }
 
  private:
+  struct Segment {
+    float base[D], delta[D];
+    float n, inv_n;
+  };
+
+  // Do the points u rake steps along the segment (u in [0, n]) collide, with padding tapered
+  // toward the ends?
+  bool points_collide(const Segment& seg, F u) const {
+    Block blk;
+    const F t = u * seg.inv_n;
+    for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+    const F from_end = simd::min<W>(u, seg.n - u);
+    const F taper = simd::min<W>(from_end * inv_taper_, simd::broadcast<W>(1.0f));
+    return check<true>(blk, pad_ + (motion_pad_ - pad_) * taper) != 0;
+  }
+
+  static double checked_padding(double padding, const char* name) {
+    if (!(padding >= 0.0) || !(padding < 1.0))
+      throw Error(std::string("arm checker: parameter '") + name + "' must be in [0, 1) m");
+    return padding;
+  }
+
   struct Workspace {
     BodyFrames<W> frames;
     F sx[kMaxArmSpheres], sy[kMaxArmSpheres], sz[kMaxArmSpheres];
@@ -114,7 +188,7 @@ class ArmChecker {
 
   // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
   template <bool kAny>
-  std::uint32_t check(const Block& q) const {
+  std::uint32_t check(const Block& q, F pad) const {
     constexpr std::uint32_t kAll = simd::all_bits<W>();
     Workspace ws;
     forward_kinematics<W>(robot_, q, ws.frames);
@@ -129,14 +203,14 @@ class ArmChecker {
       const SphereRobot::Link& link = robot_.links[static_cast<std::size_t>(l)];
       body_point<W>(ws.frames, link.body, link.bc, ws.bx[l], ws.by[l], ws.bz[l]);
       const F bx = ws.bx[l], by = ws.by[l], bz = ws.bz[l];
-      const F br = simd::broadcast<W>(link.br);
+      const F br = link.br + pad;
       for (const PackedObstacle& o : obstacles) {
         if ((simd::bits<W>(sphere_near<W>(o, bx, by, bz, br)) & ~hit) == 0) continue;
         std::uint32_t near = simd::bits<W>(sphere_hits<W>(o, bx, by, bz, br)) & ~hit;
         if (near == 0) continue;
         link_spheres(ws, l);
         for (int i = link.first; i < link.first + link.count; ++i) {
-          const F r = simd::broadcast<W>(robot_.spheres[static_cast<std::size_t>(i)].r);
+          const F r = robot_.spheres[static_cast<std::size_t>(i)].r + pad;
           const std::uint32_t h = simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r)) & near;
           if (h == 0) continue;
           if constexpr (kAny) return h;
@@ -152,7 +226,7 @@ class ArmChecker {
           const float r = robot_.spheres[static_cast<std::size_t>(i)].r;
           for (int lane = 0; lane < W; ++lane) {
             if (hit & (1u << lane)) continue;
-            if (cloud->collides(ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r)) {
+            if (cloud->collides(ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r + pad[lane])) {
               if constexpr (kAny) return 1u << lane;
               hit |= 1u << lane;
             }
@@ -198,6 +272,9 @@ class ArmChecker {
   SphereRobot robot_;
   CollisionEnvironment env_;
   ArmCheckerParams params_;
+  float pad_ = 0.0f;         // params_.padding
+  float motion_pad_ = 0.0f;  // params_.padding + params_.motion_padding
+  float inv_taper_ = 0.25f;
 };
 
 }  // namespace replan

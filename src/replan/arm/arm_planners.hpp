@@ -1,0 +1,51 @@
+#pragma once
+// The planners on the arm: the same templates as in 2D (RrtConnect, RrtStar, EitStar, Aorrtc)
+// instantiated for the robot's 7-D configuration space and the SIMD ArmChecker. Names and
+// parameters are those of the 2D catalog; only the defaults are the arm's (documented in the
+// README). The query-level call is virtual, the planners' inner loops are not.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "replan/collision/arm_checker.hpp"
+#include "replan/core/deadline.hpp"
+#include "replan/core/random.hpp"
+#include "replan/planners/catalog.hpp"
+#include "replan/planners/problem.hpp"
+
+namespace replan {
+
+inline constexpr int kArmDof = 7;
+using ArmChecker7 = ArmChecker<kArmDof>;
+
+// The arm's default checker for planning: 32 rake points per unit of joint-space distance and
+// 5 mm of motion padding at interior rake points (tapered to 0 at motion ends, whose steps are
+// checked 8x finer): a margin for the motion between rake points. With it no MBM path collides
+// when re-checked at 8x the resolution (see the README).
+inline ArmCheckerParams arm_planning_checker_params() {
+  ArmCheckerParams p;
+  p.resolution = 32.0;
+  p.padding = 0.0;
+  p.motion_padding = 0.005;
+  return p;
+}
+
+class ArmPlanner {
+ public:
+  virtual ~ArmPlanner() = default;
+  virtual PlanResult<kArmDof> solve(const Problem<kArmDof>& problem, const ArmChecker7& checker,
+                                    const Deadline& deadline, Rng& rng) = 0;
+};
+
+// rrt-connect, rrt-connect-smoothed, rrt-star, eit-star, aorrtc with the arm's defaults.
+const std::vector<PlannerSpec>& arm_planner_catalog();
+// Throws replan::Error listing the arm planners when `name` is not one.
+const PlannerSpec& find_arm_planner(const std::string& name);
+// Defaults overridden by `overrides` (checked as resolve_params does).
+std::unique_ptr<ArmPlanner> make_arm_planner(const std::string& name, const ParamValues& overrides);
+
+// The problem of planning from start to goal within the robot's joint limits.
+Problem<kArmDof> arm_problem(const ArmChecker7& checker, const std::vector<double>& start,
+                             const std::vector<double>& goal);
+
+}  // namespace replan

@@ -1,0 +1,246 @@
+#include "replan/benchmarks/mbm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "replan/arm/motion_request.hpp"
+#include "replan/collision/scene_yaml.hpp"
+#include "replan/core/deadline.hpp"
+#include "replan/core/error.hpp"
+#include "replan/planners/simplifier.hpp"
+
+#if __has_include("replan/collision/cloud_scene.hpp")
+#include "replan/collision/cloud_scene.hpp"
+#else
+// TODO(cloud merge): temporary stand-in for the cloud branch's make_cloud_scene
+// (src/replan/collision/cloud_scene.hpp, same API); it disappears once that header exists.
+// Its padding is a guess (1.5 x spacing for random surface samples), not a guarantee.
+#include "replan/collision/point_cloud.hpp"
+namespace replan {
+struct CloudSceneParams {
+  double spacing = 0.02;
+  double points_per_object = 0;
+  double filter_spacing = 0.0;
+};
+struct CloudScene {
+  Scene scene;
+  double padding = 0.0;
+  std::size_t raw_points = 0, kept_points = 0;
+  double sample_seconds = 0.0, filter_seconds = 0.0;
+};
+inline CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) {
+  CloudScene c;
+  Rng rng(1);
+  const Stopwatch sample;
+  const std::vector<Vec3> raw = sample_scene_surface(truth, params.spacing, rng);
+  c.sample_seconds = sample.seconds();
+  const Stopwatch filter;
+  c.scene.points = filter_point_cloud(raw, {.min_spacing = params.filter_spacing});
+  c.filter_seconds = filter.seconds();
+  c.raw_points = raw.size();
+  c.kept_points = c.scene.points.size();
+  c.padding = 1.5 * std::max(params.spacing, params.filter_spacing);
+  return c;
+}
+}  // namespace replan
+#endif
+
+namespace replan {
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double seconds_to_us(double s) { return s * 1e6; }
+
+}  // namespace
+
+bool arm_path_valid(const ArmChecker7& checker, const Path<kArmDof>& path) {
+  if (path.empty()) return false;
+  if (path.size() == 1) return checker.state_valid(path[0]);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!checker.motion_valid(path[i - 1], path[i])) return false;
+  return true;
+}
+
+MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
+                  const std::function<void(const MbmProblemResult&)>& progress) {
+  if (!(o.budget > 0.0)) throw Error("bench mbm: budget must be positive");
+  if (o.fine_factor < 1) throw Error("bench mbm: fine factor must be at least 1");
+  std::vector<MbmProblemFiles> files = list_mbm_problems(o.problems_dir);
+  if (!o.families.empty()) {
+    const std::set<std::string> want(o.families.begin(), o.families.end());
+    std::set<std::string> have;
+    for (const auto& f : files) have.insert(f.family);
+    for (const auto& w : want)
+      if (!have.count(w)) throw Error("bench mbm: option '--families': no family '" + w + "' in '" + o.problems_dir + "'");
+    std::erase_if(files, [&](const MbmProblemFiles& f) { return !want.count(f.family); });
+  }
+  if (o.limit > 0) {
+    std::map<std::string, int> seen;
+    std::erase_if(files, [&](const MbmProblemFiles& f) { return ++seen[f.family] > o.limit; });
+  }
+
+  std::unique_ptr<ArmPlanner> planner = make_arm_planner(o.planner, o.params);
+  ArmCheckerParams fine_params = o.checker;
+  fine_params.resolution = o.checker.resolution * o.fine_factor;
+  fine_params.padding = 0.0;
+  fine_params.motion_padding = 0.0;
+  MbmReport report;
+  Path<kArmDof> scratch;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const MbmProblemFiles& f = files[k];
+    MbmProblemResult r;
+    r.family = f.family;
+    r.id = f.id;
+    const MotionRequest request = load_motion_request(f.request_file, robot);
+    const Scene truth = load_moveit_scene(f.scene_file);
+    // The truth: unpadded robot, true primitives, fine resolution.
+    const ArmChecker7 true_fine(robot, truth, fine_params);
+    const Problem<kArmDof> problem = arm_problem(true_fine, request.start, request.goal);
+    r.valid = true_fine.state_valid(problem.start) && true_fine.state_valid(problem.goal);
+
+    Scene planned_scene = truth;
+    ArmCheckerParams plan_params = o.checker;
+    if (o.point_cloud) {
+      const CloudScene cloud = make_cloud_scene(truth, {o.cloud.spacing, o.cloud.points_per_object, o.cloud.filter_spacing});
+      planned_scene = cloud.scene;
+      r.padding = cloud.padding;
+      plan_params.padding += cloud.padding;
+      r.raw_points = cloud.raw_points;
+      r.kept_points = cloud.kept_points;
+      r.sample_us = seconds_to_us(cloud.sample_seconds);
+      r.filter_us = seconds_to_us(cloud.filter_seconds);
+    }
+    const Stopwatch build;
+    const ArmChecker7 checker(robot, planned_scene, plan_params);
+    r.build_us = seconds_to_us(build.seconds());
+
+    if (r.valid) {
+      Rng rng(derive_seed(o.seed, k));
+      const Stopwatch plan;
+      PlanResult<kArmDof> result = planner->solve(problem, checker, Deadline::in(o.budget), rng);
+      r.time_us = seconds_to_us(plan.seconds());
+      r.status = std::string(to_string(result.status));
+      r.iterations = result.iterations;
+      if (result.solved()) {
+        r.cost = path_length(result.path);
+        Path<kArmDof> path = result.path;
+        const Stopwatch simplify;
+        simplify_path(path, checker, o.simplifier, Deadline::in(o.budget), scratch);
+        r.simplify_us = seconds_to_us(simplify.seconds());
+        r.cost_simplified = path_length(path);
+        if (o.point_cloud) {
+          ArmCheckerParams cloud_fine = fine_params;
+          const ArmChecker7 planned_fine(robot, planned_scene, cloud_fine);
+          r.fine_invalid = !arm_path_valid(planned_fine, path);
+          r.fine_invalid_raw = !arm_path_valid(planned_fine, result.path);
+          r.true_collision = !arm_path_valid(true_fine, path);
+        } else {
+          r.fine_invalid = !arm_path_valid(true_fine, path);
+          r.fine_invalid_raw = !arm_path_valid(true_fine, result.path);
+        }
+        if (path.front() != problem.start || path.back() != problem.goal) r.fine_invalid = true;
+      }
+    } else {
+      r.status = "invalid_problem";
+    }
+    if (progress) progress(r);
+    report.problems.push_back(std::move(r));
+  }
+  report.rows = summarize_mbm(report.problems);
+  return report;
+}
+
+std::vector<MbmRow> summarize_mbm(const std::vector<MbmProblemResult>& problems) {
+  std::vector<std::string> families;
+  for (const auto& p : problems)
+    if (std::find(families.begin(), families.end(), p.family) == families.end()) families.push_back(p.family);
+  families.push_back("all");
+  std::vector<MbmRow> rows;
+  for (const std::string& fam : families) {
+    MbmRow row;
+    row.family = fam;
+    std::vector<double> time, simp, build, cost, costs, pad, sample, filter, kept;
+    for (const auto& p : problems) {
+      if (fam != "all" && p.family != fam) continue;
+      build.push_back(p.build_us);
+      pad.push_back(p.padding);
+      sample.push_back(p.sample_us);
+      filter.push_back(p.filter_us);
+      kept.push_back(static_cast<double>(p.kept_points));
+      if (!p.valid) {
+        ++row.invalid_problems;
+        continue;
+      }
+      ++row.problems;
+      if (p.status != "solved") continue;
+      ++row.solved;
+      time.push_back(p.time_us);
+      simp.push_back(p.simplify_us);
+      cost.push_back(p.cost);
+      costs.push_back(p.cost_simplified);
+      row.fine_invalid += p.fine_invalid;
+      row.fine_invalid_raw += p.fine_invalid_raw;
+      row.true_collisions += p.true_collision;
+    }
+    row.median_time_us = quantile(time, 0.5);
+    row.p95_time_us = quantile(time, 0.95);
+    row.max_time_us = quantile(time, 1.0);
+    row.median_simplify_us = quantile(simp, 0.5);
+    row.median_build_us = quantile(build, 0.5);
+    row.median_cost = quantile(cost, 0.5);
+    row.median_cost_simplified = quantile(costs, 0.5);
+    row.median_padding = quantile(pad, 0.5);
+    row.median_sample_us = quantile(sample, 0.5);
+    row.median_filter_us = quantile(filter, 0.5);
+    row.median_kept_points = quantile(kept, 0.5);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
+  std::ostringstream s;
+  auto num = [](double v, int prec) {
+    std::ostringstream t;
+    if (std::isnan(v)) return std::string("-");
+    t << std::fixed << std::setprecision(prec) << v;
+    return t.str();
+  };
+  s << "planner " << o.planner << ", budget " << o.budget << " s, resolution " << o.checker.resolution
+    << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed
+    << (o.point_cloud ? ", point cloud" : "") << "\n\n";
+  s << "| family | problems | solved | time p50 (us) | time p95 (us) | simplify p50 (us) | cost p50 | "
+       "simplified cost p50 | fine invalid (raw) |";
+  if (o.point_cloud) s << " true collisions | padding (m) | points | sample p50 (us) | filter p50 (us) | CAPT build p50 (us) |";
+  s << "\n|---|---|---|---|---|---|---|---|---|";
+  if (o.point_cloud) s << "---|---|---|---|---|---|";
+  s << "\n";
+  for (const MbmRow& r : report.rows) {
+    s << "| " << r.family << " | " << r.problems;
+    if (r.invalid_problems) s << " (+" << r.invalid_problems << " invalid)";
+    s << " | " << r.solved << " | " << num(r.median_time_us, 1) << " | " << num(r.p95_time_us, 1) << " | "
+      << num(r.median_simplify_us, 1) << " | " << num(r.median_cost, 2) << " | " << num(r.median_cost_simplified, 2)
+      << " | " << r.fine_invalid << " (" << r.fine_invalid_raw << ") |";
+    if (o.point_cloud)
+      s << " " << r.true_collisions << " | " << num(r.median_padding, 4) << " | " << num(r.median_kept_points, 0)
+        << " | " << num(r.median_sample_us, 0) << " | " << num(r.median_filter_us, 0) << " | "
+        << num(r.median_build_us, 0) << " |";
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace replan

@@ -1,0 +1,170 @@
+// `replan bench mbm`: arm planners on the MotionBenchMaker problems (benchmarks/mbm.hpp).
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "replan/benchmarks/mbm.hpp"
+#include "replan/cli/args.hpp"
+#include "replan/cli/commands.hpp"
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/incremental/records_json.hpp"
+
+namespace replan::cli {
+
+namespace {
+
+constexpr const char* kMbmHelp =
+    "usage: replan bench mbm --robot URDF --srdf SRDF --problems DIR [options]\n\n"
+    "One arm planner on every MotionBenchMaker problem under DIR (DIR/FAMILY/requestNNNN.yaml\n"
+    "with sceneNNNN.yaml): per family and overall, success, planning time (median, p95), path\n"
+    "cost before and after simplification, and how many final paths collide when re-checked\n"
+    "against the true scene at --fine-factor x the planner's resolution with unpadded spheres.\n\n"
+    "options:\n"
+    "  --planner NAME        rrt-connect (default), rrt-connect-smoothed, rrt-star, eit-star, aorrtc\n"
+    "  --param NAME=VALUE    planner parameter (repeatable)\n"
+    "  --budget SECONDS      per problem (default 1)\n"
+    "  --resolution R        the planner's rake points per unit of joint-space distance (default 32)\n"
+    "  --padding M           metres added to every robot sphere against obstacles (default 0)\n"
+    "  --motion-padding M    metres added on top at a motion's interior rake points, tapered\n"
+    "                        to 0 at its ends (default 0.005)\n"
+    "  --fine-factor K       re-check resolution multiple (default 8)\n"
+    "  --families A,B        only these families\n"
+    "  --limit N             at most N problems per family\n"
+    "  --seed S              master seed; problem k uses derive_seed(S, k) (default 1)\n"
+    "  --point-cloud         plan against a cloud sampled from the scene's primitives, padded\n"
+    "                        by what its spacing requires; re-check paths against the primitives\n"
+    "  --cloud-spacing M     surface point spacing (default 0.02)\n"
+    "  --cloud-points N      points per object (overrides the spacing)\n"
+    "  --cloud-filter M      filter spacing (default 0 = keep every point)\n"
+    "  --json FILE           every row (and problem) as JSON\n"
+    "  --markdown FILE       the table as Markdown\n"
+    "  --quiet               no progress lines\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+int bench_mbm_command(const std::vector<std::string>& argv) {
+  Args a("bench mbm", argv,
+         {"robot", "srdf", "problems", "planner", "param", "budget", "resolution", "padding", "motion-padding",
+          "fine-factor", "families", "limit", "seed", "cloud-spacing", "cloud-points", "cloud-filter",
+          "json", "markdown"},
+         {"help", "quiet", "point-cloud"}, {"param"});
+  if (a.has("help")) {
+    std::cout << kMbmHelp;
+    return 0;
+  }
+  if (!a.positional().empty()) throw Error("bench mbm: unexpected argument '" + a.positional()[0] + "'");
+  MbmOptions o;
+  const std::string urdf = a.require("robot");
+  const std::string srdf = a.get("srdf").value_or("");
+  o.problems_dir = a.require("problems");
+  o.planner = a.get("planner").value_or("rrt-connect");
+  for (const std::string& item : a.all("param")) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error("bench mbm: option '--param': '" + item + "' is not NAME=VALUE");
+    o.params[item.substr(0, eq)] = parse_number(item.substr(eq + 1), "option '--param " + item.substr(0, eq) + "'");
+  }
+  resolve_params(find_arm_planner(o.planner), o.params);  // unknown names and ranges fail here
+  o.budget = a.number("budget", 1.0);
+  if (!(o.budget > 0.0) || o.budget > 3600) throw Error("bench mbm: option '--budget': must be in (0, 3600]");
+  o.checker = arm_planning_checker_params();
+  o.checker.resolution = a.number("resolution", o.checker.resolution);
+  if (!(o.checker.resolution > 0.0) || o.checker.resolution > 1e5)
+    throw Error("bench mbm: option '--resolution': must be in (0, 1e5]");
+  o.checker.padding = a.number("padding", o.checker.padding);
+  if (!(o.checker.padding >= 0.0) || o.checker.padding >= 1.0)
+    throw Error("bench mbm: option '--padding': must be in [0, 1) m");
+  o.checker.motion_padding = a.number("motion-padding", o.checker.motion_padding);
+  if (!(o.checker.motion_padding >= 0.0) || o.checker.motion_padding >= 1.0)
+    throw Error("bench mbm: option '--motion-padding': must be in [0, 1) m");
+  o.fine_factor = static_cast<int>(a.unsigned_integer("fine-factor", 8));
+  if (o.fine_factor < 1 || o.fine_factor > 1000) throw Error("bench mbm: option '--fine-factor': must be in [1, 1000]");
+  if (auto f = a.get("families")) o.families = split(*f);
+  o.limit = static_cast<int>(a.unsigned_integer("limit", 0));
+  o.seed = a.unsigned_integer("seed", 1);
+  o.point_cloud = a.has("point-cloud");
+  o.cloud.spacing = a.number("cloud-spacing", 0.02);
+  if (!(o.cloud.spacing > 0.0) || o.cloud.spacing > 1.0)
+    throw Error("bench mbm: option '--cloud-spacing': must be in (0, 1] m");
+  o.cloud.points_per_object = a.number("cloud-points", 0.0);
+  if (!(o.cloud.points_per_object >= 0.0)) throw Error("bench mbm: option '--cloud-points': must be >= 0");
+  o.cloud.filter_spacing = a.number("cloud-filter", 0.0);
+  if (!(o.cloud.filter_spacing >= 0.0) || o.cloud.filter_spacing > 1.0)
+    throw Error("bench mbm: option '--cloud-filter': must be in [0, 1] m");
+  const bool quiet = a.has("quiet");
+
+  const RobotModel robot = load_robot(urdf, srdf);
+  if (robot.dof() != kArmDof)
+    throw Error("bench mbm: option '--robot': '" + urdf + "' has " + std::to_string(robot.dof()) +
+                " movable joints; the arm planners need " + std::to_string(kArmDof));
+  const MbmReport report = run_mbm(robot, o, [&](const MbmProblemResult& r) {
+    if (quiet) return;
+    std::cerr << "  " << r.family << "/" << r.id << ": " << r.status;
+    if (r.status == "solved")
+      std::cerr << " " << r.time_us << " us, cost " << r.cost << " -> " << r.cost_simplified
+                << (r.fine_invalid ? ", FINE-INVALID" : "") << (r.true_collision ? ", TRUE-COLLISION" : "");
+    std::cerr << "\n";
+  });
+  const std::string table = mbm_markdown(report, o);
+  std::cout << table;
+  if (auto f = a.get("markdown")) write_file_atomically(*f, table);
+  if (auto f = a.get("json")) {
+    nlohmann::json j;
+    j["version"] = replan_version();
+    j["options"] = {{"robot", urdf}, {"srdf", srdf}, {"problems", o.problems_dir}, {"planner", o.planner},
+                    {"params", resolve_params(find_arm_planner(o.planner), o.params)},
+                    {"budget", o.budget}, {"resolution", o.checker.resolution},
+                    {"padding", o.checker.padding}, {"motion_padding", o.checker.motion_padding},
+                    {"motion_padding_taper", o.checker.motion_padding_taper},
+                    {"end_refinement", o.checker.end_refinement}, {"self_collision", o.checker.self_collision},
+                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"families", o.families},
+                    {"limit", o.limit}, {"point_cloud", o.point_cloud},
+                    {"cloud_spacing", o.cloud.spacing}, {"cloud_points", o.cloud.points_per_object},
+                    {"cloud_filter", o.cloud.filter_spacing},
+                    {"simplifier", {{"smoothing_passes", o.simplifier.smoothing_passes},
+                                    {"cut_fraction", o.simplifier.cut_fraction}}}};
+    for (const MbmRow& r : report.rows) {
+      nlohmann::json row = {{"family", r.family}, {"problems", r.problems},
+                            {"invalid_problems", r.invalid_problems}, {"solved", r.solved},
+                            {"median_time_us", num(r.median_time_us)}, {"p95_time_us", num(r.p95_time_us)},
+                            {"max_time_us", num(r.max_time_us)},
+                            {"median_simplify_us", num(r.median_simplify_us)},
+                            {"median_build_us", num(r.median_build_us)},
+                            {"median_cost", num(r.median_cost)},
+                            {"median_cost_simplified", num(r.median_cost_simplified)},
+                            {"fine_invalid", r.fine_invalid}, {"fine_invalid_raw", r.fine_invalid_raw}};
+      if (o.point_cloud) {
+        row["true_collisions"] = r.true_collisions;
+        row["median_padding"] = num(r.median_padding);
+        row["median_kept_points"] = num(r.median_kept_points);
+        row["median_sample_us"] = num(r.median_sample_us);
+        row["median_filter_us"] = num(r.median_filter_us);
+        row["median_capt_build_us"] = num(r.median_build_us);
+      }
+      j["rows"].push_back(row);
+    }
+    for (const MbmProblemResult& p : report.problems)
+      j["problems"].push_back({{"family", p.family}, {"id", p.id}, {"valid", p.valid}, {"status", p.status},
+                               {"time_us", p.time_us}, {"simplify_us", p.simplify_us},
+                               {"build_us", p.build_us}, {"cost", p.cost},
+                               {"cost_simplified", p.cost_simplified}, {"iterations", p.iterations},
+                               {"fine_invalid", p.fine_invalid}, {"true_collision", p.true_collision}});
+    write_file_atomically(*f, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace replan::cli
