@@ -13,6 +13,7 @@
 #include "replan/benchmarks/mbm.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/error.hpp"
+#include "replan/spaces/informed_sampler.hpp"
 
 namespace replan {
 namespace {
@@ -279,6 +280,52 @@ TEST(MotionRequest, ListsFamiliesAndNeedsEachScene) {
     EXPECT_NE(std::string(e.what()).find("has no scene 'scene0001.yaml'"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace replan
+
+namespace replan {
+namespace {
+
+// Informed sampling within joint limits: where the spheroid reaches far past the limits the
+// sampler draws from its bounding box clipped to them. Samples stay in both sets and match
+// plain rejection from the bounds in distribution (means and spreads per axis).
+TEST(ArmPlanning, InformedSamplingRespectsJointLimits) {
+  Box<7> bounds;
+  for (int i = 0; i < 7; ++i) {
+    bounds.lo[i] = -2.9;
+    bounds.hi[i] = 2.9;
+  }
+  bounds.lo[3] = -3.0;  // a joint-4-like narrow, one-sided range
+  bounds.hi[3] = -0.1;
+  const EuclideanSpace<7> space(bounds);
+  const Vec<7> start = vec7({-2.5, 0.0, 0.0, -0.2, 0.0, 2.5, 0.0});
+  const Vec<7> goal = vec7({2.5, 0.5, 0.0, -0.3, 0.0, 2.5, 0.0});
+  const InformedSampler<7> sampler(space, start, goal);
+  const double cost = distance(start, goal) * 1.3;
+  Rng rng(5), ref_rng(6);
+  constexpr int kN = 20000;
+  double mean[7] = {}, sq[7] = {}, ref_mean[7] = {}, ref_sq[7] = {};
+  for (int k = 0; k < kN; ++k) {
+    const Vec<7> x = sampler.sample(rng, cost);
+    ASSERT_TRUE(space.contains(x));
+    ASSERT_TRUE(sampler.can_improve(x, cost));
+    Vec<7> y;
+    do y = space.sample_uniform(ref_rng);
+    while (!sampler.can_improve(y, cost));
+    for (int i = 0; i < 7; ++i) {
+      mean[i] += x[i] / kN;
+      sq[i] += x[i] * x[i] / kN;
+      ref_mean[i] += y[i] / kN;
+      ref_sq[i] += y[i] * y[i] / kN;
+    }
+  }
+  for (int i = 0; i < 7; ++i) {
+    const double sd = std::sqrt(ref_sq[i] - ref_mean[i] * ref_mean[i]);
+    EXPECT_NEAR(mean[i], ref_mean[i], 5 * sd / std::sqrt(kN) + 1e-9) << "axis " << i;
+    EXPECT_NEAR(std::sqrt(sq[i] - mean[i] * mean[i]), sd, 0.05 * sd + 1e-9) << "axis " << i;
+  }
 }
 
 }  // namespace

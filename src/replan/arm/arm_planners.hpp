@@ -19,14 +19,14 @@ inline constexpr int kArmDof = 7;
 using ArmChecker7 = ArmChecker<kArmDof>;
 
 // The arm's default checker for planning: 32 rake points per unit of joint-space distance and
-// 5 mm of motion padding at interior rake points (tapered to 0 at motion ends, whose steps are
-// checked 8x finer): a margin for the motion between rake points. With it no MBM path collides
-// when re-checked at 8x the resolution (see the README).
+// 4 mm of motion padding (see ArmCheckerParams: tapered near a motion end that is near
+// contact, where the steps are checked 4x finer): a margin for the motion between rake points.
+// With it no MBM path collided when re-checked at 8x the resolution (README, "Arm planning").
 inline ArmCheckerParams arm_planning_checker_params() {
   ArmCheckerParams p;
   p.resolution = 32.0;
   p.padding = 0.0;
-  p.motion_padding = 0.005;
+  p.motion_padding = 0.004;
   return p;
 }
 

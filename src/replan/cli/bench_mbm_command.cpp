@@ -29,7 +29,7 @@ constexpr const char* kMbmHelp =
     "  --resolution R        the planner's rake points per unit of joint-space distance (default 32)\n"
     "  --padding M           metres added to every robot sphere against obstacles (default 0)\n"
     "  --motion-padding M    metres added on top at a motion's interior rake points, tapered\n"
-    "                        to 0 at its ends (default 0.005)\n"
+    "                        near a motion end in contact (default 0.004)\n"
     "  --fine-factor K       re-check resolution multiple (default 8)\n"
     "  --families A,B        only these families\n"
     "  --limit N             at most N problems per family\n"

@@ -28,8 +28,8 @@ struct ArmCheckerParams {
   // for the motion between rake points. States and motion end points are checked without it,
   // so a start or goal near contact stays valid.
   double motion_padding = 0.0;
-  double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0
-  int end_refinement = 8;             // with motion_padding: first and last steps split this finely
+  double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0 (<= 16)
+  int end_refinement = 4;             // with motion_padding: those steps are split this finely
 };
 
 template <int D, int W = simd::kNativeLanes>
@@ -51,9 +51,12 @@ class ArmChecker {
       throw Error("arm checker: parameter 'resolution' must be positive and finite");
     if (!(params.motion_padding_taper >= 1.0) || !std::isfinite(params.motion_padding_taper))
       throw Error("arm checker: parameter 'motion_padding_taper' must be at least 1");
+    if (params.motion_padding_taper > 16)
+      throw Error("arm checker: parameter 'motion_padding_taper' must be at most 16");
     if (params.end_refinement < 0 || params.end_refinement > 64)
       throw Error("arm checker: parameter 'end_refinement' must be in [0, 64]");
     inv_taper_ = static_cast<float>(1.0 / params.motion_padding_taper);
+    zone_steps_ = static_cast<int>(std::ceil(params.motion_padding_taper - 1e-9));
     env_ = CollisionEnvironment(scene, robot_.min_radius + params.padding,
                                 robot_.max_radius + params.padding + params.motion_padding);
   }
@@ -78,9 +81,13 @@ class ArmChecker {
   }
 
   // Both ends within the limits (so is the whole segment) and every rake point free: points
-  // t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1). With motion_padding, the
-  // padding of a point u rake steps from the nearer end is motion_padding * min(1, u / taper),
-  // and the first and last steps are also checked at end_refinement - 1 points between.
+  // t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1). With motion_padding the
+  // motion is valid when either
+  //  1. every rake point, the ends included, is free with the full motion padding, or
+  //  2. (tried only when 1 fails within `taper` steps of an end: a start or goal near contact)
+  //     the padding of a point u rake steps from the nearer end is motion_padding *
+  //     min(1, u / taper), and the steps of those tapers are also checked end_refinement
+  //     times finer.
   bool motion_valid(const Vec<D>& a, const Vec<D>& b) const {
     if (!in_limits(a) || !in_limits(b)) return false;
     const double len = distance(a, b);
@@ -96,21 +103,52 @@ class ArmChecker {
       seg.base[j] = static_cast<float>(a[j]);
       seg.delta[j] = static_cast<float>(b[j] - a[j]);
     }
-    for (int s = 0; s < per_lane; ++s)
-      if (points_collide(seg, simd::min<W>(lane_start + static_cast<float>(s), last))) return false;
-    // The end steps, finer: u = i / E and n - i / E, i = 1..E-1 (lanes past the end repeat).
-    const int e = params_.motion_padding > 0.0 ? params_.end_refinement : 0;
-    if (e > 1) {
-      const int count = 2 * (e - 1);
-      for (int first = 0; first < count; first += W) {
-        F u{};
-        for (int lane = 0; lane < W; ++lane) {
-          const int idx = std::min(first + lane, count - 1);
-          const float off = static_cast<float>(idx % (e - 1) + 1) / static_cast<float>(e);
-          u[lane] = idx < e - 1 ? std::min(off, seg.n) : std::max(seg.n - off, 0.0f);
+    // 1: the full padding everywhere. A hit farther than the taper from both ends fails 2 too.
+    const F full = simd::broadcast<W>(motion_pad_);
+    bool near_end_hit = false;
+    for (int s = 0; s < per_lane && !near_end_hit; ++s) {
+      const F u = simd::min<W>(lane_start + static_cast<float>(s), last);
+      const std::uint32_t h = check<true>(point_block(seg, u), full);
+      if (h == 0) continue;
+      if (motion_pad_ == pad_) return false;  // no motion padding: a hit is a hit
+      for (int lane = 0; lane < W; ++lane)
+        if ((h >> lane) & 1u) {
+          const float k = u[lane];
+          if (k > static_cast<float>(zone_steps_) && k < seg.n - static_cast<float>(zone_steps_)) return false;
         }
-        if (points_collide(seg, u)) return false;
+      near_end_hit = true;
+    }
+    if (!near_end_hit) return true;
+
+    // 2. The taper zones (the first and last ceil(taper) steps), E times finer: u = j + i / E and
+    // n - u, i = 1..E-1. They fill the rake's spare lanes (slots k > n) first, then blocks of
+    // their own.
+    const int e = params_.motion_padding > 0.0 ? params_.end_refinement : 0;
+    const int per_end = e > 1 ? (e - 1) * zone_steps_ : 0;
+    const int refine = 2 * per_end;
+    const int spare = per_lane * W - (n + 1);
+    auto refine_u = [&](int r) {
+      const int q = r < per_end ? r : r - per_end;
+      const float off = static_cast<float>(q / (e - 1)) + static_cast<float>(q % (e - 1) + 1) / static_cast<float>(e);
+      return r < per_end ? std::min(off, seg.n) : std::max(seg.n - off, 0.0f);
+    };
+    for (int s = 0; s < per_lane; ++s) {
+      F u = lane_start + static_cast<float>(s);
+      if (simd::bits<W>(u > last) != 0) {  // spare slots: refinement points, else the end
+        for (int lane = 0; lane < W; ++lane) {
+          const int k = static_cast<int>(u[lane]);
+          if (k <= n) continue;
+          const int r = k - n - 1;
+          u[lane] = r < refine ? refine_u(r) : seg.n;
+        }
       }
+      u = simd::min<W>(u, last);
+      if (points_collide(seg, u)) return false;
+    }
+    for (int first = std::max(spare, 0); first < refine; first += W) {
+      F u{};
+      for (int lane = 0; lane < W; ++lane) u[lane] = refine_u(std::min(first + lane, refine - 1));
+      if (points_collide(seg, u)) return false;
     }
     return true;
   }
@@ -153,10 +191,15 @@ class ArmChecker {
 
   // Do the points u rake steps along the segment (u in [0, n]) collide, with padding tapered
   // toward the ends?
-  bool points_collide(const Segment& seg, F u) const {
+  static Block point_block(const Segment& seg, F u) {
     Block blk;
     const F t = u * seg.inv_n;
     for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+    return blk;
+  }
+
+  bool points_collide(const Segment& seg, F u) const {
+    const Block blk = point_block(seg, u);
     const F from_end = simd::min<W>(u, seg.n - u);
     const F taper = simd::min<W>(from_end * inv_taper_, simd::broadcast<W>(1.0f));
     return check<true>(blk, pad_ + (motion_pad_ - pad_) * taper) != 0;
@@ -275,6 +318,7 @@ class ArmChecker {
   float pad_ = 0.0f;         // params_.padding
   float motion_pad_ = 0.0f;  // params_.padding + params_.motion_padding
   float inv_taper_ = 0.25f;
+  int zone_steps_ = 4;  // ceil(motion_padding_taper): rake steps refined at each end
 };
 
 }  // namespace replan

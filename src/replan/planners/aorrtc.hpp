@@ -62,7 +62,7 @@ class Aorrtc {
         const Vec<D>& root_a = *roots[grow];
         const Vec<D>& root_b = *roots[1 - grow];
         const Vec<D> x = sampler.sample(rng, c_best);
-        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, rng);
+        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, deadline, rng);
         if (v != Side::none) {
           const std::uint32_t w = connect(b, root_b, a.states[v], c_best - a.costs[v], checker,
                                           deadline, rng);
@@ -136,7 +136,7 @@ class Aorrtc {
 
   // Extends `a` toward x under a sampled cost; returns the new vertex or none.
   std::uint32_t extend(Side& a, const Vec<D>& root_a, const Vec<D>& root_b, const Vec<D>& x,
-                       double c_best, const Checker& checker, Rng& rng) {
+                       double c_best, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const double lo = distance(x, root_a);
     const double hi = c_best - distance(x, root_b);
     if (lo >= hi) return Side::none;
@@ -150,16 +150,17 @@ class Aorrtc {
     if (cost + distance(to, root_b) >= c_best) return Side::none;
     if (!checker.motion_valid(from, to)) return Side::none;
     std::uint32_t parent = near;
-    cost_resample(a, root_a, to, parent, cost, checker, rng);
+    cost_resample(a, root_a, to, parent, cost, checker, deadline, rng);
     return a.add(to, cost, parent);
   }
 
   // Randomized choose-parent: asks for a parent at a random lower cost until none is found or
-  // the cheaper edge collides.
+  // the cheaper edge collides. Polls the deadline: with costly motion checks (the arm's) a
+  // thousand retries would overrun a millisecond budget.
   void cost_resample(const Side& a, const Vec<D>& root_a, const Vec<D>& x, std::uint32_t& parent,
-                     double& cost, const Checker& checker, Rng& rng) {
+                     double& cost, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const double lo = distance(x, root_a);
-    for (int i = 0; i < params_.cost_resamples && cost > lo; ++i) {
+    for (int i = 0; i < params_.cost_resamples && cost > lo && !deadline.expired(); ++i) {
       const double target = rng.uniform(lo, cost);
       const std::uint32_t u = a.nearest_within(x, target);
       if (u == Side::none || u == parent) break;

@@ -2,8 +2,11 @@
 // Informed sampling (Gammell et al., 2014/2018). Once a solution of cost c exists, only states
 // x with |x - start| + |x - goal| <= c can improve it: a prolate hyperspheroid with foci start
 // and goal. This samples that set intersected with the space's bounds uniformly: directly
-// (uniform in the unit ball, stretched and rotated onto the spheroid) while the spheroid is
-// smaller than the bounds, by rejection from the bounds otherwise. Any dimension.
+// (uniform in the unit ball, stretched and rotated onto the spheroid, rejecting what leaves the
+// bounds) while the spheroid is smaller than its axis-aligned bounding box clipped to the
+// bounds, by rejection from that clipped box otherwise (in 7-D joint space the spheroid often
+// reaches past several joint limits, where direct sampling would reject almost everything).
+// Both are uniform on the intersection; the choice keeps the acceptance rate the higher.
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -27,9 +30,6 @@ class InformedSampler {
     v_[0] += 1.0;
     const double vv = squared_norm(v_);
     two_over_vv_ = vv > 1e-30 ? 2.0 / vv : 0.0;
-    double volume = 1.0;
-    for (int i = 0; i < D; ++i) volume *= space.bounds().hi[i] - space.bounds().lo[i];
-    bounds_volume_ = volume;
   }
 
   double min_cost() const { return focal_; }
@@ -40,14 +40,17 @@ class InformedSampler {
   // A state of the bounds uniformly distributed in {x : |x-start| + |x-goal| <= cost};
   // uniform over the bounds when cost is infinite.
   Vec<D> sample(Rng& rng, double cost) const {
-    if (!std::isfinite(cost) || spheroid_volume(cost) >= bounds_volume_) {
-      for (;;) {
-        const Vec<D> x = space_.sample_uniform(rng);
-        if (!std::isfinite(cost) || can_improve(x, cost)) return x;
-      }
-    }
+    if (!std::isfinite(cost)) return space_.sample_uniform(rng);
     const double r1 = 0.5 * cost;
     const double rk = 0.5 * std::sqrt(std::max(0.0, cost * cost - focal_ * focal_));
+    if (cost != cached_cost_) choose_method(cost, r1, rk);
+    if (use_box_) {
+      for (;;) {
+        Vec<D> x;
+        for (int i = 0; i < D; ++i) x[i] = rng.uniform(box_.lo[i], box_.hi[i]);
+        if (can_improve(x, cost)) return x;
+      }
+    }
     for (;;) {
       Vec<D> u = unit_ball(rng);
       u[0] *= r1;
@@ -59,6 +62,23 @@ class InformedSampler {
   }
 
  private:
+  // The spheroid's axis-aligned bounding box (half extent along axis i: sqrt(r1^2 a_i^2 +
+  // rk^2 (1 - a_i^2)), a the unit major axis) clipped to the bounds, and which method to use.
+  void choose_method(double cost, double r1, double rk) const {
+    cached_cost_ = cost;
+    Vec<D> a{};
+    if (focal_ > 0.0) a = (goal_ - start_) * (1.0 / focal_);
+    else a[0] = 1.0;
+    double volume = 1.0;
+    for (int i = 0; i < D; ++i) {
+      const double h = std::sqrt(r1 * r1 * a[i] * a[i] + rk * rk * (1.0 - a[i] * a[i]));
+      box_.lo[i] = std::max(space_.bounds().lo[i], centre_[i] - h);
+      box_.hi[i] = std::min(space_.bounds().hi[i], centre_[i] + h);
+      volume *= std::max(0.0, box_.hi[i] - box_.lo[i]);
+    }
+    use_box_ = volume < spheroid_volume(cost);
+  }
+
   double spheroid_volume(double cost) const {
     const double r1 = 0.5 * cost;
     const double rk = 0.5 * std::sqrt(std::max(0.0, cost * cost - focal_ * focal_));
@@ -92,7 +112,9 @@ class InformedSampler {
   Vec<D> start_, goal_, centre_, v_;
   double focal_;
   double two_over_vv_;
-  double bounds_volume_;
+  mutable double cached_cost_ = std::numeric_limits<double>::quiet_NaN();
+  mutable Box<D> box_{};
+  mutable bool use_box_ = false;
 };
 
 }  // namespace replan
