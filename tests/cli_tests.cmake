@@ -103,3 +103,22 @@ foreach(planner rrtx rrtx-initial)
                    "-DREGEX=^wall-gap [|] RRT\\^X[^|]* [|] budget 0.001 s [|] 3 runs [|] success"
                    -DFILE=${trace} "-DFILE_REGEX=\"uncounted_time\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
 endforeach()
+# Arm planning on MotionBenchMaker-style problems (replan's FR3 and a test scene): a run that
+# writes JSON, and malformed request and scene files.
+set(fr3 --robot ${PROJECT_SOURCE_DIR}/robots/fr3/fr3.urdf --srdf ${PROJECT_SOURCE_DIR}/robots/fr3/fr3.srdf)
+set(mbm_json ${CMAKE_CURRENT_BINARY_DIR}/cli_bench_mbm.json)
+add_test(NAME cli.bench_mbm_fr3
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>bench$<SEMICOLON>mbm$<SEMICOLON>--robot$<SEMICOLON>${PROJECT_SOURCE_DIR}/robots/fr3/fr3.urdf$<SEMICOLON>--srdf$<SEMICOLON>${PROJECT_SOURCE_DIR}/robots/fr3/fr3.srdf$<SEMICOLON>--problems$<SEMICOLON>${REPLAN_TEST_DATA}/mbm_fr3$<SEMICOLON>--quiet$<SEMICOLON>--json$<SEMICOLON>${mbm_json}"
+                 "-DREGEX=[|] all [|] 2 [|] 2 [|]"
+                 -DFILE=${mbm_json} "-DFILE_REGEX=\"median_cost_simplified\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+replan_cli_error(mbm_bad_request
+                 "^replan: error: request '[^']*mbm_bad_request/post/request0001\\.yaml': field 'goal_constraints\\[0\\]\\.joint_constraints\\[3\\]\\.position': 'bent' is not a number$"
+                 bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_request --quiet)
+replan_cli_error(mbm_bad_scene
+                 "^replan: error: scene '[^']*mbm_bad_scene/post/scene0001\\.yaml': field 'world\\.collision_objects\\[1\\] \\(id 'post'\\)\\.primitives\\[0\\]\\.type': unsupported primitive type 'cone'"
+                 bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_scene --quiet)
+replan_cli_error(mbm_unknown_planner "^replan: error: unknown arm planner 'prm'"
+                 bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_fr3 --planner prm)
+replan_cli_error(mbm_missing_problems "^replan: error: problems '[^']*no_such_dir': not a directory$"
+                 bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/no_such_dir)
