@@ -18,8 +18,13 @@
 #else
 // TODO(cloud merge): temporary stand-in for the cloud branch's make_cloud_scene
 // (src/replan/collision/cloud_scene.hpp, same API); it disappears once that header exists.
-// Its padding is a guess (1.5 x spacing for random surface samples), not a guarantee.
+// Deterministic surface grids with spacing <= s along each surface direction (faces, cylinder
+// rings, cap and sphere rings): every surface point lies within s of a cloud point (s / sqrt(2)
+// on flat grids; s bounds the rings' polar cells too), so padding the robot's spheres by s
+// covers the gaps. Spheres, boxes and cylinders only (MBM);
+// capsules are not sampled here.
 #include "replan/collision/point_cloud.hpp"
+#include "replan/geometry/rigid_transform.hpp"
 namespace replan {
 struct CloudSceneParams {
   double spacing = 0.02;
@@ -32,18 +37,76 @@ struct CloudScene {
   std::size_t raw_points = 0, kept_points = 0;
   double sample_seconds = 0.0, filter_seconds = 0.0;
 };
+namespace stand_in {
+inline int cells(double length, double s) { return std::max(1, static_cast<int>(std::ceil(length / s - 1e-9))); }
+// A disc of radius r in the plane spanned by ex, ey at c: rings spaced <= s, points on each
+// ring spaced <= s.
+inline void disc(std::vector<Vec3>& out, const Vec3& c, const Vec3& ex, const Vec3& ey, double r, double s) {
+  out.push_back(c);
+  const int rings = cells(r, s);
+  for (int i = 1; i <= rings; ++i) {
+    const double rho = r * i / rings;
+    const int m = cells(2 * M_PI * rho, s);
+    for (int k = 0; k < m; ++k) {
+      const double phi = 2 * M_PI * k / m;
+      out.push_back(c + ex * (rho * std::cos(phi)) + ey * (rho * std::sin(phi)));
+    }
+  }
+}
+}  // namespace stand_in
 inline CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) {
+  using namespace stand_in;
   CloudScene c;
-  Rng rng(1);
+  const double s = params.spacing;
   const Stopwatch sample;
-  const std::vector<Vec3> raw = sample_scene_surface(truth, params.spacing, rng);
+  std::vector<Vec3> raw;
+  for (const auto& b : truth.boxes) {
+    const Vec3& h = b.half_extents;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int nu = cells(2 * h[u], s), nv = cells(2 * h[v], s);
+      for (int side = -1; side <= 1; side += 2)
+        for (int i = 0; i <= nu; ++i)
+          for (int k = 0; k <= nv; ++k) {
+            Vec3 l{};
+            l[axis] = side * h[axis];
+            l[u] = -h[u] + 2 * h[u] * i / nu;
+            l[v] = -h[v] + 2 * h[v] * k / nv;
+            raw.push_back(b.rotation * l + b.centre);
+          }
+    }
+  }
+  for (const auto& cy : truth.cylinders) {
+    const Mat3 f = rotation_with_z_axis(cy.axis);
+    const Vec3 ex = f * Vec3{{1, 0, 0}}, ey = f * Vec3{{0, 1, 0}}, ez = f * Vec3{{0, 0, 1}};
+    const int rings = cells(2 * cy.half_height, s), m = cells(2 * M_PI * cy.radius, s);
+    for (int i = 0; i <= rings; ++i)
+      for (int k = 0; k < m; ++k) {
+        const double z = -cy.half_height + 2 * cy.half_height * i / rings, phi = 2 * M_PI * k / m;
+        raw.push_back(cy.centre + ex * (cy.radius * std::cos(phi)) + ey * (cy.radius * std::sin(phi)) + ez * z);
+      }
+    disc(raw, cy.centre + ez * cy.half_height, ex, ey, cy.radius, s);
+    disc(raw, cy.centre - ez * cy.half_height, ex, ey, cy.radius, s);
+  }
+  for (const auto& sp : truth.spheres) {
+    const int lat = cells(M_PI * sp.radius, s);
+    for (int i = 0; i <= lat; ++i) {
+      const double theta = M_PI * i / lat, rho = sp.radius * std::sin(theta);
+      const int m = std::max(1, cells(2 * M_PI * rho, s));
+      for (int k = 0; k < m; ++k) {
+        const double phi = 2 * M_PI * k / m;
+        raw.push_back(sp.centre + Vec3{{rho * std::cos(phi), rho * std::sin(phi), sp.radius * std::cos(theta)}});
+      }
+    }
+  }
   c.sample_seconds = sample.seconds();
   const Stopwatch filter;
   c.scene.points = filter_point_cloud(raw, {.min_spacing = params.filter_spacing});
   c.filter_seconds = filter.seconds();
   c.raw_points = raw.size();
   c.kept_points = c.scene.points.size();
-  c.padding = 1.5 * std::max(params.spacing, params.filter_spacing);
+  // The grids' covering radius, plus how far the filter may have moved a point.
+  c.padding = s + params.filter_spacing;
   return c;
 }
 }  // namespace replan
@@ -128,10 +191,18 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
     r.build_us = seconds_to_us(build.seconds());
 
     if (r.valid) {
-      Rng rng(derive_seed(o.seed, k));
-      const Stopwatch plan;
-      PlanResult<kArmDof> result = planner->solve(problem, checker, Deadline::in(o.budget), rng);
-      r.time_us = seconds_to_us(plan.seconds());
+      // Repeats plan the same query with the same seed (the same work when no deadline
+      // intervenes); the median time filters out preemption on a loaded machine.
+      PlanResult<kArmDof> result;
+      std::vector<double> times;
+      for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
+        Rng rng(derive_seed(o.seed, k));
+        const Stopwatch plan;
+        PlanResult<kArmDof> res = planner->solve(problem, checker, Deadline::in(o.budget), rng);
+        times.push_back(seconds_to_us(plan.seconds()));
+        if (rep == 0) result = std::move(res);
+      }
+      r.time_us = quantile(times, 0.5);
       r.status = std::string(to_string(result.status));
       r.iterations = result.iterations;
       if (result.solved()) {

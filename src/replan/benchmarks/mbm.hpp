@@ -32,6 +32,7 @@ struct MbmOptions {
   int fine_factor = 8;              // re-check at this many times the planner's resolution
   SimplifierParams simplifier{2, 0.25};  // applied to every solution, timed separately
   std::uint64_t seed = 1;           // problem k plans with derive_seed(seed, k)
+  int repeats = 1;                  // solves per problem (same seed); time = their median
   std::vector<std::string> families;  // empty = all
   int limit = 0;                    // > 0: at most this many problems per family
   bool point_cloud = false;

@@ -34,6 +34,8 @@ constexpr const char* kMbmHelp =
     "  --families A,B        only these families\n"
     "  --limit N             at most N problems per family\n"
     "  --seed S              master seed; problem k uses derive_seed(S, k) (default 1)\n"
+    "  --repeats N           solve each problem N times with its seed; time = the median\n"
+    "                        (filters preemption on a loaded machine; default 1)\n"
     "  --point-cloud         plan against a cloud sampled from the scene's primitives, padded\n"
     "                        by what its spacing requires; re-check paths against the primitives\n"
     "  --cloud-spacing M     surface point spacing (default 0.02)\n"
@@ -58,7 +60,7 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 int bench_mbm_command(const std::vector<std::string>& argv) {
   Args a("bench mbm", argv,
          {"robot", "srdf", "problems", "planner", "param", "budget", "resolution", "padding", "motion-padding",
-          "fine-factor", "families", "limit", "seed", "cloud-spacing", "cloud-points", "cloud-filter",
+          "fine-factor", "families", "limit", "seed", "repeats", "cloud-spacing", "cloud-points", "cloud-filter",
           "json", "markdown"},
          {"help", "quiet", "point-cloud"}, {"param"});
   if (a.has("help")) {
@@ -95,6 +97,8 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   if (auto f = a.get("families")) o.families = split(*f);
   o.limit = static_cast<int>(a.unsigned_integer("limit", 0));
   o.seed = a.unsigned_integer("seed", 1);
+  o.repeats = static_cast<int>(a.unsigned_integer("repeats", 1));
+  if (o.repeats < 1 || o.repeats > 1000) throw Error("bench mbm: option '--repeats': must be in [1, 1000]");
   o.point_cloud = a.has("point-cloud");
   o.cloud.spacing = a.number("cloud-spacing", 0.02);
   if (!(o.cloud.spacing > 0.0) || o.cloud.spacing > 1.0)
@@ -130,7 +134,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
                     {"padding", o.checker.padding}, {"motion_padding", o.checker.motion_padding},
                     {"motion_padding_taper", o.checker.motion_padding_taper},
                     {"end_refinement", o.checker.end_refinement}, {"self_collision", o.checker.self_collision},
-                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"families", o.families},
+                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"repeats", o.repeats}, {"families", o.families},
                     {"limit", o.limit}, {"point_cloud", o.point_cloud},
                     {"cloud_spacing", o.cloud.spacing}, {"cloud_points", o.cloud.points_per_object},
                     {"cloud_filter", o.cloud.filter_spacing},

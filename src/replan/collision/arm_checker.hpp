@@ -116,6 +116,9 @@ class ArmChecker {
           const float k = u[lane];
           if (k > static_cast<float>(zone_steps_) && k < seg.n - static_cast<float>(zone_steps_)) return false;
         }
+      // The same points with 2's tapered padding: a hit now fails 2 as well (the common case
+      // of a motion running into an obstacle near its far end costs one block, not a rerun).
+      if (points_collide(seg, u)) return false;
       near_end_hit = true;
     }
     if (!near_end_hit) return true;
