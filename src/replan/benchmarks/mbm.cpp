@@ -198,6 +198,7 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
       for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
         Rng rng(derive_seed(o.seed, k));
         const Stopwatch plan;
+        if (o.fresh_planner) planner = make_arm_planner(o.planner, o.params);  // timed: set-up
         PlanResult<kArmDof> res = planner->solve(problem, checker, Deadline::in(o.budget), rng);
         times.push_back(seconds_to_us(plan.seconds()));
         if (rep == 0) result = std::move(res);

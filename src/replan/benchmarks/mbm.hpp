@@ -33,6 +33,7 @@ struct MbmOptions {
   SimplifierParams simplifier{2, 0.25};  // applied to every solution, timed separately
   std::uint64_t seed = 1;           // problem k plans with derive_seed(seed, k)
   int repeats = 1;                  // solves per problem (same seed); time = their median
+  bool fresh_planner = false;       // a new planner object per solve, its construction timed
   std::vector<std::string> families;  // empty = all
   int limit = 0;                    // > 0: at most this many problems per family
   bool point_cloud = false;

@@ -36,6 +36,7 @@ constexpr const char* kMbmHelp =
     "  --seed S              master seed; problem k uses derive_seed(S, k) (default 1)\n"
     "  --repeats N           solve each problem N times with its seed; time = the median\n"
     "                        (filters preemption on a loaded machine; default 1)\n"
+    "  --fresh-planner       construct the planner for every solve, inside the timing\n"
     "  --point-cloud         plan against a cloud sampled from the scene's primitives, padded\n"
     "                        by what its spacing requires; re-check paths against the primitives\n"
     "  --cloud-spacing M     surface point spacing (default 0.02)\n"
@@ -62,7 +63,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
          {"robot", "srdf", "problems", "planner", "param", "budget", "resolution", "padding", "motion-padding",
           "fine-factor", "families", "limit", "seed", "repeats", "cloud-spacing", "cloud-points", "cloud-filter",
           "json", "markdown"},
-         {"help", "quiet", "point-cloud"}, {"param"});
+         {"help", "quiet", "point-cloud", "fresh-planner"}, {"param"});
   if (a.has("help")) {
     std::cout << kMbmHelp;
     return 0;
@@ -100,6 +101,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   o.repeats = static_cast<int>(a.unsigned_integer("repeats", 1));
   if (o.repeats < 1 || o.repeats > 1000) throw Error("bench mbm: option '--repeats': must be in [1, 1000]");
   o.point_cloud = a.has("point-cloud");
+  o.fresh_planner = a.has("fresh-planner");
   o.cloud.spacing = a.number("cloud-spacing", 0.02);
   if (!(o.cloud.spacing > 0.0) || o.cloud.spacing > 1.0)
     throw Error("bench mbm: option '--cloud-spacing': must be in (0, 1] m");
@@ -134,7 +136,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
                     {"padding", o.checker.padding}, {"motion_padding", o.checker.motion_padding},
                     {"motion_padding_taper", o.checker.motion_padding_taper},
                     {"end_refinement", o.checker.end_refinement}, {"self_collision", o.checker.self_collision},
-                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"repeats", o.repeats}, {"families", o.families},
+                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"repeats", o.repeats}, {"fresh_planner", o.fresh_planner}, {"families", o.families},
                     {"limit", o.limit}, {"point_cloud", o.point_cloud},
                     {"cloud_spacing", o.cloud.spacing}, {"cloud_points", o.cloud.points_per_object},
                     {"cloud_filter", o.cloud.filter_spacing},

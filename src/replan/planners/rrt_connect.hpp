@@ -33,8 +33,8 @@ template <int D, MotionValidator<D> Checker>
 class RrtConnect {
  public:
   explicit RrtConnect(RrtConnectParams params = {}) : params_(params) {
-    trees_[0].reserve(4096);
-    trees_[1].reserve(4096);
+    trees_[0].reserve(kInitialVertices);
+    trees_[1].reserve(kInitialVertices);
   }
   const RrtConnectParams& params() const { return params_; }
 
@@ -122,6 +122,10 @@ class RrtConnect {
     record_improvement(result, clock);
     return result;
   }
+
+  // 64 KiB of states per tree to start with (4096 in 2D): larger blocks come from mmap and
+  // cost page faults on every fresh planner (34 us per query in 7-D with 4096).
+  static constexpr std::size_t kInitialVertices = 64 * 1024 / sizeof(Vec<D>);
 
   RrtConnectParams params_;
   Tree<D> trees_[2];
