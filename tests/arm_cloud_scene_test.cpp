@@ -133,14 +133,17 @@ void judge(const Scene& truth_scene, const CloudScene& cloud, const Capt& capt, 
 
 // Random spheres around the scene and spheres touching a random surface point.
 void probe(const Scene& s, const CloudScene& cloud, int n, int brute_every, bool fill, Rng& rng, Tally& k) {
-  const Capt capt(cloud.scene.points, kRMin + cloud.padding, kRMax + cloud.padding);
+  // Robot-sized spheres, and every third one small (the guarantee holds for every r >= 0, and
+  // small spheres come nearest the bound: a point on the surface is within the covering
+  // radius of a cloud point, not less).
+  const Capt capt(cloud.scene.points, cloud.padding, kRMax + cloud.padding);
   Rng surface_rng(rng.next());
   const std::vector<Vec3> surface = sample_scene_surface(s, 0.01, surface_rng);  // random, not the pattern
   Vec3 lo = surface[0], hi = surface[0];
   for (const auto& p : surface)
     for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
   for (int i = 0; i < n; ++i) {
-    const double r = rng.uniform(kRMin, kRMax);
+    const double r = i % 3 == 0 && !fill ? rng.uniform(0.0, kRMin) : rng.uniform(kRMin, kRMax);
     const bool brute = i % brute_every == 0;
     Vec3 c;
     for (int d = 0; d < 3; ++d) c[d] = rng.uniform(lo[d] - 0.12, hi[d] + 0.12);
@@ -198,8 +201,10 @@ TEST(CloudScene, FreeAgainstTheCloudIsFreeAgainstEveryPrimitiveKind) {
       EXPECT_EQ(k->far_hits, 0) << names[kind];
       EXPECT_GT(k->surface_touching, 1000) << names[kind];
     }
-    // Without the padding the cloud misses contacts (the test can fail).
+    // Without the padding the cloud misses contacts (the test can fail), and some contacts
+    // come near the padding: it is not much larger than needed.
     EXPECT_GT(plain.missed_unpadded, 0) << names[kind];
+    EXPECT_GT(plain.worst_slack, 0.75) << names[kind];
     std::printf("%s: %ld queries, %ld touch a surface, %ld of them missed without padding; worst slack %.2f padding\n",
                 names[kind], plain.queries, plain.surface_touching, plain.missed_unpadded, plain.worst_slack);
   }
