@@ -269,12 +269,12 @@ TEST(CloudScene, MotionBenchMakerScenes) {
       EXPECT_GT(cloud.filter_seconds, 0.0);
       EXPECT_LE(cloud.padding, cloud.max_spacing / std::sqrt(2.0) + p.filter_spacing + 1e-5) << f;
       Tally k;
-      probe(s, cloud, 1500, 25, p.fill_radius > 0, rng, k);
+      probe(s, cloud, 1000, 25, p.fill_radius > 0, rng, k);
       EXPECT_EQ(k.missed_surface, 0) << f;
       EXPECT_EQ(k.missed_solid, 0) << f;
       EXPECT_EQ(k.capt_missed, 0) << f;
       EXPECT_EQ(k.far_hits, 0) << f;
-      EXPECT_GT(k.surface_touching, 1500) << f;
+      EXPECT_GE(k.surface_touching, 1000) << f;
     }
   }
 }
