@@ -13,104 +13,7 @@
 #include "replan/core/error.hpp"
 #include "replan/planners/simplifier.hpp"
 
-#if __has_include("replan/collision/cloud_scene.hpp")
 #include "replan/collision/cloud_scene.hpp"
-#else
-// TODO(cloud merge): temporary stand-in for the cloud branch's make_cloud_scene
-// (src/replan/collision/cloud_scene.hpp, same API); it disappears once that header exists.
-// Deterministic surface grids with spacing <= s along each surface direction (faces, cylinder
-// rings, cap and sphere rings): every surface point lies within s of a cloud point (s / sqrt(2)
-// on flat grids; s bounds the rings' polar cells too), so padding the robot's spheres by s
-// covers the gaps. Spheres, boxes and cylinders only (MBM);
-// capsules are not sampled here.
-#include "replan/collision/point_cloud.hpp"
-#include "replan/geometry/rigid_transform.hpp"
-namespace replan {
-struct CloudSceneParams {
-  double spacing = 0.02;
-  double points_per_object = 0;
-  double filter_spacing = 0.0;
-};
-struct CloudScene {
-  Scene scene;
-  double padding = 0.0;
-  std::size_t raw_points = 0, kept_points = 0;
-  double sample_seconds = 0.0, filter_seconds = 0.0;
-};
-namespace stand_in {
-inline int cells(double length, double s) { return std::max(1, static_cast<int>(std::ceil(length / s - 1e-9))); }
-// A disc of radius r in the plane spanned by ex, ey at c: rings spaced <= s, points on each
-// ring spaced <= s.
-inline void disc(std::vector<Vec3>& out, const Vec3& c, const Vec3& ex, const Vec3& ey, double r, double s) {
-  out.push_back(c);
-  const int rings = cells(r, s);
-  for (int i = 1; i <= rings; ++i) {
-    const double rho = r * i / rings;
-    const int m = cells(2 * M_PI * rho, s);
-    for (int k = 0; k < m; ++k) {
-      const double phi = 2 * M_PI * k / m;
-      out.push_back(c + ex * (rho * std::cos(phi)) + ey * (rho * std::sin(phi)));
-    }
-  }
-}
-}  // namespace stand_in
-inline CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) {
-  using namespace stand_in;
-  CloudScene c;
-  const double s = params.spacing;
-  const Stopwatch sample;
-  std::vector<Vec3> raw;
-  for (const auto& b : truth.boxes) {
-    const Vec3& h = b.half_extents;
-    for (int axis = 0; axis < 3; ++axis) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const int nu = cells(2 * h[u], s), nv = cells(2 * h[v], s);
-      for (int side = -1; side <= 1; side += 2)
-        for (int i = 0; i <= nu; ++i)
-          for (int k = 0; k <= nv; ++k) {
-            Vec3 l{};
-            l[axis] = side * h[axis];
-            l[u] = -h[u] + 2 * h[u] * i / nu;
-            l[v] = -h[v] + 2 * h[v] * k / nv;
-            raw.push_back(b.rotation * l + b.centre);
-          }
-    }
-  }
-  for (const auto& cy : truth.cylinders) {
-    const Mat3 f = rotation_with_z_axis(cy.axis);
-    const Vec3 ex = f * Vec3{{1, 0, 0}}, ey = f * Vec3{{0, 1, 0}}, ez = f * Vec3{{0, 0, 1}};
-    const int rings = cells(2 * cy.half_height, s), m = cells(2 * M_PI * cy.radius, s);
-    for (int i = 0; i <= rings; ++i)
-      for (int k = 0; k < m; ++k) {
-        const double z = -cy.half_height + 2 * cy.half_height * i / rings, phi = 2 * M_PI * k / m;
-        raw.push_back(cy.centre + ex * (cy.radius * std::cos(phi)) + ey * (cy.radius * std::sin(phi)) + ez * z);
-      }
-    disc(raw, cy.centre + ez * cy.half_height, ex, ey, cy.radius, s);
-    disc(raw, cy.centre - ez * cy.half_height, ex, ey, cy.radius, s);
-  }
-  for (const auto& sp : truth.spheres) {
-    const int lat = cells(M_PI * sp.radius, s);
-    for (int i = 0; i <= lat; ++i) {
-      const double theta = M_PI * i / lat, rho = sp.radius * std::sin(theta);
-      const int m = std::max(1, cells(2 * M_PI * rho, s));
-      for (int k = 0; k < m; ++k) {
-        const double phi = 2 * M_PI * k / m;
-        raw.push_back(sp.centre + Vec3{{rho * std::cos(phi), rho * std::sin(phi), sp.radius * std::cos(theta)}});
-      }
-    }
-  }
-  c.sample_seconds = sample.seconds();
-  const Stopwatch filter;
-  c.scene.points = filter_point_cloud(raw, {.min_spacing = params.filter_spacing});
-  c.filter_seconds = filter.seconds();
-  c.raw_points = raw.size();
-  c.kept_points = c.scene.points.size();
-  // The grids' covering radius, plus how far the filter may have moved a point.
-  c.padding = s + params.filter_spacing;
-  return c;
-}
-}  // namespace replan
-#endif
 
 namespace replan {
 
@@ -156,6 +59,9 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
   }
 
   std::unique_ptr<ArmPlanner> planner = make_arm_planner(o.planner, o.params);
+  // Filled clouds see every robot sphere wholly inside a solid (cloud_scene.hpp).
+  double smallest_sphere = 1e300;
+  for (const RobotSphere& sp : robot.spheres) smallest_sphere = std::min(smallest_sphere, sp.radius);
   ArmCheckerParams fine_params = o.checker;
   fine_params.resolution = o.checker.resolution * o.fine_factor;
   fine_params.padding = 0.0;
@@ -177,7 +83,12 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
     Scene planned_scene = truth;
     ArmCheckerParams plan_params = o.checker;
     if (o.point_cloud) {
-      const CloudScene cloud = make_cloud_scene(truth, {o.cloud.spacing, o.cloud.points_per_object, o.cloud.filter_spacing});
+      CloudSceneParams cp;
+      cp.spacing = o.cloud.spacing;
+      cp.points_per_object = o.cloud.points_per_object;
+      cp.filter_spacing = o.cloud.filter_spacing;
+      cp.fill_radius = o.cloud.fill_radius >= 0.0 ? o.cloud.fill_radius : smallest_sphere;
+      const CloudScene cloud = make_cloud_scene(truth, cp);
       planned_scene = cloud.scene;
       r.padding = cloud.padding;
       plan_params.padding += cloud.padding;

@@ -21,6 +21,8 @@ struct MbmCloudOptions {
   double spacing = 0.02;            // surface point spacing, m
   double points_per_object = 0;     // if > 0, overrides the spacing per object
   double filter_spacing = 0.0;      // 0 = keep every point
+  double fill_radius = -1.0;        // solids' insides filled for spheres >= this; < 0 = the
+                                    // robot's smallest sphere, 0 = surfaces only
 };
 
 struct MbmOptions {

@@ -42,6 +42,8 @@ constexpr const char* kMbmHelp =
     "  --cloud-spacing M     surface point spacing (default 0.02)\n"
     "  --cloud-points N      points per object (overrides the spacing)\n"
     "  --cloud-filter M      filter spacing (default 0 = keep every point)\n"
+    "  --cloud-fill M        fill solids for spheres of radius >= M (default: the robot's\n"
+    "                        smallest sphere; 0 = surfaces only)\n"
     "  --json FILE           every row (and problem) as JSON\n"
     "  --markdown FILE       the table as Markdown\n"
     "  --quiet               no progress lines\n";
@@ -61,7 +63,7 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 int bench_mbm_command(const std::vector<std::string>& argv) {
   Args a("bench mbm", argv,
          {"robot", "srdf", "problems", "planner", "param", "budget", "resolution", "padding", "motion-padding",
-          "fine-factor", "families", "limit", "seed", "repeats", "cloud-spacing", "cloud-points", "cloud-filter",
+          "fine-factor", "families", "limit", "seed", "repeats", "cloud-spacing", "cloud-points", "cloud-filter", "cloud-fill",
           "json", "markdown"},
          {"help", "quiet", "point-cloud", "fresh-planner"}, {"param"});
   if (a.has("help")) {
@@ -110,6 +112,11 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   o.cloud.filter_spacing = a.number("cloud-filter", 0.0);
   if (!(o.cloud.filter_spacing >= 0.0) || o.cloud.filter_spacing > 1.0)
     throw Error("bench mbm: option '--cloud-filter': must be in [0, 1] m");
+  if (auto f = a.get("cloud-fill")) {
+    o.cloud.fill_radius = parse_number(*f, "option '--cloud-fill'");
+    if (!(o.cloud.fill_radius >= 0.0) || o.cloud.fill_radius > 1.0)
+      throw Error("bench mbm: option '--cloud-fill': must be in [0, 1] m");
+  }
   const bool quiet = a.has("quiet");
 
   const RobotModel robot = load_robot(urdf, srdf);
@@ -139,7 +146,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
                     {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"repeats", o.repeats}, {"fresh_planner", o.fresh_planner}, {"families", o.families},
                     {"limit", o.limit}, {"point_cloud", o.point_cloud},
                     {"cloud_spacing", o.cloud.spacing}, {"cloud_points", o.cloud.points_per_object},
-                    {"cloud_filter", o.cloud.filter_spacing},
+                    {"cloud_filter", o.cloud.filter_spacing}, {"cloud_fill", o.cloud.fill_radius},
                     {"simplifier", {{"smoothing_passes", o.simplifier.smoothing_passes},
                                     {"cut_fraction", o.simplifier.cut_fraction}}}};
     for (const MbmRow& r : report.rows) {
