@@ -12,6 +12,9 @@ endif()
 option(REPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# OMPL bridge (src/replan/ompl/): AUTO = when Debian's libompl-dev is installed; ON = required.
+set(REPLAN_WITH_OMPL AUTO CACHE STRING "OMPL planners as ompl:<Name> (AUTO, ON or OFF)")
+set_property(CACHE REPLAN_WITH_OMPL PROPERTY STRINGS AUTO ON OFF)
 
 # Dependencies: Debian packages only (scripts/install-deps.sh installs them).
 find_package(tomlplusplus REQUIRED)
@@ -21,6 +24,7 @@ find_package(SQLite3 REQUIRED)   # experiment results databases (libsqlite3-dev)
 find_package(Threads REQUIRED)   # experiment run --jobs N
 find_package(tinyxml2 REQUIRED)   # URDF and SRDF robot models
 find_package(yaml-cpp REQUIRED)   # MoveIt planning-scene YAML
+include(cmake/ompl.cmake)         # sets REPLAN_OMPL_ENABLED and the target replan_ompl_deps
 
 # Version recorded with every result: project version plus the git commit, when known.
 set(REPLAN_VERSION_STRING "${PROJECT_VERSION}")
@@ -52,6 +56,9 @@ endif()
 # Adding a file needs no edit here.
 file(GLOB_RECURSE REPLAN_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/*.cpp)
 list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/cli/")
+if(NOT REPLAN_OMPL_ENABLED)
+  list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/ompl/")
+endif()
 add_library(replan ${REPLAN_LIBRARY_SOURCES})
 add_library(replan::replan ALIAS replan)
 target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
@@ -62,6 +69,11 @@ target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
                               Boost::headers)
 target_link_libraries(replan PRIVATE SQLite::SQLite3 Threads::Threads)
 target_link_libraries(replan PRIVATE tinyxml2::tinyxml2 yaml-cpp)  # robot models, MoveIt scenes
+if(REPLAN_OMPL_ENABLED)
+  target_compile_definitions(replan PUBLIC REPLAN_WITH_OMPL=1)
+  target_link_libraries(replan PRIVATE $<BUILD_INTERFACE:replan_ompl_deps>
+                        $<LINK_ONLY:${REPLAN_OMPL_LIBRARY}>)
+endif()
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 

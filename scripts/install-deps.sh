@@ -18,6 +18,7 @@ packages=(
   libtinyxml2-dev        # robot models (URDF, SRDF)
   libyaml-cpp-dev        # MoveIt planning scenes (YAML)
   libeigen3-dev          # independent forward-kinematics reference in the arm tests
+  libompl-dev            # optional OMPL bridge: OMPL 1.5.2's planners as ompl:<Name> (REPLAN_WITH_OMPL)
 )
 
 missing=()

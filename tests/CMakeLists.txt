@@ -40,3 +40,13 @@ add_test(NAME experiment_cli.pipeline
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_pipeline
                  -DFIGURES=${REPLAN_TEST_FIGURES}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_pipeline.cmake)
+
+# The project builds and runs without OMPL (only where it is built with OMPL, and not under
+# sanitizers: one extra configuration of the library and CLI, Debug, a few minutes of CPU).
+if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
+  add_test(NAME build.without_ompl
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_ompl
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/without_ompl.cmake)
+  set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800)
+endif()

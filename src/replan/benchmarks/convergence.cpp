@@ -125,6 +125,7 @@ std::vector<ConvergenceCell> run_convergence(
       for (int s = 0; s < options.seeds; ++s) {
         Rng rng(derive_seed(options.seed, qi * 1000003u + static_cast<std::uint64_t>(s)));
         PlanResult<2> r = planner->solve(q.problem, q.view, Deadline::in(options.budget), rng);
+        if (r.status == PlanStatus::invalid_path) ++invalid[name];  // rejected by the planner's own re-check (OMPL bridge)
         if (r.solved() && !valid(q, r.path)) {
           ++invalid[name];
           r.status = PlanStatus::timeout;  // an invalid path counts as no solution

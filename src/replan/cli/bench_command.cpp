@@ -115,11 +115,13 @@ int convergence(const std::vector<std::string>& argv) {
 int bench_command(const std::vector<std::string>& argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
     std::cout << "usage: replan bench convergence [options]   (replan bench convergence --help)\n";
+    std::cout << "       replan bench vs-ompl [options]       (replan bench vs-ompl --help)\n";
     return argv.empty() ? 2 : 0;
   }
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (argv[0] == "convergence") return convergence(rest);
-  throw Error("bench: unknown benchmark '" + argv[0] + "' (convergence)");
+  if (argv[0] == "vs-ompl") return bench_vs_ompl_command(rest);
+  throw Error("bench: unknown benchmark '" + argv[0] + "' (convergence, vs-ompl)");
 }
 
 }  // namespace replan::cli

@@ -89,8 +89,15 @@ std::vector<std::string> export_csv(const std::string& db_path, const std::strin
                   "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
                   "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
   };
+  std::vector<std::pair<std::string, std::string>> all = tables;
+  {
+    auto has = db.connection().prepare("SELECT COUNT(*) FROM sqlite_master WHERE name = 'query_setup'");
+    has.step();
+    if (has.integer(0) > 0)  // set-up times (OMPL bridge); absent in older databases
+      all.push_back({"query_setup", "SELECT * FROM query_setup ORDER BY run_id, idx"});
+  }
   std::vector<std::string> written;
-  for (const auto& [name, sql] : tables) {
+  for (const auto& [name, sql] : all) {
     write_file_atomically((std::filesystem::path(dir) / (name + ".csv")).string(),
                           table_csv(db.connection(), sql));
     written.push_back(name + ".csv");

@@ -62,7 +62,12 @@ CREATE TABLE IF NOT EXISTS queries (
   planned_cost REAL, followed_length REAL NOT NULL,
   optimal_cost_lower REAL, optimal_cost_upper REAL,
   PRIMARY KEY (run_id, idx)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS query_setup (
+  run_id INTEGER NOT NULL REFERENCES runs(id), idx INTEGER NOT NULL, setup_time REAL NOT NULL,
+  PRIMARY KEY (run_id, idx)) WITHOUT ROWID;
 )sql";
+// query_setup: the set-up part of a query's planning time, for planners that report it (the
+// OMPL bridge). A table of its own, so databases written before it still open and merge.
 
 void configure(Connection& c) {
   // WAL: a commit is durable against a killed process; readers never block the runner.
@@ -262,6 +267,9 @@ void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::in
         .bind_blob(13, flatten(x.followed)).bind(14, cost).bind(15, x.followed_length)
         .bind(16, lo).bind(17, hi).run();
   }
+  auto setup = db_->prepare("INSERT INTO query_setup VALUES (?, ?, ?)");
+  for (const QueryRecord& x : run.query_records)
+    if (x.setup_time > 0.0) setup.bind(1, key.id).bind(2, x.index).bind(3, x.setup_time).run();
   if (optima && optima->world) {
     db_->prepare("UPDATE worlds SET optimal_cost_lower = ?, optimal_cost_upper = ? WHERE id = ?")
         .bind(1, optima->world->lower).bind(2, optima->world->upper).bind(3, key.world).run();
@@ -329,6 +337,13 @@ std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int
       "JOIN temp.session_map m ON m.old = r.session_id WHERE r.id IN (SELECT id FROM temp.new_runs)");
   db_->exec("INSERT INTO main.queries SELECT q.* FROM src.queries q "
             "WHERE q.run_id IN (SELECT id FROM temp.new_runs)");
+  {
+    auto has = db_->prepare("SELECT COUNT(*) FROM src.sqlite_master WHERE name = 'query_setup'");
+    has.step();
+    if (has.integer(0) > 0)  // absent in databases written before it
+      db_->exec("INSERT INTO main.query_setup SELECT s.* FROM src.query_setup s "
+                "WHERE s.run_id IN (SELECT id FROM temp.new_runs)");
+  }
   {
     auto s = db_->prepare("SELECT COUNT(*) FROM main.runs");
     s.step();

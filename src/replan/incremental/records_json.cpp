@@ -44,7 +44,8 @@ RunOutcome outcome_from(const std::string& s) {
 
 PlanStatus status_from(const std::string& s) {
   for (auto st : {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap,
-                  PlanStatus::invalid_start, PlanStatus::invalid_goal, PlanStatus::unreachable})
+                  PlanStatus::invalid_start, PlanStatus::invalid_goal, PlanStatus::unreachable,
+                  PlanStatus::invalid_path})
     if (to_string(st) == s) return st;
   throw Error("unknown status '" + s + "'");
 }
@@ -69,6 +70,7 @@ RunRecord run_from(const nlohmann::json& j) {
     q.sensed_pieces = qj.at("sensed").at("pieces").get<std::size_t>();
     q.planning_time = qj.at("planning_time").get<double>();
     q.uncounted_time = qj.value("uncounted_time", 0.0);  // absent in older traces
+    q.setup_time = qj.value("setup_time", 0.0);          // absent in older traces
     q.overrun = qj.at("overrun").get<double>();
     q.status = status_from(qj.at("status").get<std::string>());
     q.iterations = qj.at("iterations").get<std::uint64_t>();
@@ -146,6 +148,7 @@ nlohmann::json run_json(const RunRecord& r) {
                     {"radius", r.sensor_range}, {"pieces", q.sensed_pieces}}},
         {"planning_time", q.planning_time},
         {"uncounted_time", q.uncounted_time},
+        {"setup_time", q.setup_time},
         {"overrun", q.overrun},
         {"status", std::string(to_string(q.status))},
         {"success", q.status == PlanStatus::solved},

@@ -111,6 +111,7 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     q.sensed_pieces = view.piece_count();
     q.planning_time = elapsed;
     q.uncounted_time = result.uncounted_seconds;
+    q.setup_time = result.setup_seconds;
     q.overrun = std::max(0.0, elapsed - options.budget);
     q.status = result.status;
     q.iterations = result.iterations;

@@ -36,6 +36,7 @@ struct QueryRecord {
   std::size_t sensed_pieces = 0;
   double planning_time = 0.0;   // wall time of the planner call, seconds, less uncounted_time
   double uncounted_time = 0.0;  // planner time the budget does not count (RRT^X change detection)
+  double setup_time = 0.0;      // the part of planning_time spent on set-up (OMPL bridge; else 0)
   double overrun = 0.0;         // planning_time - budget when positive
   PlanStatus status = PlanStatus::timeout;
   std::uint64_t iterations = 0;

@@ -13,6 +13,9 @@ const std::vector<PlannerEntry>& planner_entries() {
     // One line per planner family, in the order `replan --help` lists them.
     for (auto family : {rrt_connect_entries, asao_entries, rrtx_entries, oracle_entries})
       for (auto& e : family()) all.push_back(std::move(e));
+#ifdef REPLAN_WITH_OMPL
+    for (auto& e : ompl_entries()) all.push_back(std::move(e));  // src/replan/ompl/
+#endif
     return all;
   }();
   return entries;
@@ -30,6 +33,17 @@ const std::vector<PlannerSpec>& planner_catalog() {
 const PlannerSpec& find_planner(const std::string& name) {
   for (const auto& s : planner_catalog())
     if (s.name == name) return s;
+  if (name.rfind("ompl:", 0) == 0) {
+#ifdef REPLAN_WITH_OMPL
+    std::ostringstream ompl;
+    for (const auto& s : planner_catalog())
+      if (s.name.rfind("ompl:", 0) == 0) ompl << " " << s.name;
+    throw Error("unknown OMPL planner '" + name + "' (available OMPL planners:" + ompl.str() + ")");
+#else
+    throw Error("planner '" + name + "': replan was built without OMPL (install libompl-dev, "
+                "e.g. bash scripts/install-deps.sh, and configure with -DREPLAN_WITH_OMPL=AUTO or ON)");
+#endif
+  }
   std::ostringstream known;
   for (const auto& s : planner_catalog()) known << " " << s.name;
   throw Error("unknown planner '" + name + "' (known:" + known.str() + ")");

@@ -57,6 +57,7 @@ std::vector<PlannerEntry> rrt_connect_entries();
 std::vector<PlannerEntry> asao_entries();  // RRT*, EIT*, AORRTC
 std::vector<PlannerEntry> oracle_entries();  // src/replan/oracle/oracle_entry.cpp
 std::vector<PlannerEntry> rrtx_entries();  // RRT^X, RRT^X (initial)
+std::vector<PlannerEntry> ompl_entries();  // ompl:*, src/replan/ompl/ (built with REPLAN_WITH_OMPL)
 
 const std::vector<PlannerEntry>& planner_entries();
 const std::vector<PlannerSpec>& planner_catalog();

@@ -71,6 +71,7 @@ enum class PlanStatus {
   invalid_start,  // the start state is in collision or out of bounds
   invalid_goal,   // the goal state is in collision or out of bounds
   unreachable,    // no collision-free path exists (decided exactly, e.g. by the oracle)
+  invalid_path,   // the planner returned a path that fails replan's exact check (OMPL bridge)
 };
 
 constexpr std::string_view to_string(PlanStatus s) {
@@ -81,6 +82,7 @@ constexpr std::string_view to_string(PlanStatus s) {
     case PlanStatus::invalid_start: return "invalid_start";
     case PlanStatus::invalid_goal: return "invalid_goal";
     case PlanStatus::unreachable: return "unreachable";
+    case PlanStatus::invalid_path: return "invalid_path";
   }
   return "unknown";
 }
@@ -102,6 +104,10 @@ struct PlanResult {
   // Wall time the planner spent that the budget does not count (RRT^X's change detection,
   // by default); the simulator subtracts it from the query's planning time.
   double uncounted_seconds = 0.0;
+  // Wall time of the planner's set-up inside solve() (counted in the planning time; the OMPL
+  // bridge's SpaceInformation, ProblemDefinition, planner construction and setup()); 0 for
+  // replan's own planners, whose set-up is not separated.
+  double setup_seconds = 0.0;
   bool solved() const { return status == PlanStatus::solved; }
 };
 
