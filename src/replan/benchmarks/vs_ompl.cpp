@@ -71,8 +71,7 @@ double vs_ompl_ratio(double a, double b) {
 std::string vs_ompl_markdown(const std::vector<VsOmplRow>& rows, const ConvergenceOptions& options) {
   std::ostringstream o;
   const std::string tol = number_text(options.tolerance, "%g");
-  o << "| queries | replan | OMPL | solved replan / OMPL | cost/optimum at " << time_text(options.budget)
-    << " replan / OMPL (ratio) | first solution replan / OMPL (ratio) | time to " << tol
+  o << "| queries | replan | OMPL | solved replan / OMPL | final cost/optimum replan / OMPL (ratio) | first solution replan / OMPL (ratio) | time to " << tol
     << "x optimum replan / OMPL (ratio) |\n|---|---|---|---|---|---|---|\n";
   for (const VsOmplRow& r : rows) {
     const double ca = r.replan.median_ratio_at.back(), cb = r.ompl.median_ratio_at.back();

@@ -1,8 +1,8 @@
 #pragma once
 // `replan bench vs-ompl`: replan's planners against their nearest OMPL counterparts (the OMPL
 // bridge, ompl:*) on the same single queries, through the convergence benchmark's machinery
-// (benchmarks/convergence.hpp): success, median cost over the exact optimum at the end of the
-// budget, median time to a first solution and to 1.01x the best known cost, and the
+// (benchmarks/convergence.hpp): success, median final cost over the exact optimum (the best
+// found by the end of the budget), median time to a first solution and to 1.01x the best known cost, and the
 // replan / OMPL ratio of each.
 #include <string>
 #include <vector>
@@ -29,7 +29,7 @@ struct VsOmplRow {
 
 // The planners to run for `pairs` (each once).
 std::vector<std::string> vs_ompl_planners(const std::vector<VsOmplPair>& pairs);
-// Pairs up the cells (cells of one group and knowledge); the last checkpoint is the budget.
+// Pairs up the cells of the same group and knowledge; the last checkpoint is the final cost.
 std::vector<VsOmplRow> vs_ompl_rows(const std::vector<ConvergenceCell>& cells,
                                     const std::vector<VsOmplPair>& pairs);
 // a / b, or inf when either is not finite or b is 0 (shown as "-").

@@ -2,6 +2,7 @@
 // single queries (benchmarks/vs_ompl.hpp, on the convergence benchmark's machinery).
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -87,7 +88,9 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
   o.random_worlds = static_cast<int>(a.unsigned_integer("random-worlds", 5));
   if (o.random_worlds > 1000) throw Error("bench vs-ompl: option '--random-worlds': at most 1000");
   o.seed = a.unsigned_integer("seed", 1);
-  o.checkpoints = {o.budget};  // the cost at the end of the budget
+  // The final cost: the best found by the end of the solve (a planner may return just after
+  // its deadline).
+  o.checkpoints = {std::numeric_limits<double>::infinity()};
   const auto sensed = static_cast<int>(a.unsigned_integer("sensed", 1));
   const bool quiet = a.has("quiet");
 

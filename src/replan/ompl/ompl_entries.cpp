@@ -239,7 +239,23 @@ class OmplPlanner2D final : public QueryPlanner2D {
     planner->setup();
     r.setup_seconds = watch.seconds();
 
-    const ob::PlannerTerminationCondition ptc([&deadline] { return deadline.expired(); });
+    // Besides the deadline, the condition watches the problem definition for new solutions:
+    // planners that do not call the intermediate-solution callback (OMPL 1.5.2's AIT*) still
+    // get their improvements timed, to within one termination check.
+    std::size_t solutions_seen = 0;
+    const ob::PlannerTerminationCondition ptc([&] {
+      const std::size_t n = pdef->getSolutionCount();
+      if (n != solutions_seen) {
+        solutions_seen = n;
+        const auto best = pdef->getSolutionPath();
+        if (best && pdef->hasExactSolution()) {
+          const double c = best->as<og::PathGeometric>()->length();
+          if (r.improvements.empty() || c < r.improvements.back().cost)
+            r.improvements.push_back({watch.seconds(), c});
+        }
+      }
+      return deadline.expired();
+    });
     const ob::PlannerStatus status = planner->solve(ptc);
     if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {
       const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
