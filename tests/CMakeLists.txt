@@ -48,5 +48,6 @@ if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_ompl
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/without_ompl.cmake)
-  set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800)
+  # COST: scheduled first, so its build overlaps the other tests instead of ending the run.
+  set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800 COST 10000)
 endif()

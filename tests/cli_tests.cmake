@@ -30,7 +30,7 @@ replan_cli_error(missing_world_file "^replan: error: .*no_such_world\\.toml"
 replan_cli_error(negative_budget "^replan: error: option 'budget': must be a positive number"
                  run --world wall-gap --planner rrt-connect --budget -1)
 replan_cli_error(unknown_planner
-                 "^replan: error: unknown planner 'rrt-magic' \\(known: rrt-connect rrt-connect-smoothed rrt-star .*rrtx rrtx-initial oracle\\)$"
+                 "^replan: error: unknown planner 'rrt-magic' \\(known: rrt-connect rrt-connect-smoothed rrt-star .*rrtx rrtx-initial oracle( ompl:[A-Za-z]+)*\\)$"
                  run --world wall-gap --planner rrt-magic)
 replan_cli_error(asao_bad_parameter
                  "^replan: error: planner 'eit-star': parameter 'repair_factor' = 0.5 is out of range"

@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -184,6 +186,11 @@ class OmplPlanner2D final : public QueryPlanner2D {
   OmplPlanner2D(const OmplKind& kind, ParamValues values) : kind_(kind), values_(std::move(values)) {
     // OMPL's console logging off: it would print per solve (and warn at every reseed).
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    for (const ParamSpec& p : kind_.params()) ompl_params_.emplace_back(p.name, param_text(p, values_.at(p.name)));
+    // Every parameter must be one OMPL's planner takes: fail here, not in the first query.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(-1.0, 1.0);
+    set_params(*kind_.make(std::make_shared<ob::SpaceInformation>(space)));
   }
 
   PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline,
@@ -229,12 +236,7 @@ class OmplPlanner2D final : public QueryPlanner2D {
             r.improvements.push_back({watch.seconds(), cost.value()});
         });
     ob::PlannerPtr planner = kind_.make(si);
-    for (const ParamSpec& p : planner_spec_params()) {
-      if (p.name == kExact || p.name == kResolution) continue;
-      if (!planner->params().setParam(p.name, param_text(p, values_.at(p.name))))
-        throw Error("planner 'ompl:" + std::string(kind_.name) + "': OMPL rejected parameter '" +
-                    p.name + "' = " + param_text(p, values_.at(p.name)));
-    }
+    set_params(*planner);
     planner->setProblemDefinition(pdef);
     planner->setup();
     r.setup_seconds = watch.seconds();
@@ -274,7 +276,12 @@ class OmplPlanner2D final : public QueryPlanner2D {
   }
 
  private:
-  std::vector<ParamSpec> planner_spec_params() const { return kind_.params(); }
+  void set_params(ob::Planner& planner) const {
+    for (const auto& [name, text] : ompl_params_)
+      if (!planner.params().setParam(name, text))
+        throw Error("planner 'ompl:" + std::string(kind_.name) + "': OMPL rejected parameter '" +
+                    name + "' = " + text);
+  }
 
   // OMPL's goal tolerance lets a path end within machine epsilon of the goal: it then ends at
   // the goal itself. Every state and segment is checked with the view (exactly).
@@ -300,6 +307,7 @@ class OmplPlanner2D final : public QueryPlanner2D {
 
   const OmplKind& kind_;
   ParamValues values_;
+  std::vector<std::pair<std::string, std::string>> ompl_params_;  // OMPL's own, as text
 };
 
 template <std::size_t K>
