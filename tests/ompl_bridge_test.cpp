@@ -217,6 +217,28 @@ TEST(OmplBridge, ExperimentRecordsParametersAndSetUpTimes) {
                 "WHERE s.setup_time <= 0 OR s.setup_time >= q.planning_time"), 0);
 }
 
+// replan bench vs-ompl: one row per pair, both sides' statistics and the ratios, no invalid path.
+TEST(OmplBridge, BenchVsOmplWritesTableAndJson) {
+  const auto dir = testing_cli::scratch_dir();
+  const auto json = dir / "v.json", md = dir / "v.md";
+  const auto r = testing_cli::run_cli(
+      "bench vs-ompl --seeds 1 --random-worlds 1 --sensed 1 --budget 0.002 --quiet --json '" +
+      json.string() + "' --markdown '" + md.string() + "'");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("| aorrtc | ompl:ABITstar |"), std::string::npos) << r.out;
+  const auto j = testing_cli::read_json(json);
+  ASSERT_EQ(j.at("rows").size(), 6u);
+  for (const auto& row : j.at("rows")) {
+    EXPECT_EQ(row.at("ompl").at("invalid"), 0);
+    EXPECT_EQ(row.at("replan").at("invalid"), 0);
+    EXPECT_GT(row.at("ompl").at("solves").get<int>(), 0);
+    EXPECT_EQ(row.at("ompl").at("planner").get<std::string>().rfind("ompl:", 0), 0u);
+    EXPECT_TRUE(row.at("ratio").contains("median_first_time"));
+  }
+  EXPECT_TRUE(std::filesystem::exists(md));
+  std::filesystem::remove_all(dir);
+}
+
 #endif
 
 }  // namespace
