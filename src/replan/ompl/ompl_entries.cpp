@@ -272,6 +272,13 @@ class OmplPlanner2D final : public QueryPlanner2D {
       r.status = PlanStatus::timeout;  // timeout, approximate solution or none
     }
     r.iterations = 0;  // OMPL reports no common iteration count
+    // Tearing down OMPL's objects (freeing its trees) is neither set-up nor solve: it is timed
+    // and reported as uncounted (the query's uncounted_time), not as planning time.
+    const double teardown_start = watch.seconds();
+    planner.reset();
+    pdef.reset();
+    si.reset();
+    r.uncounted_seconds = watch.seconds() - teardown_start;
     return r;
   }
 
