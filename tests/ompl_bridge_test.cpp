@@ -217,6 +217,15 @@ TEST(OmplBridge, ExperimentRecordsParametersAndSetUpTimes) {
                 "WHERE s.setup_time <= 0 OR s.setup_time >= q.planning_time"), 0);
 }
 
+// The shipped OMPL experiment (experiments/ompl/, apart from the files every build must load).
+TEST(OmplBridge, ShippedExperimentFileIsValid) {
+  const auto c = experiments::load_experiment_file(std::string(REPLAN_SOURCE_DIR) +
+                                                   "/experiments/ompl/vs-ompl-10ms.toml");
+  EXPECT_EQ(c.planners.size(), 11u);
+  EXPECT_EQ(c.worlds.size(), 7u);
+  EXPECT_EQ(c.budgets, std::vector<double>{0.01});
+}
+
 // replan bench vs-ompl: one row per pair, both sides' statistics and the ratios, no invalid path.
 TEST(OmplBridge, BenchVsOmplWritesTableAndJson) {
   const auto dir = testing_cli::scratch_dir();
