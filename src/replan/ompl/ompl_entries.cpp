@@ -271,6 +271,7 @@ class OmplPlanner2D final : public QueryPlanner2D {
     } else {
       r.status = PlanStatus::timeout;  // timeout, approximate solution or none
     }
+    if (!r.solved()) r.improvements.clear();
     r.iterations = 0;  // OMPL reports no common iteration count
     // Tearing down OMPL's objects (freeing its trees) is neither set-up nor solve: it is timed
     // and reported as uncounted (the query's uncounted_time), not as planning time.
