@@ -1,10 +1,7 @@
 #include "replan/arm/arm_planners.hpp"
 
 #include "replan/core/error.hpp"
-#include "replan/planners/aorrtc.hpp"
-#include "replan/planners/eit_star.hpp"
-#include "replan/planners/rrt_connect.hpp"
-#include "replan/planners/rrt_star.hpp"
+#include "replan/planners/planner_params.hpp"
 
 namespace replan {
 
@@ -66,8 +63,6 @@ std::vector<PlannerSpec> build_catalog() {
   };
 }
 
-std::uint64_t iterations(const ParamValues& v) { return static_cast<std::uint64_t>(v.at("max_iterations")); }
-
 }  // namespace
 
 const std::vector<PlannerSpec>& arm_planner_catalog() {
@@ -87,44 +82,12 @@ const PlannerSpec& find_arm_planner(const std::string& name) {
 std::unique_ptr<ArmPlanner> make_arm_planner(const std::string& name, const ParamValues& overrides) {
   const PlannerSpec& spec = find_arm_planner(name);
   const ParamValues v = resolve_params(spec, overrides);
-  if (name == "rrt-connect" || name == "rrt-connect-smoothed") {
-    RrtConnectParams p;
-    p.range = v.at("range");
-    p.balance_ratio = v.at("balance_ratio");
-    p.simplify = name == "rrt-connect-smoothed";
-    if (p.simplify) {
-      p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
-      p.simplifier.cut_fraction = v.at("cut_fraction");
-    }
-    p.max_iterations = iterations(v);
-    return std::make_unique<Wrapped<RrtConnect<kArmDof, ArmChecker7>>>(p);
-  }
-  if (name == "rrt-star") {
-    RrtStarParams p;
-    p.range = v.at("range");
-    p.rewire_factor = v.at("rewire_factor");
-    p.goal_bias = v.at("goal_bias");
-    p.informed = v.at("informed") != 0.0;
-    p.max_iterations = iterations(v);
-    return std::make_unique<Wrapped<RrtStar<kArmDof, ArmChecker7>>>(p);
-  }
-  if (name == "eit-star") {
-    EitStarParams p;
-    p.batch_size = static_cast<int>(v.at("batch_size"));
-    p.radius_factor = v.at("radius_factor");
-    p.repair_factor = v.at("repair_factor");
-    p.initial_sparse_checks = static_cast<int>(v.at("initial_sparse_checks"));
-    p.max_iterations = iterations(v);
-    return std::make_unique<Wrapped<EitStar<kArmDof, ArmChecker7>>>(p);
-  }
-  AorrtcParams p;
-  p.range = v.at("range");
-  p.balance_ratio = v.at("balance_ratio");
-  p.cost_resamples = static_cast<int>(v.at("cost_resamples"));
-  p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
-  p.simplifier.cut_fraction = v.at("cut_fraction");
-  p.max_iterations = iterations(v);
-  return std::make_unique<Wrapped<Aorrtc<kArmDof, ArmChecker7>>>(p);
+  if (name == "rrt-connect" || name == "rrt-connect-smoothed")
+    return std::make_unique<Wrapped<RrtConnect<kArmDof, ArmChecker7>>>(
+        rrt_connect_params(v, name == "rrt-connect-smoothed"));
+  if (name == "rrt-star") return std::make_unique<Wrapped<RrtStar<kArmDof, ArmChecker7>>>(rrt_star_params(v));
+  if (name == "eit-star") return std::make_unique<Wrapped<EitStar<kArmDof, ArmChecker7>>>(eit_star_params(v));
+  return std::make_unique<Wrapped<Aorrtc<kArmDof, ArmChecker7>>>(aorrtc_params(v));
 }
 
 Problem<kArmDof> arm_problem(const ArmChecker7& checker, const std::vector<double>& start,

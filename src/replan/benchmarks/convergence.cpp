@@ -74,14 +74,6 @@ struct Solve {
   std::vector<Improvement> improvements;
 };
 
-std::string format_time(double s) {
-  if (!std::isfinite(s)) return "-";
-  char buf[32];
-  if (s < 1e-3) std::snprintf(buf, sizeof buf, "%.1f us", s * 1e6);
-  else std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
-  return buf;
-}
-
 std::string format_ratio(double r) {
   if (!std::isfinite(r)) return "-";
   char buf[32];
@@ -189,7 +181,7 @@ std::string convergence_markdown(const std::vector<ConvergenceCell>& cells,
                                  const ConvergenceOptions& options) {
   std::ostringstream o;
   o << "| world | knowledge | planner | solved | first solution |";
-  for (double t : options.checkpoints) o << " cost/best at " << format_time(t) << " |";
+  for (double t : options.checkpoints) o << " cost/best at " << format_duration(t) << " |";
   o << " time to " << options.tolerance << "x best |\n|---|---|---|---|---|";
   for (std::size_t k = 0; k < options.checkpoints.size(); ++k) o << "---|";
   o << "---|\n";
@@ -197,11 +189,26 @@ std::string convergence_markdown(const std::vector<ConvergenceCell>& cells,
     char solved[32];
     std::snprintf(solved, sizeof solved, "%.0f%%", 100.0 * c.success);
     o << "| " << c.group << " | " << c.knowledge << " | " << find_planner(c.planner).display_name
-      << " | " << solved << " | " << format_time(c.median_first_time) << " |";
+      << " | " << solved << " | " << format_duration(c.median_first_time) << " |";
     for (double r : c.median_ratio_at) o << " " << format_ratio(r) << " |";
-    o << " " << format_time(c.median_time_to_tolerance) << " |\n";
+    o << " " << format_duration(c.median_time_to_tolerance) << " |\n";
   }
   return o.str();
+}
+
+bool path_valid_in_query(const ConvergenceQuery& query, const Path<2>& path) {
+  if (path.empty()) return false;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!query.view.motion_valid(path[i - 1], path[i])) return false;
+  return path.front() == query.problem.start && path.back() == query.problem.goal;
+}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s)) return "-";
+  char buf[32];
+  if (s < 1e-3) std::snprintf(buf, sizeof buf, "%.1f us", s * 1e6);
+  else std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
+  return buf;
 }
 
 }  // namespace replan

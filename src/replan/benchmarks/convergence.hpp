@@ -54,12 +54,19 @@ struct ConvergenceCell {
   double invalid = 0;                   // paths the caller's check rejected (should be 0)
 };
 
+// The check both bench commands pass to run_convergence: every segment of the path valid in
+// the query's view, from its start to its goal.
+bool path_valid_in_query(const ConvergenceQuery& query, const Path<2>& path);
+
 // Runs the benchmark; `valid` re-checks every returned path (true = valid). `progress` is
 // called after each planner x query.
 std::vector<ConvergenceCell> run_convergence(
     std::vector<ConvergenceQuery>& queries, const ConvergenceOptions& options,
     const std::function<bool(const ConvergenceQuery&, const Path<2>&)>& valid,
     const std::function<void(const std::string&)>& progress = {});
+
+// Seconds as a table cell: "12.3 us" below 1 ms, else "4.56 ms"; "-" when not finite.
+std::string format_duration(double seconds);
 
 std::string convergence_markdown(const std::vector<ConvergenceCell>& cells,
                                  const ConvergenceOptions& options);

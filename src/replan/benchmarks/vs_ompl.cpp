@@ -9,14 +9,6 @@ namespace replan {
 
 namespace {
 
-std::string time_text(double s) {
-  if (!std::isfinite(s)) return "-";
-  char buf[32];
-  if (s < 1e-3) std::snprintf(buf, sizeof buf, "%.1f us", s * 1e6);
-  else std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
-  return buf;
-}
-
 std::string number_text(double v, const char* format) {
   if (!std::isfinite(v)) return "-";
   char buf[32];
@@ -81,8 +73,8 @@ std::string vs_ompl_markdown(const std::vector<VsOmplRow>& rows, const Convergen
       << " | " << number_text(100 * r.replan.success, "%.0f%%") << " / "
       << number_text(100 * r.ompl.success, "%.0f%%") << " | " << number_text(ca, "%.4f") << " / "
       << number_text(cb, "%.4f") << " (" << number_text(vs_ompl_ratio(ca, cb), "%.3f") << ") | "
-      << time_text(fa) << " / " << time_text(fb) << " (" << number_text(vs_ompl_ratio(fa, fb), "%.3g")
-      << ") | " << time_text(ta) << " / " << time_text(tb) << " ("
+      << format_duration(fa) << " / " << format_duration(fb) << " (" << number_text(vs_ompl_ratio(fa, fb), "%.3g")
+      << ") | " << format_duration(ta) << " / " << format_duration(tb) << " ("
       << number_text(vs_ompl_ratio(ta, tb), "%.3g") << ") |\n";
   }
   bool any_invalid = false;

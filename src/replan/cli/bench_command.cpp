@@ -69,16 +69,10 @@ int convergence(const std::vector<std::string>& argv) {
   const bool quiet = a.has("quiet");
 
   std::vector<ConvergenceQuery> queries = convergence_queries(o, sensed);
-  // Re-check each path segment by segment against the query's view.
-  auto valid = [](const ConvergenceQuery& q, const Path<2>& path) {
-    for (std::size_t i = 1; i < path.size(); ++i)
-      if (!q.view.motion_valid(path[i - 1], path[i])) return false;
-    return path.front() == q.problem.start && path.back() == q.problem.goal;
-  };
   auto progress = [&](const std::string& what) {
     if (!quiet) std::cerr << "  " << what << "\n";
   };
-  const std::vector<ConvergenceCell> cells = run_convergence(queries, o, valid, progress);
+  const std::vector<ConvergenceCell> cells = run_convergence(queries, o, path_valid_in_query, progress);
   const std::string table = convergence_markdown(cells, o);
   std::cout << table;
   for (const auto& c : cells)

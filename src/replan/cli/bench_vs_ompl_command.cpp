@@ -100,15 +100,10 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
       q.group = "all " + std::to_string(queries.size()) + " queries";
       q.knowledge = "full and sensed";
     }
-  auto valid = [](const ConvergenceQuery& q, const Path<2>& path) {
-    for (std::size_t i = 1; i < path.size(); ++i)
-      if (!q.view.motion_valid(path[i - 1], path[i])) return false;
-    return path.front() == q.problem.start && path.back() == q.problem.goal;
-  };
   auto progress = [&](const std::string& what) {
     if (!quiet) std::cerr << "  " << what << "\n";
   };
-  const std::vector<ConvergenceCell> cells = run_convergence(queries, o, valid, progress);
+  const std::vector<ConvergenceCell> cells = run_convergence(queries, o, path_valid_in_query, progress);
   const std::vector<VsOmplRow> rows = vs_ompl_rows(cells, pairs);
   const std::string table = vs_ompl_markdown(rows, o);
   std::cout << table;

@@ -1,8 +1,6 @@
 // Catalog entries of the almost-surely asymptotically optimal planners: RRT*, EIT*, AORRTC.
-#include "replan/planners/aorrtc.hpp"
 #include "replan/planners/catalog.hpp"
-#include "replan/planners/eit_star.hpp"
-#include "replan/planners/rrt_star.hpp"
+#include "replan/planners/planner_params.hpp"
 
 namespace replan {
 
@@ -39,13 +37,7 @@ PlannerEntry rrt_star_entry() {
              "1 = sample the informed set of the best solution (Gammell et al.)"},
             kMaxIterations}},
           [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-            RrtStarParams p;
-            p.range = v.at("range");
-            p.rewire_factor = v.at("rewire_factor");
-            p.goal_bias = v.at("goal_bias");
-            p.informed = v.at("informed") != 0.0;
-            p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
-            return std::make_unique<Planner2D<RrtStar<2, SensedView>>>(p);
+            return std::make_unique<Planner2D<RrtStar<2, SensedView>>>(rrt_star_params(v));
           }};
 }
 
@@ -66,14 +58,7 @@ PlannerEntry eit_star_entry() {
              "edge length per unit of collision-checking effort (effort-to-go heuristic)"},
             kMaxIterations}},
           [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-            EitStarParams p;
-            p.batch_size = static_cast<int>(v.at("batch_size"));
-            p.radius_factor = v.at("radius_factor");
-            p.repair_factor = v.at("repair_factor");
-            p.initial_sparse_checks = static_cast<int>(v.at("initial_sparse_checks"));
-            p.effort_resolution = v.at("effort_resolution");
-            p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
-            return std::make_unique<Planner2D<EitStar<2, SensedView>>>(p);
+            return std::make_unique<Planner2D<EitStar<2, SensedView>>>(eit_star_params(v));
           }};
 }
 
@@ -93,14 +78,7 @@ PlannerEntry aorrtc_entry() {
              "how far along its two segments each smoothing pass cuts a corner"},
             kMaxIterations}},
           [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-            AorrtcParams p;
-            p.range = v.at("range");
-            p.balance_ratio = v.at("balance_ratio");
-            p.cost_resamples = static_cast<int>(v.at("cost_resamples"));
-            p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
-            p.simplifier.cut_fraction = v.at("cut_fraction");
-            p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
-            return std::make_unique<Planner2D<Aorrtc<2, SensedView>>>(p);
+            return std::make_unique<Planner2D<Aorrtc<2, SensedView>>>(aorrtc_params(v));
           }};
 }
 

@@ -1,12 +1,12 @@
 // Catalog entries of RRT-Connect and RRT-Connect (smoothed).
 #include "replan/planners/catalog.hpp"
-#include "replan/planners/rrt_connect.hpp"
+#include "replan/planners/planner_params.hpp"
 
 namespace replan {
 
 namespace {
 
-std::vector<ParamSpec> rrt_connect_params(bool smoothed) {
+std::vector<ParamSpec> rrt_connect_specs(bool smoothed) {
   std::vector<ParamSpec> p{
       {"range", 0.3, 1e-9, 1e9, false, "longest edge added by one extension step"},
       {"balance_ratio", 2.0, 1.0, 1e9, false,
@@ -35,18 +35,6 @@ class RrtConnect2D final : public QueryPlanner2D {
   RrtConnect<2, SensedView> planner_;
 };
 
-RrtConnectParams to_rrt_connect(const ParamValues& v, bool smoothed) {
-  RrtConnectParams p;
-  p.range = v.at("range");
-  p.balance_ratio = v.at("balance_ratio");
-  p.max_iterations = static_cast<std::uint64_t>(v.at("max_iterations"));
-  p.simplify = smoothed;
-  if (smoothed) {
-    p.simplifier.smoothing_passes = static_cast<int>(v.at("smoothing_passes"));
-    p.simplifier.cut_fraction = v.at("cut_fraction");
-  }
-  return p;
-}
 
 }  // namespace
 
@@ -54,15 +42,15 @@ std::vector<PlannerEntry> rrt_connect_entries() {
   return {
       {{"rrt-connect", "RRT-Connect",
         "bidirectional RRT, returns its first path (Kuffner & LaValle 2000)",
-        rrt_connect_params(false)},
+        rrt_connect_specs(false)},
        [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-         return std::make_unique<RrtConnect2D>(to_rrt_connect(v, false));
+         return std::make_unique<RrtConnect2D>(rrt_connect_params(v, false));
        }},
       {{"rrt-connect-smoothed", "RRT-Connect (smoothed)",
         "RRT-Connect, then shortcutting to a fixed point and corner-cutting smoothing",
-        rrt_connect_params(true)},
+        rrt_connect_specs(true)},
        [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-         return std::make_unique<RrtConnect2D>(to_rrt_connect(v, true));
+         return std::make_unique<RrtConnect2D>(rrt_connect_params(v, true));
        }},
   };
 }
