@@ -24,9 +24,9 @@ struct ArmCheckerParams {
   // checked against obstacles (never for self collision), at every state and rake point:
   // what point-cloud planning needs to cover the gaps between the cloud's points.
   double padding = 0.0;
-  // Metres added on top at the interior rake points of a motion (0 < t < 1) only: a margin
-  // for the motion between rake points. States and motion end points are checked without it,
-  // so a start or goal near contact stays valid.
+  // Metres added on top for motions only, a margin for the motion between rake points: at
+  // every rake point, or (when that fails near an end) tapered to 0 at the motion's ends, so a
+  // start or goal near contact stays reachable (see motion_valid). States never carry it.
   double motion_padding = 0.0;
   double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0 (<= 16)
   int end_refinement = 4;             // with motion_padding: those steps are split this finely
