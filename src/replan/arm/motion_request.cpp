@@ -10,17 +10,13 @@
 #include <sstream>
 
 #include "replan/core/error.hpp"
+#include "replan/core/yaml_source.hpp"
 
 namespace replan {
 
 namespace {
 
-struct Ctx {
-  std::string source;
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw Error("request '" + source + "': field '" + field + "': " + what);
-  }
-};
+using Ctx = YamlSource;
 
 double number(const Ctx& ctx, const YAML::Node& n, const std::string& field) {
   if (!n || !n.IsScalar()) ctx.fail(field, "expected a number");
@@ -67,14 +63,8 @@ bool ignored_request_joint(const std::string& name) { return name.find("finger")
 
 MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
                                    const RobotModel& model) {
-  const Ctx ctx{source};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error("request '" + source + "': not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) ctx.fail("(top level)", "expected a map");
+  const Ctx ctx{"request", source};
+  const YAML::Node root = ctx.load_map(yaml);
   MotionRequest r;
   r.source = source;
 

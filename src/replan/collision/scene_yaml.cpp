@@ -7,17 +7,13 @@
 #include <sstream>
 
 #include "replan/core/error.hpp"
+#include "replan/core/yaml_source.hpp"
 
 namespace replan {
 
 namespace {
 
-struct Ctx {
-  std::string source;
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw Error("scene '" + source + "': field '" + field + "': " + what);
-  }
-};
+using Ctx = YamlSource;
 
 std::vector<double> numbers(const Ctx& ctx, const YAML::Node& n, const std::string& field, std::size_t count) {
   if (!n || !n.IsSequence()) ctx.fail(field, "expected a list of " + std::to_string(count) + " numbers");
@@ -49,15 +45,9 @@ RigidTransform pose(const Ctx& ctx, const YAML::Node& n, const std::string& fiel
 }  // namespace
 
 Scene parse_moveit_scene(const std::string& yaml, const std::string& source) {
-  const Ctx ctx{source};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error("scene '" + source + "': not valid YAML: " + e.what());
-  }
+  const Ctx ctx{"scene", source};
+  const YAML::Node root = ctx.load_map(yaml);
   Scene scene;
-  if (!root.IsMap()) ctx.fail("(top level)", "expected a map");
   const YAML::Node world = root["world"];
   if (!world) return scene;  // a scene without a world: no obstacles
   if (!world.IsMap()) ctx.fail("world", "expected a map");
