@@ -76,6 +76,11 @@ if(REPLAN_OMPL_ENABLED)
 endif()
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
+# The FR3 model is compiled in (robots/fr3_model.hpp), so `replan arm` needs no files.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.urdf REPLAN_FR3_URDF)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.srdf REPLAN_FR3_SRDF)
+configure_file(cmake/fr3_model_data.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fr3_model_data.inc @ONLY)
+target_include_directories(replan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
 add_executable(replan_cli ${REPLAN_CLI_SOURCES})

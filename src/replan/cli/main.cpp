@@ -239,6 +239,7 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "plot") return plot_command(rest);
   if (argv[0] == "bench") return bench_command(rest);
   if (argv[0] == "experiment") return experiment_command(rest);
+  if (argv[0] == "arm") return arm_command(rest);
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 

@@ -28,6 +28,13 @@ struct ArmCheckerParams {
   // every rake point, or (when that fails near an end) tapered to 0 at the motion's ends, so a
   // start or goal near contact stays reachable (see motion_valid). States never carry it.
   double motion_padding = 0.0;
+  // Metres added on top for the point cloud only (states and motions): covers the cloud's gaps
+  // and, when replanning around moving obstacles, how far they can move before the motion
+  // ends, without inflating known primitives (the table) as well.
+  double cloud_padding = 0.0;
+  // The smallest cloud padding set_cloud_padding may choose later (CAPT is built for it);
+  // < 0: cloud_padding, fixed.
+  double cloud_padding_min = -1.0;
   double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0 (<= 16)
   int end_refinement = 4;             // with motion_padding: those steps are split this finely
 };
@@ -43,7 +50,8 @@ class ArmChecker {
       : robot_(model),
         params_(params),
         pad_(static_cast<float>(checked_padding(params.padding, "padding"))),
-        motion_pad_(pad_ + static_cast<float>(checked_padding(params.motion_padding, "motion_padding"))) {
+        motion_pad_(pad_ + static_cast<float>(checked_padding(params.motion_padding, "motion_padding"))),
+        cloud_pad_(static_cast<float>(checked_padding(params.cloud_padding, "cloud_padding"))) {
     if (model.dof() != D)
       throw Error("robot '" + model.name + "' has " + std::to_string(model.dof()) + " movable joints, the checker " +
                   std::to_string(D));
@@ -57,8 +65,25 @@ class ArmChecker {
       throw Error("arm checker: parameter 'end_refinement' must be in [0, 64]");
     inv_taper_ = static_cast<float>(1.0 / params.motion_padding_taper);
     zone_steps_ = static_cast<int>(std::ceil(params.motion_padding_taper - 1e-9));
-    env_ = CollisionEnvironment(scene, robot_.min_radius + params.padding,
-                                robot_.max_radius + params.padding + params.motion_padding);
+    set_scene(scene);
+  }
+
+  // New obstacles (a new cloud each control cycle): the robot and parameters stay.
+  void set_scene(const Scene& scene) {
+    env_ = CollisionEnvironment(scene, robot_.min_radius + params_.padding + min_cloud_padding(),
+                                robot_.max_radius + params_.padding + params_.motion_padding + params_.cloud_padding);
+  }
+
+  // Checks from now on pad the cloud by `padding`, in [cloud_padding_min, cloud_padding]: one
+  // CAPT answers at several clearances (how far a replanning arm may evade).
+  void set_cloud_padding(double padding) {
+    if (!(padding >= min_cloud_padding() - 1e-12 && padding <= params_.cloud_padding + 1e-12))
+      throw Error("arm checker: cloud padding " + std::to_string(padding) + " is outside [cloud_padding_min, cloud_padding]");
+    cloud_pad_ = static_cast<float>(padding);
+  }
+  double cloud_padding() const { return cloud_pad_; }
+  double min_cloud_padding() const {
+    return params_.cloud_padding_min < 0.0 ? params_.cloud_padding : std::min(params_.cloud_padding_min, params_.cloud_padding);
   }
 
   const SphereRobot& robot() const { return robot_; }
@@ -272,7 +297,7 @@ class ArmChecker {
           const float r = robot_.spheres[static_cast<std::size_t>(i)].r;
           for (int lane = 0; lane < W; ++lane) {
             if (hit & (1u << lane)) continue;
-            if (cloud->collides(ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r + pad[lane])) {
+            if (cloud->collides(ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r + pad[lane] + cloud_pad_)) {
               if constexpr (kAny) return 1u << lane;
               hit |= 1u << lane;
             }
@@ -320,6 +345,7 @@ class ArmChecker {
   ArmCheckerParams params_;
   float pad_ = 0.0f;         // params_.padding
   float motion_pad_ = 0.0f;  // params_.padding + params_.motion_padding
+  float cloud_pad_ = 0.0f;   // params_.cloud_padding
   float inv_taper_ = 0.25f;
   int zone_steps_ = 4;  // ceil(motion_padding_taper): rake steps refined at each end
 };

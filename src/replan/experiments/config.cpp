@@ -14,6 +14,7 @@
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
+#include "replan/experiments/toml_reader.hpp"
 
 namespace replan::experiments {
 
@@ -40,69 +41,7 @@ std::string available_planners() {
   return s.str();
 }
 
-struct Reader {
-  std::string source;
-
-  [[noreturn]] void fail(const toml::source_region& where, const std::string& key,
-                         const std::string& problem) const {
-    std::ostringstream s;
-    s << "experiment file '" << source << "': ";
-    if (where.begin.line > 0) s << "line " << where.begin.line << ": ";
-    s << "key '" << key << "': " << problem;
-    throw Error(s.str());
-  }
-  [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& problem) const {
-    fail(n.source(), key, problem);
-  }
-
-  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
-                 const std::string& prefix) const {
-    for (const auto& [k, v] : t) {
-      (void)v;
-      const std::string name(k.str());
-      if (allowed.count(name)) continue;
-      std::string known;
-      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      fail(k.source(), prefix + name, "unknown key (known: " + known + ")");
-    }
-  }
-
-  double number(const toml::node& n, const std::string& key) const {
-    if (auto v = n.value<double>()) {
-      if (std::isnan(*v)) fail(n, key, "must be a number");
-      return *v;
-    }
-    fail(n, key, "must be a number");
-  }
-  double positive(const toml::node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0.0) || !std::isfinite(v)) fail(n, key, "must be a positive number");
-    return v;
-  }
-  std::int64_t integer(const toml::node& n, const std::string& key, std::int64_t lo,
-                       std::int64_t hi) const {
-    const auto v = n.value_exact<std::int64_t>();
-    if (!v) fail(n, key, "must be an integer");
-    if (*v < lo || *v > hi)
-      fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return *v;
-  }
-  std::string string(const toml::node& n, const std::string& key) const {
-    const auto v = n.value_exact<std::string>();
-    if (!v) fail(n, key, "must be a string");
-    return *v;
-  }
-  const toml::table& table(const toml::node& n, const std::string& key) const {
-    const toml::table* t = n.as_table();
-    if (t == nullptr) fail(n, key, "must be a table");
-    return *t;
-  }
-  const toml::array& array(const toml::node& n, const std::string& key) const {
-    const toml::array* a = n.as_array();
-    if (a == nullptr) fail(n, key, "must be an array");
-    return *a;
-  }
-};
+using Reader = TomlReader;
 
 std::string world_label(const std::string& builtin, std::uint64_t seed, const World& w,
                         const std::string& file) {
@@ -358,8 +297,9 @@ nlohmann::json resolved_config_json(const ExperimentConfig& c) {
   return j;
 }
 
-std::string config_hash(const ExperimentConfig& c) {
-  const std::string text = identity_json(c).dump();
+std::string config_hash(const ExperimentConfig& c) { return fnv1a_hex(identity_json(c).dump()); }
+
+std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
   for (const unsigned char ch : text) {
     h ^= ch;

@@ -83,6 +83,8 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
 // a hash of it that identifies the experiment in a results database.
 nlohmann::json resolved_config_json(const ExperimentConfig& config);
 std::string config_hash(const ExperimentConfig& config);
+// 64-bit FNV-1a of `text` as 16 hex digits (configuration hashes).
+std::string fnv1a_hex(const std::string& text);
 
 // Finds a catalog planner by command-line name or display name. A planner of the seed paper
 // that is not in this build gets "planner 'EIT*' is not available in this build yet

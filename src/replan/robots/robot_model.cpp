@@ -291,6 +291,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
         if (lim == nullptr) w.fail(uj.element, element_name(uj.element) + ": missing <limit> element");
         joint.lower = number_attribute(w, lim, "lower", 0.0, false);
         joint.upper = number_attribute(w, lim, "upper", 0.0, false);
+        joint.velocity = number_attribute(w, lim, "velocity", 0.0, false);
+        if (!(joint.velocity >= 0.0)) w.fail(lim, element_name(uj.element) + ": <limit> velocity must not be negative");
         if (!(joint.lower < joint.upper))
           w.fail(lim, element_name(uj.element) + ": <limit> lower must be below upper");
       }

@@ -19,6 +19,7 @@ struct RobotJoint {
   JointType type = JointType::revolute;
   double lower = 0.0;  // joint limits, rad or m
   double upper = 0.0;
+  double velocity = 0.0;  // the URDF's velocity limit, rad/s or m/s (0: not given)
   // Body j's frame -> this joint's frame, whose z axis is the joint axis. Body j+1's frame is
   // the joint frame turned by q about z (revolute) or moved by q along z (prismatic).
   RigidTransform origin;

@@ -1,0 +1,281 @@
+#include "replan/arm/arm_experiment.hpp"
+
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "replan/arm/arm_trace_json.hpp"
+#include "replan/core/atomic_file.hpp"
+#include "replan/core/error.hpp"
+#include "replan/experiments/config.hpp"
+#include "replan/experiments/database.hpp"
+#include "replan/experiments/sqlite.hpp"
+#include "replan/experiments/toml_reader.hpp"
+#include "replan/incremental/records_json.hpp"
+
+namespace replan {
+
+using experiments::Connection;
+using experiments::Statement;
+using experiments::TomlReader;
+
+namespace {
+
+std::string resolve_scenario(const std::string& text, const std::string& base_dir) {
+  const bool is_file = text.find('/') != std::string::npos || text.ends_with(".yaml") || text.ends_with(".yml");
+  if (!is_file || std::filesystem::path(text).is_absolute() || base_dir.empty()) return text;
+  return (std::filesystem::path(base_dir) / text).lexically_normal().string();
+}
+
+void parse_planner(const TomlReader& r, const toml::table& t, const std::string& key, ArmExperimentConfig& c) {
+  r.only_keys(t, {"name", "label", "params"}, key + ".");
+  const toml::node* name = t.get("name");
+  if (name == nullptr) r.fail(t, key + ".name", "missing");
+  ArmExperimentPlanner p;
+  p.name = r.string(*name, key + ".name");
+  p.label = p.name;
+  if (const toml::node* l = t.get("label")) p.label = r.string(*l, key + ".label");
+  if (const toml::node* params = t.get("params"))
+    for (const auto& [k, v] : r.table(*params, key + ".params")) p.params[std::string(k.str())] = r.number(v, key + ".params." + std::string(k.str()));
+  try {
+    (void)make_arm_planner(p.name, p.params);
+  } catch (const Error& e) {
+    r.fail(t, key, e.what());
+  }
+  for (const ArmExperimentPlanner& other : c.planners)
+    if (other.label == p.label) r.fail(t, key + ".label", "'" + p.label + "' is used twice (give each a label)");
+  c.planners.push_back(std::move(p));
+}
+
+}  // namespace
+
+ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std::string& source,
+                                              const std::string& base_dir) {
+  const TomlReader r{source};
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << "experiment file '" << source << "': line " << e.source().begin.line << ": " << e.description();
+    throw Error(s.str());
+  }
+  r.only_keys(root, {"name", "description", "scenarios", "seeds", "budgets", "planners", "replanning"}, "");
+  ArmExperimentConfig c;
+  c.file_path = source;
+  c.file_text = text;
+  c.name = std::filesystem::path(source).stem().string();
+  if (auto n = root.get("name")) c.name = r.string(*n, "name");
+  if (auto n = root.get("description")) c.description = r.string(*n, "description");
+
+  const toml::node* sn = root.get("scenarios");
+  if (sn == nullptr) r.fail(root, "scenarios", "missing (e.g. scenarios = [\"box-crossing\"])");
+  const toml::array& sa = r.array(*sn, "scenarios");
+  if (sa.empty()) r.fail(*sn, "scenarios", "must list at least one scenario");
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    const std::string key = "scenarios[" + std::to_string(i) + "]";
+    const std::string s = resolve_scenario(r.string(*sa.get(i), key), base_dir);
+    try {
+      (void)load_scenario(s);
+    } catch (const Error& e) {
+      r.fail(*sa.get(i), key, e.what());
+    }
+    for (const std::string& other : c.scenarios)
+      if (other == s) r.fail(*sa.get(i), key, "listed twice");
+    c.scenarios.push_back(s);
+  }
+
+  if (auto n = root.get("seeds")) {
+    const toml::table& t = r.table(*n, "seeds");
+    r.only_keys(t, {"first", "count"}, "seeds.");
+    if (auto f = t.get("first")) c.first_seed = static_cast<std::uint64_t>(r.integer(*f, "seeds.first", 0, INT32_MAX));
+    if (auto k = t.get("count")) c.seeds = static_cast<int>(r.integer(*k, "seeds.count", 1, 1000000));
+  }
+  if (auto n = root.get("budgets")) {
+    const toml::array& a = r.array(*n, "budgets");
+    if (a.empty()) r.fail(*n, "budgets", "must list at least one budget");
+    c.budgets.clear();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string key = "budgets[" + std::to_string(i) + "]";
+      const double b = r.positive(*a.get(i), key);
+      for (double other : c.budgets)
+        if (other == b) r.fail(*a.get(i), key, "listed twice");
+      c.budgets.push_back(b);
+    }
+  }
+
+  const toml::node* pn = root.get("planners");
+  if (pn == nullptr) r.fail(root, "planners", "missing (e.g. [[planners]] name = \"aorrtc\")");
+  const toml::array& pa = r.array(*pn, "planners");
+  if (pa.empty()) r.fail(*pn, "planners", "must list at least one planner");
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    const std::string key = "planners[" + std::to_string(i) + "]";
+    parse_planner(r, r.table(*pa.get(i), key), key, c);
+  }
+
+  if (auto n = root.get("replanning"))
+    for (const auto& [k, v] : r.table(*n, "replanning")) {
+      const std::string key = "replanning." + std::string(k.str());
+      const double value = v.is_boolean() ? (*v.value<bool>() ? 1.0 : 0.0) : r.number(v, key);
+      try {
+        set_replanning_param(c.replanning, std::string(k.str()), value, "experiment file '" + source + "'");
+      } catch (const Error& e) {
+        r.fail(v, key, e.what());
+      }
+    }
+  return c;
+}
+
+ArmExperimentConfig load_arm_experiment(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const Error&) {
+    throw Error("experiment file '" + path + "': cannot read it");
+  }
+  return parse_arm_experiment_toml(text, path, std::filesystem::path(path).parent_path().string());
+}
+
+nlohmann::json arm_experiment_identity(const ArmExperimentConfig& c) {
+  nlohmann::json planners = nlohmann::json::array();
+  for (const ArmExperimentPlanner& p : c.planners) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [k, v] : p.params) params[k] = v;
+    planners.push_back({{"name", p.name}, {"label", p.label}, {"params", params}});
+  }
+  nlohmann::json replanning = arm_params_json(c.replanning);
+  for (const char* per_run : {"planner", "planner_params", "planning_budget"}) replanning.erase(per_run);
+  return {{"kind", "arm-replanning"},   {"scenarios", c.scenarios},   {"planners", planners},
+          {"budgets", c.budgets},       {"first_seed", c.first_seed}, {"seeds", c.seeds},
+          {"replanning", replanning}};
+}
+
+std::vector<ArmRunKey> enumerate_arm_runs(const ArmExperimentConfig& c) {
+  std::vector<ArmRunKey> out;
+  for (std::size_t s = 0; s < c.scenarios.size(); ++s)
+    for (std::size_t b = 0; b < c.budgets.size(); ++b)
+      for (int k = 0; k < c.seeds; ++k)
+        for (std::size_t p = 0; p < c.planners.size(); ++p)
+          out.push_back({s, p, b, c.first_seed + static_cast<std::uint64_t>(k)});
+  return out;
+}
+
+namespace {
+
+constexpr const char* kArmSchema = R"sql(
+CREATE TABLE IF NOT EXISTS arm_experiment (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  name TEXT NOT NULL, description TEXT NOT NULL, file_path TEXT NOT NULL, file_text TEXT NOT NULL,
+  config_json TEXT NOT NULL, config_hash TEXT NOT NULL, created_utc TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS sessions (
+  id INTEGER PRIMARY KEY, started_utc TEXT NOT NULL, replan_version TEXT NOT NULL,
+  machine TEXT NOT NULL, jobs INTEGER NOT NULL, shard TEXT NOT NULL, command TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS arm_runs (
+  id INTEGER PRIMARY KEY,
+  scenario TEXT NOT NULL, planner TEXT NOT NULL, label TEXT NOT NULL, budget REAL NOT NULL,
+  seed INTEGER NOT NULL, reached_goal INTEGER NOT NULL, collisions INTEGER NOT NULL,
+  time_to_goal REAL NOT NULL, stopped_time REAL NOT NULL, path_length REAL NOT NULL,
+  planning_p50 REAL NOT NULL, planning_p99 REAL NOT NULL, cycle_p50 REAL NOT NULL,
+  cycle_p99 REAL NOT NULL, cycle_max REAL NOT NULL, capt_p50 REAL NOT NULL,
+  min_clearance REAL NOT NULL, cycles INTEGER NOT NULL, failed_plans INTEGER NOT NULL,
+  cycle_times BLOB NOT NULL, plan_times BLOB NOT NULL, summary_json TEXT NOT NULL,
+  session_id INTEGER NOT NULL REFERENCES sessions(id), finished_utc TEXT NOT NULL,
+  UNIQUE (scenario, label, budget, seed));
+)sql";
+
+std::string scenario_label(const std::string& s) { return std::filesystem::path(s).stem().string(); }
+
+// Opens or creates the database and checks that it holds this experiment.
+std::unique_ptr<Connection> open_arm_db(const ArmExperimentConfig& c, const std::string& path) {
+  auto db = std::make_unique<Connection>(path, Connection::Mode::read_write_create);
+  db->exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+  db->exec(kArmSchema);
+  const std::string identity = arm_experiment_identity(c).dump();
+  const std::string hash = experiments::fnv1a_hex(identity);
+  Statement q(*db, "SELECT config_hash, file_path FROM arm_experiment WHERE id = 1");
+  if (q.step()) {
+    if (q.text(0) != hash)
+      throw Error("results database '" + path + "' holds another arm experiment (from '" + q.text(1) +
+                  "', configuration hash " + q.text(0) + ", this file's is " + hash +
+                  "): give another --db, or delete it to start again");
+    return db;
+  }
+  Statement ins(*db, "INSERT INTO arm_experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
+  ins.bind(1, c.name).bind(2, c.description).bind(3, c.file_path).bind(4, c.file_text).bind(5, identity);
+  ins.bind(6, hash).bind(7, experiments::utc_now()).run();
+  return db;
+}
+
+}  // namespace
+
+ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std::string& db_path,
+                                         const RobotModel& robot, const std::string& command,
+                                         std::ostream& log, bool quiet, long max_runs) {
+  std::unique_ptr<Connection> db = open_arm_db(c, db_path);
+  std::set<std::tuple<std::string, std::string, double, std::int64_t>> done;
+  {
+    Statement q(*db, "SELECT scenario, label, budget, seed FROM arm_runs");
+    while (q.step()) done.insert({q.text(0), q.text(1), q.real(2), q.integer(3)});
+  }
+  Statement session(*db, "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
+                         "VALUES (?, ?, ?, 1, '', ?)");
+  session.bind(1, experiments::utc_now()).bind(2, replan_version()).bind(3, experiments::machine_description());
+  session.bind(4, command).run();
+  const std::int64_t session_id = db->last_insert_rowid();
+
+  std::vector<ScenarioSpec> specs;
+  for (const std::string& s : c.scenarios) specs.push_back(load_scenario(s));
+  const std::vector<ArmRunKey> runs = enumerate_arm_runs(c);
+  ArmExperimentProgress progress;
+  progress.total = runs.size();
+  Statement ins(*db, "INSERT INTO arm_runs (scenario, planner, label, budget, seed, reached_goal, collisions, "
+                     "time_to_goal, stopped_time, path_length, planning_p50, planning_p99, cycle_p50, cycle_p99, "
+                     "cycle_max, capt_p50, min_clearance, cycles, failed_plans, cycle_times, plan_times, "
+                     "summary_json, session_id, finished_utc) "
+                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const ArmRunKey& k = runs[i];
+    const std::string scenario = scenario_label(c.scenarios[k.scenario]);
+    const ArmExperimentPlanner& planner = c.planners[k.planner];
+    const double budget = c.budgets[k.budget];
+    if (done.count({scenario, planner.label, budget, static_cast<std::int64_t>(k.seed)})) {
+      ++progress.already_done;
+      continue;
+    }
+    if (max_runs >= 0 && static_cast<long>(progress.ran) >= max_runs) break;
+    ArmReplanningParams p = c.replanning;
+    p.planner = planner.name;
+    p.planner_params = planner.params;
+    p.planning_budget = budget;
+    const ArmScenario varied = vary_scenario(specs[k.scenario], k.seed);
+    const ArmRunResult r = run_arm_replanning(robot, varied, p, k.seed);
+    std::vector<double> cycle_times, plan_times;
+    for (const ArmCycle& cy : r.cycle_log) {
+      cycle_times.push_back(cy.cycle_seconds);
+      if (cy.planned) plan_times.push_back(cy.plan_seconds);
+    }
+    db->exec("BEGIN");
+    ins.bind(1, scenario).bind(2, planner.name).bind(3, planner.label).bind(4, budget);
+    ins.bind(5, static_cast<std::int64_t>(k.seed)).bind(6, r.reached_goal ? 1 : 0);
+    ins.bind(7, static_cast<std::int64_t>(r.audit.collisions)).bind(8, r.time_to_goal).bind(9, r.stopped_time);
+    ins.bind(10, r.path_length).bind(11, r.planning_p50).bind(12, r.planning_p99).bind(13, r.cycle_p50);
+    ins.bind(14, r.cycle_p99).bind(15, r.cycle_max).bind(16, r.capt_p50).bind(17, r.audit.min_clearance);
+    ins.bind(18, static_cast<std::int64_t>(r.cycles)).bind(19, static_cast<std::int64_t>(r.failed_plans));
+    ins.bind_blob(20, cycle_times).bind_blob(21, plan_times).bind(22, arm_summary_json(r, p).dump());
+    ins.bind(23, session_id).bind(24, experiments::utc_now()).run();
+    db->exec("COMMIT");
+    ++progress.ran;
+    if (!quiet)
+      log << "[" << (i + 1) << "/" << runs.size() << "] " << scenario << " seed " << k.seed << " " << planner.label
+          << ": " << (r.reached_goal ? "reached" : "not reached") << " in " << r.time_to_goal << " s, stopped "
+          << r.stopped_time << " s, " << r.audit.collisions << " collisions, cycle p99 " << 1e3 * r.cycle_p99
+          << " ms\n";
+  }
+  return progress;
+}
+
+}  // namespace replan

@@ -1,0 +1,114 @@
+#pragma once
+// Replanning from scratch around moving obstacles (issue 10; the seed paper's robot
+// experiment, simulated). Each control period T, at t_k = k T:
+//   1. the camera takes a cloud of the world at t_k (the robot at q(t_k));
+//   2. the cloud is filtered: self filter, known-static filter, shadows, spacing  } timed:
+//   3. CAPT is built over it                                                      } the
+//   4. a planner plans from q(t_{k+1}), where the arm will be when this plan       } cycle
+//      starts executing, to the goal, with the planning budget                    }
+//   5. during [t_{k+1}, t_{k+2}] the arm follows the new path at its joint velocity limits, or
+//      holds still if no path was found (stopped time). Nothing else is ever executed.
+// The map pads the cloud by its sensor padding (pixel footprint, spacing, noise bound) plus
+// obstacle_speed_bound * 2T: how far an obstacle can move between the snapshot and the end of
+// the period the plan is executed in. The planner is never told the obstacles' trajectories.
+// Afterwards an independent audit (arm/motion_audit.hpp) checks the executed motion against the
+// true geometry at fine time resolution.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "replan/arm/arm_planners.hpp"
+#include "replan/arm/motion_audit.hpp"
+#include "replan/arm/scenario.hpp"
+#include "replan/planners/catalog.hpp"
+
+namespace replan {
+
+struct ArmReplanningParams {
+  std::string planner = "aorrtc";  // rrt-connect-smoothed, eit-star, aorrtc, ... (arm catalog)
+  ParamValues planner_params;      // overrides of the arm catalog's defaults
+  double control_period = 0.02;    // s
+  double planning_budget = 0.005;  // s of wall time per plan
+  // > 0: stop each plan after this many planner iterations instead of at the budget (runs then
+  // repeat exactly for a seed; the budget still caps a plan at 1 s).
+  double planning_iterations = 0;
+  double obstacle_speed_bound = 0.6;  // m/s the map assumes obstacles never exceed
+  double cloud_spacing = 0.02;        // m: kept cloud points are at least this far apart (CAPT build time)
+  double self_filter_margin = 0.02;   // m: points this close to a robot sphere are the robot
+  double static_filter_margin = 0.015;  // m: points this close to the table are the table
+  double shadow_depth = 0.15;         // m behind each seen point assumed occupied (0: none)
+  double shadow_spacing = 0.03;       // m between shadow points along a ray
+  double sensor_padding = -1.0;       // m; < 0: derived from the camera (see sensor_padding())
+  double audit_step = 0.001;          // m: the audit's largest motion between samples
+  // The map pads the cloud by sensor padding + obstacle_speed_bound * speed_padding_periods * T.
+  // 2 periods cover the cloud's age when the plan's period ends; the third is the margin an arm
+  // holding still has to evade before an obstacle that keeps coming reaches it.
+  double speed_padding_periods = 3.0;
+  // When the arm finds itself inside the padded map (an obstacle came closer than the padding),
+  // it does not plan to the goal: it moves for one period to the sampled configuration within
+  // reach that keeps the most clearance from the cloud (a checked motion), then plans again.
+  bool evade = true;
+  double evade_samples = 64;          // configurations sampled within one period's reach
+  bool record_cloud = false;          // trace frames carry the filtered cloud
+  ArmCheckerParams checker = arm_planning_checker_params();
+};
+
+// Sets a numeric field of ArmReplanningParams by its name in the struct ("control_period",
+// "planning_budget", ...; the bools evade and record_cloud take 0 or 1). Throws replan::Error
+// naming `where` and the field for an unknown name or a bad value.
+void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value, const std::string& where);
+const std::vector<std::string>& replanning_param_names();
+
+// Pixel footprint at the working range (camera to target + 0.5 m) times 1.5 (surfaces up to
+// ~48 degrees from the ray), plus the spacing filter and the clamped noise.
+double default_sensor_padding(const DepthCameraParams& camera, const ArmReplanningParams& params);
+
+enum class ArmStatus { moving, holding, reached };
+std::string_view to_string(ArmStatus s);
+
+// One control cycle.
+struct ArmCycle {
+  double t = 0.0;  // t_k
+  std::size_t raw_points = 0, points = 0;  // camera hits; after filtering (with shadows)
+  double filter_seconds = 0.0, capt_seconds = 0.0, plan_seconds = 0.0;
+  double cycle_seconds = 0.0;  // filter + CAPT + plan (or evasion)
+  bool planned = false;        // false when the arm already reaches the goal in this period
+  PlanStatus status = PlanStatus::solved;
+  bool evaded = false;         // inside the padded map: an evasive motion instead of a plan
+  double plan_cost = 0.0;
+};
+
+// What the trace shows at t_k.
+struct ArmFrame {
+  double t = 0.0;
+  std::vector<double> q;
+  ArmStatus status = ArmStatus::moving;
+  std::vector<Vec3> plan_ee;  // the hand along the path being executed
+  std::vector<Vec3> cloud;    // with record_cloud
+};
+
+struct ArmRunResult {
+  std::string scenario, planner;
+  std::uint64_t seed = 0;
+  bool reached_goal = false;
+  double time_to_goal = 0.0;  // s; the duration when not reached
+  double stopped_time = 0.0;  // s holding still before the goal (the first period excluded)
+  double path_length = 0.0;   // executed, in configuration space (rad)
+  std::size_t cycles = 0, failed_plans = 0, evasions = 0;
+  double planning_p50 = 0.0, planning_p99 = 0.0, cycle_p50 = 0.0, cycle_p99 = 0.0, cycle_max = 0.0;
+  double capt_p50 = 0.0, filter_p50 = 0.0, points_p50 = 0.0;
+  double sensor_padding = 0.0, speed_padding = 0.0;  // m
+  double max_obstacle_speed = 0.0;                   // the scenario's, m/s (the map assumes a bound)
+  MotionAudit audit;
+  std::vector<ArmCycle> cycle_log;
+  std::vector<ArmFrame> frames;
+  std::vector<TimedConfig> executed;  // knots of the executed motion
+};
+
+// Runs one scenario (already varied) to the goal or its duration. Throws replan::Error for
+// bad parameters, a start or goal that is out of limits or collides with the table, or a
+// robot without velocity limits.
+ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scenario,
+                                const ArmReplanningParams& params, std::uint64_t seed);
+
+}  // namespace replan
