@@ -122,3 +122,21 @@ replan_cli_error(mbm_unknown_planner "^replan: error: unknown arm planner 'prm'"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_fr3 --planner prm)
 replan_cli_error(mbm_missing_problems "^replan: error: problems '[^']*no_such_dir': not a directory$"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/no_such_dir)
+
+# Arm replanning (issue 10).
+replan_cli_error(arm_unknown_scenario "^replan: error: unknown arm scenario 'nope' \\(built-in: box-crossing"
+                 arm demo --scenario nope)
+replan_cli_error(arm_bad_scenario_field
+                 "^replan: error: scenario '[^']*arm_bad_scenario\\.yaml': field 'obstacles\\[0\\]\\.radius': must be positive"
+                 arm demo --scenario ${REPLAN_TEST_DATA}/arm_bad_scenario.yaml)
+replan_cli_error(arm_unknown_replanning_param "^replan: error: --set: unknown replanning parameter 'period'"
+                 arm demo --set period=0.01)
+replan_cli_error(arm_unknown_planner "unknown arm planner|no-such-planner"
+                 arm demo --planner no-such-planner)
+replan_cli_error(arm_experiment_unknown_planner
+                 "^replan: error: experiment file '[^']*arm_bad_experiment\\.toml': line [0-9]+: key 'planners\\[0\\]': .*no-such-planner"
+                 arm experiment ${REPLAN_TEST_DATA}/arm_bad_experiment.toml)
+replan_cli_error(arm_experiment_bad_key
+                 "^replan: error: experiment file '[^']*arm_bad_replanning_key\\.toml': line [0-9]+: key 'replanning\\.period': .*unknown replanning parameter"
+                 arm experiment ${REPLAN_TEST_DATA}/arm_bad_replanning_key.toml)
+replan_cli_error(arm_unknown_command "^replan: error: unknown arm command 'fly'" arm fly)

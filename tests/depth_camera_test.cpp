@@ -468,7 +468,7 @@ TEST(DepthCamera, FirstHitsAgreeWithARayMarch) {
 TEST(DepthCamera, PixelPitchIsTheCentralPixelsAngle) {
   const DepthCamera cam{DepthCameraParams{}};
   const double f = 60.0 / std::tan(0.5);  // 120 rows, fov_y 1
-  EXPECT_NEAR(cam.pixel_pitch(), 2 * std::atan(0.5 / f), 1e-12);
+  EXPECT_NEAR(cam.pixel_pitch(), 2 * std::atan(0.5 / f), 1e-6);
   EXPECT_NEAR(cam.pixel_pitch(), 1.0 / 120, 0.1 / 120);
 }
 

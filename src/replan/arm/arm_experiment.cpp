@@ -149,7 +149,10 @@ nlohmann::json arm_experiment_identity(const ArmExperimentConfig& c) {
   }
   nlohmann::json replanning = arm_params_json(c.replanning);
   for (const char* per_run : {"planner", "planner_params", "planning_budget"}) replanning.erase(per_run);
-  return {{"kind", "arm-replanning"},   {"scenarios", c.scenarios},   {"planners", planners},
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const std::string& s : c.scenarios)
+    scenarios.push_back({{"scenario", s}, {"definition", experiments::fnv1a_hex(scenario_spec_json(load_scenario(s)).dump())}});
+  return {{"kind", "arm-replanning"},   {"scenarios", scenarios},   {"planners", planners},
           {"budgets", c.budgets},       {"first_seed", c.first_seed}, {"seeds", c.seeds},
           {"replanning", replanning}};
 }

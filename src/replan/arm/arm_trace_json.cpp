@@ -33,6 +33,35 @@ nlohmann::json shape(const MovingObstacle& o) {
 
 }  // namespace
 
+nlohmann::json scenario_spec_json(const ScenarioSpec& spec) {
+  const ArmScenario& s = spec.nominal;
+  nlohmann::json statics = nlohmann::json::array(), obstacles = nlohmann::json::array();
+  for (const StaticObstacle& o : s.statics)
+    statics.push_back({{"centre", vec(o.box.centre)}, {"half", vec(o.box.half_extents)}, {"rotation", rotation(o.box.rotation)}});
+  for (const MovingObstacle& o : s.obstacles) {
+    nlohmann::json j = shape(o);
+    j["rotation"] = rotation(o.rotation);
+    if (o.swings) {
+      j["swing"] = {vec(o.swing.pivot), vec(o.swing.axis), o.swing.length, o.swing.amplitude, o.swing.period, o.swing.phase};
+    } else {
+      nlohmann::json w = nlohmann::json::array();
+      for (std::size_t i = 0; i < o.waypoints.times.size(); ++i) w.push_back({o.waypoints.times[i], vec(o.waypoints.centres[i])});
+      j["waypoints"] = w;
+    }
+    obstacles.push_back(j);
+  }
+  const DepthCameraParams& c = s.camera;
+  const ScenarioVariation& v = spec.variation;
+  return {{"start", s.start},
+          {"goal", s.goal},
+          {"duration", s.duration},
+          {"statics", statics},
+          {"obstacles", obstacles},
+          {"camera", {vec(c.position), vec(c.target), vec(c.up), c.fov_y, c.width, c.height, c.min_range, c.max_range,
+                      c.noise_stddev, c.noise_clamp}},
+          {"variation", {v.time_shift, v.offset, v.speed_scale, v.size_scale, v.joints}}};
+}
+
 nlohmann::json arm_params_json(const ArmReplanningParams& p) {
   nlohmann::json planner_params = nlohmann::json::object();
   for (const auto& [k, v] : p.planner_params) planner_params[k] = v;

@@ -16,5 +16,8 @@ nlohmann::json arm_trace_json(const ArmRunResult& run, const ArmScenario& scenar
 
 // The parameters as recorded with results (planner overrides included).
 nlohmann::json arm_params_json(const ArmReplanningParams& params);
+// Everything that defines a scenario and its variations (experiments hash it, so a changed
+// built-in scenario is a different experiment).
+nlohmann::json scenario_spec_json(const ScenarioSpec& spec);
 
 }  // namespace replan

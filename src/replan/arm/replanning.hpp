@@ -33,11 +33,11 @@ struct ArmReplanningParams {
   // repeat exactly for a seed; the budget still caps a plan at 1 s).
   double planning_iterations = 0;
   double obstacle_speed_bound = 0.6;  // m/s the map assumes obstacles never exceed
-  double cloud_spacing = 0.02;        // m: kept cloud points are at least this far apart (CAPT build time)
+  double cloud_spacing = 0.03;        // m: kept cloud points are at least this far apart (CAPT build time)
   double self_filter_margin = 0.02;   // m: points this close to a robot sphere are the robot
   double static_filter_margin = 0.015;  // m: points this close to the table are the table
   double shadow_depth = 0.15;         // m behind each seen point assumed occupied (0: none)
-  double shadow_spacing = 0.03;       // m between shadow points along a ray
+  double shadow_spacing = 0.05;       // m between shadow points along a ray (< 2x the padding)
   double sensor_padding = -1.0;       // m; < 0: derived from the camera (see sensor_padding())
   double audit_step = 0.001;          // m: the audit's largest motion between samples
   // The map pads the cloud by sensor padding + obstacle_speed_bound * speed_padding_periods * T.

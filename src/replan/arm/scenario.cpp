@@ -137,7 +137,7 @@ ScenarioSpec box_crossing() {
   // round it, or follow it. (It moves away from the arm, so holding behind it is safe.)
   MovingObstacle o = box("carried box", Vec3{{0.1, 0.1, 0.1}});
   o.waypoints.times = {0.0, 4.5};
-  o.waypoints.centres = {Vec3{{0.62, 0.05, 0.27}}, Vec3{{0.62, -1.3, 0.27}}};
+  o.waypoints.centres = {Vec3{{0.70, 0.05, 0.27}}, Vec3{{0.70, -1.3, 0.27}}};
   spec.nominal.obstacles.push_back(o);
   spec.variation = {1.0, 0.04, 0.3, 0.15, 0.05};
   return spec;
@@ -151,10 +151,10 @@ ScenarioSpec swinging_sphere() {
   o.shape = ObstacleShape::sphere;
   o.radius = 0.12;
   o.swings = true;
-  o.swing.pivot = Vec3{{0.62, 0.0, 0.95}};
+  o.swing.pivot = Vec3{{0.70, 0.0, 0.95}};
   o.swing.axis = Vec3{{1, 0, 0}};
   o.swing.length = 0.65;
-  o.swing.amplitude = 0.45;
+  o.swing.amplitude = 0.4;
   o.swing.period = 4.0;
   spec.nominal.obstacles.push_back(o);
   spec.variation = {1.5, 0.04, 0.2, 0.15, 0.05};

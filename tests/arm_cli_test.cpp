@@ -1,0 +1,108 @@
+// `replan arm demo | experiment | report`: the summary and trace files, repeatable runs, and
+// an experiment that resumes into its results database. (Bad input: tests/cli_tests.cmake.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.hpp"
+#include "replan/experiments/sqlite.hpp"
+
+namespace {
+
+using testing_cli::read_json;
+using testing_cli::run_cli;
+using testing_cli::scratch_dir;
+
+const std::string kData = std::string(REPLAN_SOURCE_DIR) + "/tests/data/";
+
+TEST(ArmCli, DemoWritesTheSummaryAndTheTrace) {
+  const auto dir = scratch_dir();
+  const auto summary = dir / "s.json", trace = dir / "t.json";
+  const auto r = run_cli("arm demo --scenario swinging-sphere --seed 4 --iterations 200 --summary '" +
+                         summary.string() + "' --trace '" + trace.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0 collisions"), std::string::npos) << r.out;
+  const auto s = read_json(summary);
+  for (const char* key : {"reached_goal", "collisions", "time_to_goal", "stopped_time", "cycle_time_p99",
+                          "cycle_time_p50", "planning_time_p50", "planning_time_p99", "path_length", "seed",
+                          "replan_version", "params"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["reached_goal"], true);
+  EXPECT_EQ(s["collisions"], 0);
+  EXPECT_EQ(s["seed"], 4);
+  EXPECT_GT(s["time_to_goal"].get<double>(), 0.0);
+  EXPECT_GT(s["cycle_time_p99"].get<double>(), 0.0);
+  const auto t = read_json(trace);
+  EXPECT_EQ(t["format"], "replan-arm-trace");
+  EXPECT_EQ(t["version"], 1);
+  const std::size_t spheres = t["robot"]["sphere_radii"].size();
+  ASSERT_GT(spheres, 10u);
+  ASSERT_GT(t["frames"].size(), 10u);
+  for (const auto& f : t["frames"]) {
+    EXPECT_EQ(f["spheres"].size(), 3 * spheres);
+    EXPECT_EQ(f["obstacles"].size(), t["obstacles"].size());
+  }
+  EXPECT_EQ(t["frames"].back()["status"], "reached");
+  EXPECT_EQ(t["summary"], s);
+}
+
+TEST(ArmCli, TheSameSeedWithIterationsGivesTheSameTrace) {
+  const auto dir = scratch_dir();
+  auto run = [&](const std::string& name, int seed) {
+    const auto trace = dir / name;
+    const auto r = run_cli("arm demo --scenario blocking-box --planner eit-star --iterations 100 --seed " +
+                           std::to_string(seed) + " --trace '" + trace.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out;
+    return read_json(trace)["frames"];
+  };
+  const auto a = run("a.json", 7), b = run("b.json", 7), c = run("c.json", 8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(ArmCli, ExperimentResumesAndReportsThePlannersSideBySide) {
+  const auto dir = scratch_dir();
+  std::filesystem::remove(dir / "e.db");
+  const std::string args = "arm experiment '" + kData + "arm_experiment_tiny.toml' --quiet --db '" +
+                           (dir / "e.db").string() + "' --report '" + (dir / "e.md").string() + "'";
+  auto first = run_cli(args + " --max-runs 3");
+  ASSERT_EQ(first.status, 0) << first.out;
+  EXPECT_NE(first.out.find("3 runs now, 0 already"), std::string::npos) << first.out;
+  auto second = run_cli(args);
+  ASSERT_EQ(second.status, 0) << second.out;
+  EXPECT_NE(second.out.find("5 runs now, 3 already in the database, 0 left, of 8"), std::string::npos) << second.out;
+  {
+    replan::experiments::Connection db((dir / "e.db").string(), replan::experiments::Connection::Mode::read_only);
+    replan::experiments::Statement q(db, "SELECT COUNT(*), SUM(collisions), COUNT(DISTINCT scenario), "
+                                         "COUNT(DISTINCT label), COUNT(DISTINCT seed) FROM arm_runs");
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.integer(0), 8);
+    EXPECT_EQ(q.integer(1), 0);
+    EXPECT_EQ(q.integer(2), 2);
+    EXPECT_EQ(q.integer(3), 2);
+    EXPECT_EQ(q.integer(4), 2);
+    replan::experiments::Statement s(db, "SELECT COUNT(*) FROM sessions");
+    ASSERT_TRUE(s.step());
+    EXPECT_EQ(s.integer(0), 2);
+  }
+  std::ifstream in(dir / "e.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(md.find("| | AORRTC | rrt-connect-smoothed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## box-crossing"), std::string::npos);
+  EXPECT_NE(md.find("## arm_scenario_tiny"), std::string::npos) << "a scenario file's section is named after it";
+  EXPECT_NE(md.find("| reached the goal (95% CI) |"), std::string::npos);
+  EXPECT_NE(md.find("| stopped time, s (mean) |"), std::string::npos);
+  // The report is rebuilt from the database alone.
+  const auto again = run_cli("arm report '" + (dir / "e.db").string() + "'");
+  ASSERT_EQ(again.status, 0);
+  EXPECT_EQ(again.out, md);
+  // Another experiment cannot write into this database.
+  std::ofstream(dir / "other.toml") << "scenarios = [\"box-crossing\"]\nseeds = { count = 1 }\n[[planners]]\nname = \"aorrtc\"\n";
+  const auto other = run_cli("arm experiment '" + (dir / "other.toml").string() + "' --max-runs 0 --db '" +
+                             (dir / "e.db").string() + "' --report '" + (dir / "o.md").string() + "'");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "o.md"));
+}
+
+}  // namespace
