@@ -19,6 +19,14 @@
 
 namespace replan::test {
 
+// Joint values by joint name (what ReferenceRobot takes) for a model's movable joints.
+template <class Model, class Config>
+std::map<std::string, double> joint_map(const Model& m, const Config& q) {
+  std::map<std::string, double> r;
+  for (std::size_t j = 0; j < m.joints.size(); ++j) r[m.joints[j].name] = q[static_cast<int>(j)];
+  return r;
+}
+
 // The shared reference directory (STANDARDS.md): REPLAN_SHARED_DIR, else
 // REPLAN_SOURCE_DIR/../shared, else /work/shared; "" when none exists.
 inline std::string shared_dir() {

@@ -15,9 +15,7 @@ namespace {
 using namespace replan;
 
 std::map<std::string, double> by_name(const RobotModel& m, const std::vector<double>& q) {
-  std::map<std::string, double> r;
-  for (std::size_t j = 0; j < q.size(); ++j) r[m.joints[j].name] = q[j];
-  return r;
+  return test::joint_map(m, q);
 }
 
 ArmReplanningParams repeatable(const std::string& planner = "aorrtc") {
@@ -57,7 +55,8 @@ TEST(ArmReplanning, ReachesTheGoalWithoutTouchingTheTrueObstacles) {
       const ArmRunResult r = run_arm_replanning(m, s, repeatable(planner), 3);
       EXPECT_TRUE(r.reached_goal) << name << " " << planner;
       EXPECT_EQ(r.audit.collisions, 0) << name << " " << planner << ": " << r.audit.first_collision;
-      EXPECT_GT(reference_clearance(m, s, r), 0.0) << name << " " << planner;
+      // The map pads the cloud by ~10 cm: the arm keeps well clear, not just out of contact.
+      EXPECT_GT(reference_clearance(m, s, r), 0.04) << name << " " << planner;
       ASSERT_FALSE(r.executed.empty());
       EXPECT_EQ(r.executed.front().q, s.start);
       for (std::size_t j = 0; j < 7; ++j) EXPECT_NEAR(r.executed.back().q[j], s.goal[j], 1e-9);

@@ -17,9 +17,7 @@ namespace {
 using namespace replan;
 
 std::map<std::string, double> by_name(const RobotModel& m, const std::vector<double>& q) {
-  std::map<std::string, double> r;
-  for (std::size_t j = 0; j < q.size(); ++j) r[m.joints[j].name] = q[j];
-  return r;
+  return test::joint_map(m, q);
 }
 
 std::string error_of(const std::string& yaml) {

@@ -18,6 +18,7 @@ namespace {
 
 using experiments::Connection;
 using experiments::Statement;
+using experiments::quantile;
 
 struct RunRow {
   bool reached = false;
@@ -29,15 +30,6 @@ struct RunRow {
 struct Group {  // one planner in one scenario (or in all)
   std::vector<RunRow> runs;
 };
-
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 std::string fixed(double v, int digits) {
   if (std::isnan(v)) return "-";

@@ -6,6 +6,7 @@
 #include "replan/collision/point_cloud.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
+#include "replan/experiments/statistics.hpp"
 
 namespace replan {
 
@@ -94,14 +95,7 @@ Knots timed_path(const Path<kArmDof>& path, double t0, const std::vector<double>
   return k;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+double percentile(const std::vector<double>& v, double p) { return v.empty() ? 0.0 : experiments::quantile(v, p); }
 
 Vec<kArmDof> to_vec(const std::vector<double>& q) {
   Vec<kArmDof> v{};

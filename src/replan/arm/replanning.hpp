@@ -36,7 +36,7 @@ struct ArmReplanningParams {
   double cloud_spacing = 0.03;        // m: kept cloud points are at least this far apart (CAPT build time)
   double self_filter_margin = 0.02;   // m: points this close to a robot sphere are the robot
   double static_filter_margin = 0.015;  // m: points this close to the table are the table
-  double shadow_depth = 0.15;         // m behind each seen point assumed occupied (0: none)
+  double shadow_depth = 0.3;          // m behind each seen point assumed occupied (0: none): the depth of the largest obstacle
   double shadow_spacing = 0.05;       // m between shadow points along a ray (< 2x the padding)
   double sensor_padding = -1.0;       // m; < 0: derived from the camera (see sensor_padding())
   double audit_step = 0.001;          // m: the audit's largest motion between samples

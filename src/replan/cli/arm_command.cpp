@@ -40,7 +40,7 @@ constexpr const char* kDemoHelp =
     "  --period S            control period (default 0.02)\n"
     "  --speed-bound V       m/s the map assumes obstacles never exceed (default 0.6)\n"
     "  --noise M             camera range noise, standard deviation in m (default: the scenario's)\n"
-    "  --shadow M            space assumed occupied behind each seen point (default 0.15)\n"
+    "  --shadow M            space assumed occupied behind each seen point (default 0.3)\n"
     "  --spacing M           the filtered cloud keeps points at least M apart (default 0.03)\n"
     "  --set NAME=VALUE      any replanning parameter (repeatable; 'replan arm params' lists them)\n"
     "  --robot URDF --srdf SRDF   another robot (default: the built-in FR3)\n"

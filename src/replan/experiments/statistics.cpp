@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace replan::experiments {
+
+double quantile(std::vector<double> v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double idx = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(idx));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
 
 double binomial_cdf(long k, long n, double p) {
   if (k < 0) return 0.0;
