@@ -167,6 +167,9 @@ void check_params(const ArmReplanningParams& p) {
   non_negative(p.static_filter_margin, "static_filter_margin");
   non_negative(p.shadow_depth, "shadow_depth");
   if (p.shadow_depth > 0.0) positive(p.shadow_spacing, "shadow_spacing");
+  non_negative(p.speed_padding_periods, "speed_padding_periods");
+  if (!(p.evade_samples >= 1.0 && p.evade_samples <= 100000.0))
+    throw Error("arm replanning: parameter 'evade_samples' must be in [1, 100000]");
   if (p.control_period > 1.0) throw Error("arm replanning: parameter 'control_period' must be at most 1 s");
 }
 
@@ -268,7 +271,7 @@ ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scen
                                       r.sensor_padding, 0.5 * r.sensor_padding, 0.0};
   std::vector<double> reach;  // per joint, within one period at the velocity limits
   for (double v : vmax) reach.push_back(0.95 * v * T);
-  std::vector<Vec<kArmDof>> samples(static_cast<std::size_t>(std::max(1.0, params.evade_samples)));
+  std::vector<Vec<kArmDof>> samples(static_cast<std::size_t>(params.evade_samples));
 
   ParamValues overrides = params.planner_params;
   if (params.planning_iterations > 0) overrides["max_iterations"] = params.planning_iterations;

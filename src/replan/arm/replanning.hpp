@@ -7,10 +7,12 @@
 //   4. a planner plans from q(t_{k+1}), where the arm will be when this plan       } cycle
 //      starts executing, to the goal, with the planning budget                    }
 //   5. during [t_{k+1}, t_{k+2}] the arm follows the new path at its joint velocity limits, or
-//      holds still if no path was found (stopped time). Nothing else is ever executed.
+//      holds still if no path was found (stopped time). Nothing unchecked is ever executed.
 // The map pads the cloud by its sensor padding (pixel footprint, spacing, noise bound) plus
-// obstacle_speed_bound * 2T: how far an obstacle can move between the snapshot and the end of
-// the period the plan is executed in. The planner is never told the obstacles' trajectories.
+// obstacle_speed_bound * speed_padding_periods * T: 2 periods are how far an obstacle can move
+// between the snapshot and the end of the period the plan is executed in, the third warns an
+// arm that holds still. An arm found inside that padding evades instead of planning (see
+// `evade`). The planner is never told the obstacles' trajectories.
 // Afterwards an independent audit (arm/motion_audit.hpp) checks the executed motion against the
 // true geometry at fine time resolution.
 #include <cstdint>
