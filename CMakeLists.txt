@@ -76,6 +76,7 @@ if(REPLAN_OMPL_ENABLED)
 endif()
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
+include(cmake/viewer.cmake)          # the arm-trace viewer page (REPLAN_WITH_VIEWER)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
 add_executable(replan_cli ${REPLAN_CLI_SOURCES})

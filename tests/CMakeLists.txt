@@ -51,3 +51,17 @@ if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
   # COST: scheduled first, so its build overlaps the other tests instead of ending the run.
   set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800 COST 10000)
 endif()
+
+# The arm-trace viewer page in headless Chromium (runs, reports no error, draws the robot); only
+# where replan has the viewer and Debian's chromium is installed (scripts/install-deps.sh).
+find_program(REPLAN_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(REPLAN_VIEWER_ENABLED AND REPLAN_CHROMIUM_EXECUTABLE)
+  add_test(NAME viewer.headless_chromium
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_chromium.py
+                   --replan $<TARGET_FILE:replan_cli> --chromium ${REPLAN_CHROMIUM_EXECUTABLE}
+                   --trace ${CMAKE_CURRENT_SOURCE_DIR}/data/arm_trace_small.json
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/viewer_headless_chromium)
+  set_tests_properties(viewer.headless_chromium PROPERTIES TIMEOUT 600)
+elseif(REPLAN_VIEWER_ENABLED)
+  message(STATUS "chromium not found: the viewer's headless browser test is not registered")
+endif()

@@ -12,5 +12,6 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv);  // bench_vs_om
 int bench_mbm_command(const std::vector<std::string>& argv);  // bench_mbm_command.cpp
 // replan experiment run | report | merge | export | status (experiment_command.cpp).
 int experiment_command(const std::vector<std::string>& argv);
+int arm_view_command(const std::vector<std::string>& argv);  // replan arm view (arm_view_command.cpp)
 
 }  // namespace replan::cli

@@ -48,6 +48,7 @@ const char* kMainHelp =
     "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
     "  replan experiment run|report|merge|export|status ...   experiment files, results database,\n"
     "                                               tables and figures ('replan experiment --help')\n"
+    "  replan arm view TRACE.json --out PAGE.html   a 3D replay page of an arm trace\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
@@ -239,6 +240,8 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "plot") return plot_command(rest);
   if (argv[0] == "bench") return bench_command(rest);
   if (argv[0] == "experiment") return experiment_command(rest);
+  if (argv[0] == "arm" && !rest.empty() && rest[0] == "view")  // until the lead's arm dispatcher
+    return arm_view_command(std::vector<std::string>(rest.begin() + 1, rest.end()));
   throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
 }
 
