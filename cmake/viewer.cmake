@@ -26,6 +26,8 @@ if(NOT _replan_viewer_mode MATCHES "^(OFF|FALSE|NO|0)$")
                         "install npm (bash scripts/install-deps.sh does), or configure with "
                         "-DREPLAN_WITH_VIEWER=OFF or AUTO")
   endif()
+else()
+  message(STATUS "REPLAN_WITH_VIEWER=${REPLAN_WITH_VIEWER}: building without the arm-trace viewer")
 endif()
 
 if(REPLAN_VIEWER_ENABLED)

@@ -22,7 +22,6 @@ void append_segment(std::string& out, int k) {
   for (const char* const* chunk = viewer_generated::page_segments[k]; *chunk != nullptr; ++chunk)
     out += *chunk;
 }
-#endif
 
 void append_html_escaped(std::string& out, std::string_view text) {
   for (const char c : text) {
@@ -44,6 +43,7 @@ void append_script_safe_json(std::string& out, std::string_view json) {
     else out += c;
   }
 }
+#endif  // only the page needs these
 
 }  // namespace
 
