@@ -68,7 +68,8 @@ std::string viewer_html(const std::string& trace_json, const std::string& title)
 #else
   (void)trace_json;
   (void)title;
-  throw Error("replan was built without the viewer: install npm (scripts/install-deps.sh) and rebuild");
+  throw Error("replan was built without the viewer (it needs node and npm, which scripts/install-deps.sh "
+              "installs): reconfigure with -DREPLAN_WITH_VIEWER=AUTO or ON and rebuild");
 #endif
 }
 
