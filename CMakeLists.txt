@@ -81,6 +81,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.urdf REPLAN_FR3_URDF)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.srdf REPLAN_FR3_SRDF)
 configure_file(cmake/fr3_model_data.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fr3_model_data.inc @ONLY)
 target_include_directories(replan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+include(cmake/viewer.cmake)          # the arm-trace viewer page (REPLAN_WITH_VIEWER)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
 add_executable(replan_cli ${REPLAN_CLI_SOURCES})

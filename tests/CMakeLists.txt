@@ -51,3 +51,29 @@ if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
   # COST: scheduled first, so its build overlaps the other tests instead of ending the run.
   set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800 COST 10000)
 endif()
+
+# The arm-trace viewer page in headless Chromium (runs, reports no error, draws the robot); only
+# where replan has the viewer and Debian's chromium is installed (scripts/install-deps.sh).
+find_program(REPLAN_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(REPLAN_VIEWER_ENABLED AND REPLAN_CHROMIUM_EXECUTABLE)
+  add_test(NAME viewer.headless_chromium
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_chromium.py
+                   --replan $<TARGET_FILE:replan_cli> --chromium ${REPLAN_CHROMIUM_EXECUTABLE}
+                   --trace ${CMAKE_CURRENT_SOURCE_DIR}/data/arm_trace_small.json
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/viewer_headless_chromium)
+  set_tests_properties(viewer.headless_chromium PROPERTIES TIMEOUT 600)
+  # The same checks on a real run: the trace `replan arm demo` writes, with its cloud.
+  set(_demo_trace ${CMAKE_CURRENT_BINARY_DIR}/viewer_demo/demo.trace.json)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/viewer_demo)
+  add_test(NAME viewer.demo_trace
+           COMMAND replan_cli arm demo --scenario swinging-sphere --seed 2 --iterations 100 --record-cloud
+                   --trace ${_demo_trace})
+  set_tests_properties(viewer.demo_trace PROPERTIES FIXTURES_SETUP viewer_demo_trace)
+  add_test(NAME viewer.headless_chromium_demo
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_chromium.py
+                   --replan $<TARGET_FILE:replan_cli> --chromium ${REPLAN_CHROMIUM_EXECUTABLE}
+                   --trace ${_demo_trace} --work-dir ${CMAKE_CURRENT_BINARY_DIR}/viewer_headless_chromium_demo)
+  set_tests_properties(viewer.headless_chromium_demo PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED viewer_demo_trace)
+elseif(REPLAN_VIEWER_ENABLED)
+  message(STATUS "chromium not found: the viewer's headless browser test is not registered")
+endif()

@@ -7,6 +7,7 @@
 
 #include "replan/arm/arm_experiment.hpp"
 #include "replan/arm/arm_trace_json.hpp"
+#include "replan/arm/viewer_page.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"
@@ -74,6 +75,7 @@ int demo(const std::vector<std::string>& argv) {
                 "robot", "srdf", "summary", "trace", "html", "param", "set"},
                {"record-cloud"}, {"param", "set"});
   if (!a.positional().empty()) throw Error("arm demo: unexpected argument '" + a.positional().front() + "'");
+  if (a.has("html") && !viewer_available()) (void)viewer_html("", "");  // says how to get the viewer
   const RobotModel robot = robot_from(a);
   const ScenarioSpec spec = load_scenario(a.get("scenario").value_or("box-crossing"));
   const std::uint64_t seed = a.unsigned_integer("seed", 1);
@@ -101,6 +103,8 @@ int demo(const std::vector<std::string>& argv) {
   const std::string trace_path = a.get("trace").value_or("arm-demo.trace.json");
   write_file_atomically(trace_path, trace.dump() + "\n");
   if (a.has("summary")) write_file_atomically(a.require("summary"), trace["summary"].dump(2) + "\n");
+  if (a.has("html"))
+    write_file_atomically(a.require("html"), viewer_html(trace.dump(), "replan arm demo: " + r.scenario + ", " + r.planner));
 
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "scenario " << r.scenario << ", planner " << r.planner << ", seed " << r.seed << "\n"
@@ -121,6 +125,7 @@ int demo(const std::vector<std::string>& argv) {
     std::cout << "  first contact:  " << r.audit.first_collision << " at t = " << std::setprecision(3)
               << r.audit.first_collision_time << " s\n";
   std::cout << "  trace:          " << trace_path << "\n";
+  if (a.has("html")) std::cout << "  viewer page:    " << a.require("html") << "\n";
   return 0;
 }
 
@@ -197,6 +202,7 @@ int arm_command(const std::vector<std::string>& argv) {
   if (argv[0] == "experiment") return experiment(rest);
   if (argv[0] == "report") return report(rest);
   if (argv[0] == "params") return params_list();
+  if (argv[0] == "view") return arm_view_command(rest);
   throw Error("unknown arm command '" + argv[0] + "' (demo, scenarios, experiment, report, params, view)");
 }
 

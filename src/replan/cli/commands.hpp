@@ -14,5 +14,6 @@ int bench_mbm_command(const std::vector<std::string>& argv);  // bench_mbm_comma
 int experiment_command(const std::vector<std::string>& argv);
 // replan arm demo | scenarios | experiment | view (arm_command.cpp).
 int arm_command(const std::vector<std::string>& argv);
+int arm_view_command(const std::vector<std::string>& argv);  // replan arm view (arm_view_command.cpp)
 
 }  // namespace replan::cli

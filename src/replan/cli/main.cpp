@@ -48,6 +48,11 @@ const char* kMainHelp =
     "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
     "  replan experiment run|report|merge|export|status ...   experiment files, results database,\n"
     "                                               tables and figures ('replan experiment --help')\n"
+    "  replan arm demo [--scenario S] [--planner P] [--seed N] [--summary F] [--html F]\n"
+    "                                               the FR3 replanning around moving obstacles\n"
+    "  replan arm experiment FILE.toml              many arm runs into a results database, a report\n"
+    "  replan arm view TRACE.json --out PAGE.html   a 3D replay page of an arm trace\n"
+    "                                               ('replan arm --help' lists the arm commands)\n"
     "  replan --version\n\n"
     "'replan run --help' lists the options.\n\n";
 
