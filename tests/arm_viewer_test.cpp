@@ -6,10 +6,10 @@
 
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -42,6 +42,20 @@ std::string embedded_trace(const std::string& page) {
   const auto end = page.find("</script>", start);
   EXPECT_NE(end, std::string::npos);
   return page.substr(start, end - start);
+}
+
+// Whether some tag opened by `open` (e.g. "<script") has `attribute` (" src") before its '>',
+// ignoring case. (No std::regex: g++ 12 warns falsely inside it under the sanitizers.)
+bool some_tag_has(std::string page, const std::string& open, const std::string& attribute) {
+  for (char& c : page) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (auto at = page.find(open); at != std::string::npos; at = page.find(open, at + 1)) {
+    const std::string tag = page.substr(at, page.find('>', at) - at);
+    for (auto a = tag.find(attribute); a != std::string::npos; a = tag.find(attribute, a + 1)) {
+      const auto next = tag.find_first_not_of(" \t\n", a + attribute.size());
+      if (next != std::string::npos && tag[next] == '=') return true;
+    }
+  }
+  return false;
 }
 
 void write(const std::filesystem::path& p, const std::string& text) {
@@ -90,8 +104,8 @@ TEST(ArmViewer, PageIsSelfContained) {
   EXPECT_GT(page.size(), 100000u) << "three.js is inlined";
   EXPECT_NE(page.find("id=\"viewer-errors\""), std::string::npos);
   // No external script, stylesheet or module: nothing is fetched.
-  EXPECT_FALSE(std::regex_search(page, std::regex(R"(<script[^>]*\ssrc\s*=)", std::regex::icase)));
-  EXPECT_FALSE(std::regex_search(page, std::regex(R"(<link[^>]*\shref\s*=)", std::regex::icase)));
+  EXPECT_FALSE(some_tag_has(page, "<script", " src"));
+  EXPECT_FALSE(some_tag_has(page, "<link", " href"));
   EXPECT_EQ(page.find("type=\"module\""), std::string::npos);
 }
 
