@@ -104,6 +104,7 @@ TEST(ArmViewer, PageIsSelfContained) {
   EXPECT_GT(page.size(), 100000u) << "three.js is inlined";
   EXPECT_NE(page.find("id=\"viewer-errors\""), std::string::npos);
   // No external script, stylesheet or module: nothing is fetched.
+  ASSERT_TRUE(some_tag_has("<p><SCRIPT type=x SRC = 'a.js'>", "<script", " src"));  // the check works
   EXPECT_FALSE(some_tag_has(page, "<script", " src"));
   EXPECT_FALSE(some_tag_has(page, "<link", " href"));
   EXPECT_EQ(page.find("type=\"module\""), std::string::npos);
