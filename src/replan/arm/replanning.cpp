@@ -280,7 +280,7 @@ ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scen
   Rng plan_rng(derive_seed(seed, 1)), noise_rng(derive_seed(seed, 2));
   HandPoint hand(robot);
 
-  std::vector<Vec3> centres(robot.spheres.size()), cloud, shadows;
+  std::vector<Vec3> centres(robot.spheres.size()), cloud;
   std::vector<double> radii;
   for (const RobotSphere& s : robot.spheres) radii.push_back(s.radius);
   Scene map = known;
@@ -307,24 +307,26 @@ ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scen
     c.t = tk;
     c.raw_points = cloud.size();
 
-    // 2. Filter: the robot, the table, shadows behind what is seen, spacing.
+    // 2. Filter: the robot, the table, spacing, then shadows behind what is seen (from the
+    // thinned points: the spacing is part of the sensor padding), and spacing again.
     const Stopwatch filter_watch;
     self_filter(cloud);
-    if (params.shadow_depth > 0.0) {
-      const int n = static_cast<int>(std::floor(params.shadow_depth / params.shadow_spacing));
-      shadows.clear();
-      for (const Vec3& p : cloud) {
-        const Vec3 ray = p - scenario.camera.position;
-        const Vec3 dir = (1.0 / norm(ray)) * ray;
-        for (int i = 1; i <= n; ++i) shadows.push_back(p + (i * params.shadow_spacing) * dir);
-      }
-      self_filter(shadows);
-      cloud.insert(cloud.end(), shadows.begin(), shadows.end());
-    }
     PointCloudFilter spacing;
     spacing.min_spacing = params.cloud_spacing;
     spacing.origin = scenario.camera.position;
     map.points = filter_point_cloud(cloud, spacing);
+    if (params.shadow_depth > 0.0) {
+      const int n = static_cast<int>(std::floor(params.shadow_depth / params.shadow_spacing));
+      cloud.clear();
+      for (const Vec3& p : map.points) {
+        const Vec3 ray = p - scenario.camera.position;
+        const Vec3 dir = (1.0 / norm(ray)) * ray;
+        for (int i = 1; i <= n; ++i) cloud.push_back(p + (i * params.shadow_spacing) * dir);
+      }
+      self_filter(cloud);
+      cloud.insert(cloud.end(), map.points.begin(), map.points.end());
+      map.points = filter_point_cloud(cloud, spacing);
+    }
     c.filter_seconds = filter_watch.seconds();
     c.points = map.points.size();
 
