@@ -22,6 +22,7 @@ namespace {
 
 using nlohmann::json;
 using testing_cli::run_cli;
+using testing_cli::run_cli_stderr;
 using testing_cli::scratch_dir;
 
 const std::string kTraceOpen = "<script type=\"application/json\" id=\"replan-trace\">";
@@ -176,19 +177,6 @@ TEST(ArmViewer, SmallTraceFixtureIsValid) {
   std::ifstream in(file);
   ASSERT_TRUE(in) << file;
   EXPECT_NO_THROW(replan::validate_arm_trace(json::parse(in), file));
-}
-
-// The CLI's exit status and stderr (run_cli keeps stdout and drops stderr).
-testing_cli::CliResult run_cli_stderr(const std::string& args) {
-  const std::string cmd = std::string("'") + REPLAN_CLI + "' " + args + " 2>&1 >/dev/null";
-  testing_cli::CliResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
 }
 
 TEST(ArmViewerCli, WritesThePage) {

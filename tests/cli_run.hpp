@@ -19,8 +19,8 @@ struct CliResult {
   std::string out;
 };
 
-inline CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string("'") + REPLAN_CLI + "' " + args + " 2>/dev/null";
+// A shell command's exit status and stdout.
+inline CliResult run_shell(const std::string& cmd) {
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -29,6 +29,14 @@ inline CliResult run_cli(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// `replan ARGS`: its stdout (stderr dropped), or with run_cli_stderr its stderr (stdout dropped).
+inline CliResult run_cli(const std::string& args) {
+  return run_shell(std::string("'") + REPLAN_CLI + "' " + args + " 2>/dev/null");
+}
+inline CliResult run_cli_stderr(const std::string& args) {
+  return run_shell(std::string("'") + REPLAN_CLI + "' " + args + " 2>&1 >/dev/null");
 }
 
 inline std::filesystem::path scratch_dir() {
