@@ -95,18 +95,7 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
     if (auto f = t.get("first")) c.first_seed = static_cast<std::uint64_t>(r.integer(*f, "seeds.first", 0, INT32_MAX));
     if (auto k = t.get("count")) c.seeds = static_cast<int>(r.integer(*k, "seeds.count", 1, 1000000));
   }
-  if (auto n = root.get("budgets")) {
-    const toml::array& a = r.array(*n, "budgets");
-    if (a.empty()) r.fail(*n, "budgets", "must list at least one budget");
-    c.budgets.clear();
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const std::string key = "budgets[" + std::to_string(i) + "]";
-      const double b = r.positive(*a.get(i), key);
-      for (double other : c.budgets)
-        if (other == b) r.fail(*a.get(i), key, "listed twice");
-      c.budgets.push_back(b);
-    }
-  }
+  if (auto n = root.get("budgets")) c.budgets = r.distinct_positives(*n, "budgets", "budget");
 
   const toml::node* pn = root.get("planners");
   if (pn == nullptr) r.fail(root, "planners", "missing (e.g. [[planners]] name = \"aorrtc\")");

@@ -18,17 +18,7 @@ namespace {
 
 using Ctx = YamlSource;
 
-double number(const Ctx& ctx, const YAML::Node& n, const std::string& field) {
-  if (!n || !n.IsScalar()) ctx.fail(field, "expected a number");
-  double v = 0.0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    ctx.fail(field, "'" + n.Scalar() + "' is not a number");
-  }
-  if (!std::isfinite(v)) ctx.fail(field, "not finite");
-  return v;
-}
+double number(const Ctx& ctx, const YAML::Node& n, const std::string& field) { return ctx.number(n, field); }
 
 std::string text(const Ctx& ctx, const YAML::Node& n, const std::string& field) {
   if (!n || !n.IsScalar()) ctx.fail(field, "expected a joint name");

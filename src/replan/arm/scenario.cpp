@@ -197,17 +197,7 @@ namespace {
 struct Reader {
   YamlSource src;
 
-  double number(const YAML::Node& n, const std::string& field) const {
-    if (!n || !n.IsScalar()) src.fail(field, "expected a number");
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      src.fail(field, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) src.fail(field, "must be finite");
-    return v;
-  }
+  double number(const YAML::Node& n, const std::string& field) const { return src.number(n, field); }
   double positive(const YAML::Node& n, const std::string& field) const {
     const double v = number(n, field);
     if (!(v > 0.0)) src.fail(field, "must be positive");

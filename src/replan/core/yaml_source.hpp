@@ -3,6 +3,7 @@
 // errors that name the kind of file, the file and the field.
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <string>
 
 #include "replan/core/error.hpp"
@@ -27,6 +28,19 @@ struct YamlSource {
     }
     if (!root.IsMap()) fail("(top level)", "expected a map");
     return root;
+  }
+
+  // A finite number.
+  double number(const YAML::Node& n, const std::string& field) const {
+    if (!n || !n.IsScalar()) fail(field, "expected a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "'" + n.Scalar() + "' is not a number");
+    }
+    if (!std::isfinite(v)) fail(field, "not finite");
+    return v;
   }
 };
 

@@ -205,17 +205,7 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   if (auto n = root.get("description")) c.description = r.string(*n, "description");
   if (auto n = root.get("seed")) c.seed = static_cast<std::uint64_t>(r.integer(*n, "seed", 0, INT64_MAX));
   if (auto n = root.get("runs")) c.runs = static_cast<int>(r.integer(*n, "runs", 1, 10000000));
-  if (auto n = root.get("budgets")) {
-    const toml::array& a = r.array(*n, "budgets");
-    if (a.empty()) r.fail(*n, "budgets", "must list at least one budget");
-    c.budgets.clear();
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double b = r.positive(*a.get(i), "budgets[" + std::to_string(i) + "]");
-      for (double other : c.budgets)
-        if (other == b) r.fail(*a.get(i), "budgets[" + std::to_string(i) + "]", "listed twice");
-      c.budgets.push_back(b);
-    }
-  }
+  if (auto n = root.get("budgets")) c.budgets = r.distinct_positives(*n, "budgets", "budget");
   if (auto n = root.get("max_queries"))
     c.options.max_queries = static_cast<int>(r.integer(*n, "max_queries", 1, 100000000));
   if (auto n = root.get("sensor_range")) c.options.sensor_range = r.positive(*n, "sensor_range");

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -75,6 +76,20 @@ struct TomlReader {
     const toml::array* a = n.as_array();
     if (a == nullptr) fail(n, key, "must be an array");
     return *a;
+  }
+  // A non-empty array of distinct positive numbers (planning budgets).
+  std::vector<double> distinct_positives(const toml::node& n, const std::string& key, const std::string& what) const {
+    const toml::array& a = array(n, key);
+    if (a.empty()) fail(n, key, "must list at least one " + what);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      const double v = positive(*a.get(i), k);
+      for (double other : out)
+        if (other == v) fail(*a.get(i), k, "listed twice");
+      out.push_back(v);
+    }
+    return out;
   }
 };
 
