@@ -3,11 +3,9 @@
 # when enabled the interface target replan_ompl_deps (OMPL's headers as SYSTEM, so they are
 # held to no warning flags of ours) and REPLAN_OMPL_LIBRARY (libompl.so).
 set(REPLAN_OMPL_ENABLED OFF)
-string(TOUPPER "${REPLAN_WITH_OMPL}" _replan_ompl_mode)
-if(NOT _replan_ompl_mode MATCHES "^(AUTO|ON|OFF|TRUE|FALSE|YES|NO|1|0)$")
-  message(FATAL_ERROR "REPLAN_WITH_OMPL='${REPLAN_WITH_OMPL}': must be AUTO, ON or OFF")
-endif()
-if(NOT _replan_ompl_mode MATCHES "^(OFF|FALSE|NO|0)$")
+include(${CMAKE_CURRENT_LIST_DIR}/feature_mode.cmake)
+replan_feature_mode(REPLAN_WITH_OMPL _replan_ompl_mode)
+if(NOT _replan_ompl_mode STREQUAL "OFF")
   find_package(ompl QUIET PATHS /usr/share/ompl/cmake)
   if(OMPL_FOUND AND OMPL_VERSION VERSION_GREATER_EQUAL 1.5 AND OMPL_INCLUDE_DIR)
     set(REPLAN_OMPL_ENABLED ON)
