@@ -12,6 +12,9 @@ endif()
 option(REPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# A portable build: baseline code for the target architecture, and on x86-64 the arm's SIMD
+# kernels once per level (SSE2, AVX2, AVX-512), chosen at run time (collision/simd_kernels.hpp).
+option(REPLAN_PORTABLE "Baseline code; the arm's SIMD kernels chosen at run time" OFF)
 # OMPL bridge (src/replan/ompl/): AUTO = when Debian's libompl-dev is installed; ON = required.
 set(REPLAN_WITH_OMPL AUTO CACHE STRING "OMPL planners as ompl:<Name> (AUTO, ON or OFF)")
 set_property(CACHE REPLAN_WITH_OMPL PROPERTY STRINGS AUTO ON OFF)
@@ -46,16 +49,60 @@ target_compile_options(replan_warnings INTERFACE -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(replan_warnings INTERFACE -Wno-restrict)
 endif()
+# The SIMD code passes vectors wider than the target's registers by value, which gcc notes as
+# an ABI difference (-Wpsabi). None crosses an instruction-set boundary: it all lives in
+# per-instruction-set namespaces (robots/simd.hpp), so the note never applies.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(replan_warnings INTERFACE -Wno-psabi)
+endif()
 if(REPLAN_SANITIZE)
   target_compile_options(replan_warnings INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(replan_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Every .cpp under src/replan is part of the library, except the CLI's and optional bridges'.
-# Adding a file needs no edit here.
+if(REPLAN_PORTABLE AND CMAKE_CXX_FLAGS MATCHES "-march=native")
+  message(FATAL_ERROR "REPLAN_PORTABLE=ON builds baseline code: remove -march=native from "
+                      "CMAKE_CXX_FLAGS ('${CMAKE_CXX_FLAGS}'); use the 'portable' preset")
+endif()
+
+# replan_collision: robot models and the arm's collision checking (robots/, collision/), with
+# their SIMD kernels. Every .cpp there joins it; adding a file needs no edit here.
+file(GLOB REPLAN_COLLISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/robots/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/*.cpp)
+set(REPLAN_KERNEL_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/arm_kernels.cpp)
+add_library(replan_collision ${REPLAN_COLLISION_SOURCES})
+add_library(replan::collision ALIAS replan_collision)
+set_target_properties(replan_collision PROPERTIES EXPORT_NAME collision)
+target_include_directories(replan_collision PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                                   $<INSTALL_INTERFACE:include>)
+target_compile_features(replan_collision PUBLIC cxx_std_20)
+# What every user of the SIMD headers needs: the note explained above, for the user's code too.
+target_compile_options(replan_collision INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+target_link_libraries(replan_collision PRIVATE $<BUILD_INTERFACE:replan_warnings> tinyxml2::tinyxml2 yaml-cpp)
+if(REPLAN_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  # The kernel source once per x86-64 level; its #pragma GCC target region raises the level.
+  list(REMOVE_ITEM REPLAN_COLLISION_SOURCES ${REPLAN_KERNEL_SOURCE})
+  set_property(TARGET replan_collision PROPERTY SOURCES ${REPLAN_COLLISION_SOURCES})
+  foreach(level IN ITEMS 1 3 4)
+    add_library(replan_kernels_${level} OBJECT ${REPLAN_KERNEL_SOURCE})
+    target_compile_definitions(replan_kernels_${level} PRIVATE REPLAN_KERNEL_LEVEL=${level})
+    target_include_directories(replan_kernels_${level} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_compile_features(replan_kernels_${level} PRIVATE cxx_std_20)
+    target_link_libraries(replan_kernels_${level} PRIVATE replan_warnings)
+    target_sources(replan_collision PRIVATE $<TARGET_OBJECTS:replan_kernels_${level}>)
+  endforeach()
+  set_source_files_properties(src/replan/collision/simd_kernels.cpp PROPERTIES
+    COMPILE_DEFINITIONS REPLAN_PORTABLE_KERNELS=1)
+  set(REPLAN_BUILD_KIND "portable")
+else()
+  set(REPLAN_BUILD_KIND "native")
+endif()
+message(STATUS "replan: ${REPLAN_BUILD_KIND} build (REPLAN_PORTABLE=${REPLAN_PORTABLE})")
+
+# replan: everything else under src/replan, except the CLI's and optional bridges'.
 file(GLOB_RECURSE REPLAN_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/*.cpp)
-list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/cli/")
+list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/(cli|robots|collision)/")
 if(NOT REPLAN_OMPL_ENABLED)
   list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/ompl/")
 endif()
@@ -64,7 +111,7 @@ add_library(replan::replan ALIAS replan)
 target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
                                          $<INSTALL_INTERFACE:include>)
 target_compile_features(replan PUBLIC cxx_std_20)
-target_link_libraries(replan PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(replan PUBLIC replan_collision nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus
                               Boost::headers)
 target_link_libraries(replan PRIVATE SQLite::SQLite3 Threads::Threads)
@@ -80,7 +127,7 @@ set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.urdf REPLAN_FR3_URDF)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.srdf REPLAN_FR3_SRDF)
 configure_file(cmake/fr3_model_data.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fr3_model_data.inc @ONLY)
-target_include_directories(replan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(replan_collision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 include(cmake/viewer.cmake)          # the arm-trace viewer page (REPLAN_WITH_VIEWER)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
@@ -92,7 +139,7 @@ target_link_libraries(replan_cli PRIVATE replan::replan replan_warnings)
 # project can find_package(replan) and link replan::replan (see examples/).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS replan replan_collision EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/replan)
 install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

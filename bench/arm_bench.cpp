@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "replan/collision/arm_checker.hpp"
+#include "replan/collision/arm_checker_kernel.hpp"
 #include "replan/collision/point_cloud.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/random.hpp"
@@ -63,18 +64,19 @@ void BM_ArmBlock(benchmark::State& state) {
   }
   const bool free_only = state.range(0) == 1;
   const int parts = static_cast<int>(state.range(1));  // 0 all, 1 scene only, 2 self only
-  ArmChecker<7, W> checker(ps.model, parts == 2 ? Scene{} : ps.scene, ArmCheckerParams{32.0, parts != 1});
+  const ArmChecker<7> checker(ps.model, parts == 2 ? Scene{} : ps.scene, ArmCheckerParams{32.0, parts != 1});
+  const ArmCheckerKernel<7, W> kernel(checker.data());
   Rng rng(1);
   std::vector<ConfigBlock<W>> blocks(64);
   for (auto& b : blocks)
     for (int lane = 0; lane < W; ++lane) {
       Vec<7> q = random_q(ps.model, rng);
       while (free_only && !checker.state_valid(q)) q = random_q(ps.model, rng);
-      ArmChecker<7, W>::set_lane(b, lane, q);
+      ArmCheckerKernel<7, W>::set_lane(b, lane, q);
     }
   std::size_t i = 0, colliding = 0;
   for (auto _ : state) {
-    const bool c = checker.block_collides(blocks[i]);
+    const bool c = kernel.block_collides(blocks[i]);
     colliding += c;
     benchmark::DoNotOptimize(c);
     i = (i + 1) % blocks.size();
@@ -90,8 +92,40 @@ void BM_ArmBlock(benchmark::State& state) {
 // 1 scene only, 2 self collision only).
 #define REPLAN_ARM_BLOCK_ARGS ArgNames({"free_only", "parts"})->Args({0, 0})->Args({1, 0})->Args({1, 1})->Args({1, 2})
 BENCHMARK_TEMPLATE(BM_ArmBlock, 1)->REPLAN_ARM_BLOCK_ARGS;
+BENCHMARK_TEMPLATE(BM_ArmBlock, 4)->REPLAN_ARM_BLOCK_ARGS;
 BENCHMARK_TEMPLATE(BM_ArmBlock, 8)->REPLAN_ARM_BLOCK_ARGS;
 BENCHMARK_TEMPLATE(BM_ArmBlock, 16)->REPLAN_ARM_BLOCK_ARGS;
+
+// 8 configurations through the checker's run-time kernel (what planners call): the same
+// figure in a build for one CPU and in a portable build shows what the dispatch costs.
+// REPLAN_SIMD picks the kernel. Args: free_only as above.
+void BM_ArmChecker8(benchmark::State& state) {
+  const PandaScene& ps = panda_scene();
+  if (!ps.ok) {
+    state.SkipWithError("shared Panda model or MBM scene not found");
+    return;
+  }
+  const bool free_only = state.range(0) == 1;
+  const ArmChecker<7> checker(ps.model, ps.scene, ArmCheckerParams{32.0, true});
+  Rng rng(1);
+  std::vector<double> qs;
+  for (int i = 0; i < 64 * 8; ++i) {
+    Vec<7> q = random_q(ps.model, rng);
+    while (free_only && !checker.state_valid(q)) q = random_q(ps.model, rng);
+    for (int j = 0; j < 7; ++j) qs.push_back(q[j]);
+  }
+  bool free[8];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    checker.states_free(qs.data() + 7 * 8 * i, 8, free);
+    benchmark::DoNotOptimize(free);
+    i = (i + 1) % 64;
+  }
+  state.SetLabel(checker.kernel().name);
+  state.counters["lanes"] = checker.kernel().lanes;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 8);
+}
+BENCHMARK(BM_ArmChecker8)->ArgName("free_only")->Arg(0)->Arg(1);
 
 template <int W>
 void BM_ArmFkBlock(benchmark::State& state) {
@@ -103,7 +137,7 @@ void BM_ArmFkBlock(benchmark::State& state) {
   const SphereRobot robot(ps.model);
   Rng rng(2);
   ConfigBlock<W> b;
-  for (int lane = 0; lane < W; ++lane) ArmChecker<7, W>::set_lane(b, lane, random_q(ps.model, rng));
+  for (int lane = 0; lane < W; ++lane) ArmCheckerKernel<7, W>::set_lane(b, lane, random_q(ps.model, rng));
   BodyFrames<W> f;
   std::vector<simd::F<W>> x(robot.spheres.size()), y(x.size()), z(x.size());
   for (auto _ : state) {
@@ -114,6 +148,7 @@ void BM_ArmFkBlock(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * W);
 }
+BENCHMARK_TEMPLATE(BM_ArmFkBlock, 4);
 BENCHMARK_TEMPLATE(BM_ArmFkBlock, 8);
 BENCHMARK_TEMPLATE(BM_ArmFkBlock, 16);
 

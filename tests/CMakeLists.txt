@@ -3,6 +3,18 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # the arm tests' independent FK referen
 include(GoogleTest)
 
 file(GLOB REPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The robot-model and collision tests (FK, CAPT, the checker and its SIMD kernels) link only
+# replan::collision: the builds for each x86-64 level (.ci/run) build just these.
+set(REPLAN_COLLISION_TEST_SOURCES arm_capt_test.cpp arm_checker_test.cpp arm_cloud_scene_test.cpp
+    arm_fk_test.cpp arm_model_test.cpp)
+list(TRANSFORM REPLAN_COLLISION_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM REPLAN_TEST_SOURCES ${REPLAN_COLLISION_TEST_SOURCES})
+add_executable(replan_collision_tests ${REPLAN_COLLISION_TEST_SOURCES})
+target_link_libraries(replan_collision_tests PRIVATE replan::collision replan_warnings GTest::gtest GTest::gmock
+                      GTest::gtest_main Eigen3::Eigen tinyxml2::tinyxml2)
+target_compile_definitions(replan_collision_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(replan_collision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS collision)
+
 add_executable(replan_tests ${REPLAN_TEST_SOURCES})
 target_link_libraries(replan_tests PRIVATE replan::replan replan_warnings GTest::gtest GTest::gmock
                       GTest::gtest_main)

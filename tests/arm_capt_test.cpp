@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "replan/collision/capt.hpp"
+#include "replan/collision/capt_simd.hpp"
 #include "replan/collision/point_cloud.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/random.hpp"
@@ -40,7 +41,14 @@ void run(const std::vector<Vec3>& pts, double r_min, double r_max, double pr, Rn
     const Vec3 cf{{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])}};
     const float rf = static_cast<float>(r);
     const bool want = brute(pts, cf, rf, pr);
-    const bool got = capt.collides(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), rf);
+    const float x = static_cast<float>(c[0]), y = static_cast<float>(c[1]), z = static_cast<float>(c[2]);
+    const bool got = capt.collides(x, y, z, rf);
+    // Every scan width gives the same answer (the kernels query at their own width).
+    const CaptLayout t = capt.layout();
+    EXPECT_EQ(capt_collides<1>(t, x, y, z, rf), got);
+    EXPECT_EQ(capt_collides<4>(t, x, y, z, rf), got);
+    EXPECT_EQ(capt_collides<8>(t, x, y, z, rf), got);
+    EXPECT_EQ(capt_collides<16>(t, x, y, z, rf), got);
     ++k.queries;
     k.colliding += want;
     if (want && !got) ++k.false_negative;

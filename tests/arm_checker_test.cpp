@@ -1,12 +1,17 @@
 // The whole-robot check against brute force in double precision (tests/arm_reference.hpp:
 // independent FK, every sphere against every primitive and self pair), on MotionBenchMaker
-// scenes and near contact; SIMD widths agree; the rake against the dense reference.
+// scenes and near contact; SIMD widths agree; the rake against the dense reference; every
+// kernel this CPU runs gives the same verdicts.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
+#include <memory>
 
 #include "arm_reference.hpp"
 #include "replan/collision/arm_checker.hpp"
+#include "replan/collision/arm_checker_kernel.hpp"
 #include "replan/collision/point_cloud.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/random.hpp"
@@ -41,12 +46,13 @@ struct Stats {
 template <int W>
 void compare(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& scene, const std::vector<Vec<7>>& qs,
              Stats& st, bool self = true) {
-  ArmChecker<7, W> checker(m, scene, ArmCheckerParams{32.0, self});
+  const ArmChecker<7> checker(m, scene, ArmCheckerParams{32.0, self});
+  const ArmCheckerKernel<7, W> kernel(checker.data());
   for (std::size_t start = 0; start < qs.size(); start += W) {
-    typename ArmChecker<7, W>::Block b;
-    for (int lane = 0; lane < W; ++lane) ArmChecker<7, W>::set_lane(b, lane, qs[std::min(start + lane, qs.size() - 1)]);
-    const std::uint32_t mask = checker.block_collision_mask(b);
-    EXPECT_EQ(checker.block_collides(b), mask != 0);
+    typename ArmCheckerKernel<7, W>::Block b;
+    for (int lane = 0; lane < W; ++lane) ArmCheckerKernel<7, W>::set_lane(b, lane, qs[std::min(start + lane, qs.size() - 1)]);
+    const std::uint32_t mask = kernel.block_collision_mask(b);
+    EXPECT_EQ(kernel.block_collides(b), mask != 0);
     for (int lane = 0; lane < W && start + lane < qs.size(); ++lane) {
       const Vec<7>& q = qs[start + lane];
       // The reference sees the float-rounded angles the block holds.
@@ -112,6 +118,7 @@ TEST(ArmChecker, PandaOnMbmScenesMatchesBruteForce) {
     compare<simd::kNativeLanes>(m, ref, scene, qs, random_stats);
     compare<1>(m, ref, scene, qs, random_stats);
     const auto near = near_contact(m, ref, scene, rng, 6);
+    compare<4>(m, ref, scene, near, near_stats);
     compare<8>(m, ref, scene, near, near_stats);
     compare<16>(m, ref, scene, near, near_stats);
   }
@@ -134,6 +141,7 @@ TEST(ArmChecker, Fr3SelfCollisionMatchesBruteForce) {
   compare<simd::kNativeLanes>(m, ref, Scene{}, qs, st);
   compare<1>(m, ref, Scene{}, qs, st);
   const auto near = near_contact(m, ref, Scene{}, rng, 10);
+  compare<4>(m, ref, Scene{}, near, st);
   compare<8>(m, ref, Scene{}, near, st);
   EXPECT_GT(st.colliding, 0) << "random FR3 configurations should sometimes self-collide";
   EXPECT_LT(st.colliding, st.checked) << "and sometimes not";
@@ -166,46 +174,116 @@ TEST(ArmChecker, Fr3EveryPrimitiveAndCloudMatchesBruteForce) {
   compare<1>(m, ref, scene, qs, st);
   const auto near = near_contact(m, ref, scene, rng, 15);
   compare<16>(m, ref, scene, near, st);
+  compare<4>(m, ref, scene, near, st);
   compare<1>(m, ref, scene, near, st);
   EXPECT_GT(st.colliding, 10);
   EXPECT_LT(st.colliding, st.checked - 10);
 }
 
-TEST(ArmChecker, RakeMatchesDenseReference) {
+TEST(ArmChecker, RakeMatchesDenseReferenceOnEveryKernel) {
   const RobotModel m = load_robot(test::fr3_urdf(), test::fr3_srdf());
   const test::ReferenceRobot ref(test::fr3_urdf(), test::fr3_srdf());
-  Rng rng(14);
-  const Scene scene = fr3_scene(rng);
-  const double resolution = 16.0;
-  ArmChecker<7> checker(m, scene, ArmCheckerParams{resolution, true});
-  int invalid = 0, valid = 0;
-  for (int e = 0; e < 120; ++e) {
-    Vec<7> a = random_q(m, rng), b;
-    for (int t = 0; t < 1000 && !checker.state_valid(a); ++t) a = random_q(m, rng);
-    ASSERT_TRUE(checker.state_valid(a)) << "no free configuration found";
-    b = a;
-    for (int j = 0; j < 7; ++j) b[j] += rng.uniform(-0.4, 0.4);
-    if (!checker.in_limits(b)) continue;
-    const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) * resolution)));
-    double worst = 1e300;
-    for (int k = 0; k <= n; ++k) {
-      // The rake's points, as the checker computes them in float.
-      Vec<7> q;
-      for (int j = 0; j < 7; ++j)
-        q[j] = static_cast<float>(a[j]) + static_cast<float>(k) * (1.0f / static_cast<float>(n)) * static_cast<float>(b[j] - a[j]);
-      worst = std::min(worst, ref.clearance(by_name(m, q), scene, true));
+  for (const SimdKernelInfo& k : available_simd_kernels()) {
+    SCOPED_TRACE(k.name);
+    Rng rng(14);
+    const Scene scene = fr3_scene(rng);
+    const double resolution = 16.0;
+    ArmChecker<7> checker(m, scene, ArmCheckerParams{resolution, true});
+    checker.use_kernel(k.name);
+    EXPECT_STREQ(checker.kernel().name, k.name);
+    int invalid = 0, valid = 0;
+    for (int e = 0; e < 120; ++e) {
+      Vec<7> a = random_q(m, rng), b;
+      for (int t = 0; t < 1000 && !checker.state_valid(a); ++t) a = random_q(m, rng);
+      ASSERT_TRUE(checker.state_valid(a)) << "no free configuration found";
+      b = a;
+      for (int j = 0; j < 7; ++j) b[j] += rng.uniform(-0.4, 0.4);
+      if (!checker.in_limits(b)) continue;
+      const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) * resolution)));
+      double worst = 1e300;
+      for (int k = 0; k <= n; ++k) {
+        // The rake's points, as the checker computes them in float.
+        Vec<7> q;
+        for (int j = 0; j < 7; ++j)
+          q[j] = static_cast<float>(a[j]) + static_cast<float>(k) * (1.0f / static_cast<float>(n)) * static_cast<float>(b[j] - a[j]);
+        worst = std::min(worst, ref.clearance(by_name(m, q), scene, true));
+      }
+      const bool ok = checker.motion_valid(a, b);
+      if (worst <= 0.0) {
+        EXPECT_FALSE(ok) << "edge " << e << " collides at a rake point";
+      }
+      if (!ok) {
+        EXPECT_LT(worst, kTolerance) << "edge " << e << " reported invalid but clear";
+      }
+      (ok ? valid : invalid)++;
     }
-    const bool ok = checker.motion_valid(a, b);
-    if (worst <= 0.0) {
-      EXPECT_FALSE(ok) << "edge " << e << " collides at a rake point";
-    }
-    if (!ok) {
-      EXPECT_LT(worst, kTolerance) << "edge " << e << " reported invalid but clear";
-    }
-    (ok ? valid : invalid)++;
+    EXPECT_GT(valid, 5);
+    EXPECT_GT(invalid, 5);
   }
-  EXPECT_GT(valid, 5);
-  EXPECT_GT(invalid, 5);
+}
+
+// The kernels of every instruction set this CPU runs (a portable build has several) give the
+// same verdicts on states, batches and motions, with and without motion padding and a cloud.
+TEST(ArmChecker, EveryKernelGivesTheSameVerdicts) {
+  const RobotModel m = load_robot(test::fr3_urdf(), test::fr3_srdf());
+  Rng scene_rng(15);
+  const Scene scene = fr3_scene(scene_rng);
+  ArmCheckerParams params{32.0, true};
+  params.motion_padding = 0.004;
+  const std::vector<SimdKernelInfo> kernels = available_simd_kernels();
+  ASSERT_FALSE(kernels.empty());
+  const char* forced = std::getenv("REPLAN_SIMD");
+  if (forced == nullptr || std::string(forced).empty() || std::string(forced) == "auto") {
+    EXPECT_STREQ(default_simd_kernel().name, kernels.front().name) << "the widest kernel is the default";
+  } else {
+    EXPECT_STREQ(default_simd_kernel().name, forced);
+  }
+  std::vector<std::string> verdicts;
+  for (const SimdKernelInfo& k : kernels) {
+    ArmChecker<7> checker(m, scene, params);
+    checker.use_kernel(k.name);
+    EXPECT_EQ(checker.kernel().lanes, k.lanes);
+    Rng rng(16);
+    std::vector<double> batch;
+    std::string v;
+    for (int i = 0; i < 300; ++i) {
+      const Vec<7> a = random_q(m, rng);
+      Vec<7> b = a;
+      for (int j = 0; j < 7; ++j) b[j] += rng.uniform(-0.3, 0.3);
+      v += checker.state_valid(a) ? 's' : '-';
+      v += checker.motion_valid(a, b) ? 'm' : '-';
+      v += checker.motion_valid_at(a, b, 5) ? 'k' : '-';
+      for (int j = 0; j < 7; ++j) batch.push_back(a[j]);
+    }
+    const std::unique_ptr<bool[]> free(new bool[300]);
+    checker.states_free(batch.data(), 300, free.get());
+    for (int i = 0; i < 300; ++i) {
+      Vec<7> q;
+      for (int j = 0; j < 7; ++j) q[j] = batch[static_cast<std::size_t>(7 * i + j)];
+      if (checker.in_limits(q)) {
+        EXPECT_EQ(free[static_cast<std::size_t>(i)], checker.state_valid(q)) << i;
+      }
+    }
+    verdicts.push_back(v);
+  }
+  for (std::size_t i = 1; i < verdicts.size(); ++i)
+    EXPECT_EQ(verdicts[i], verdicts[0]) << kernels[i].name << " vs " << kernels[0].name;
+  // Some of each verdict, so the comparison means something.
+  EXPECT_NE(verdicts[0].find('s'), std::string::npos);
+  EXPECT_NE(verdicts[0].find('m'), std::string::npos);
+  EXPECT_NE(verdicts[0].find('-'), std::string::npos);
+}
+
+TEST(ArmChecker, UnknownKernelIsAClearError) {
+  const RobotModel m = load_robot(test::fr3_urdf(), test::fr3_srdf());
+  ArmChecker<7> checker(m, Scene{});
+  try {
+    checker.use_kernel("avx1024");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("no SIMD kernel 'avx1024'"));
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr(available_simd_kernels().front().name));
+  }
 }
 
 TEST(ArmChecker, LimitsAndParameters) {

@@ -8,7 +8,7 @@
 #include "arm_reference.hpp"
 #include "replan/core/random.hpp"
 #include "replan/robots/robot_model.hpp"
-#include "replan/robots/sphere_robot.hpp"
+#include "replan/robots/sphere_robot_simd.hpp"
 
 namespace replan {
 namespace {
@@ -92,12 +92,14 @@ void check_robot(const std::string& urdf, const std::string& srdf) {
   }
   EXPECT_LT(worst, 1e-9) << "double FK";
 
-  const double e1 = simd_error<1>(m, ref, qs), e8 = simd_error<8>(m, ref, qs), e16 = simd_error<16>(m, ref, qs);
+  const double e1 = simd_error<1>(m, ref, qs), e4 = simd_error<4>(m, ref, qs), e8 = simd_error<8>(m, ref, qs),
+               e16 = simd_error<16>(m, ref, qs);
   const double en = simd_error<simd::kNativeLanes>(m, ref, qs);
-  ::testing::Test::RecordProperty("float_fk_error_m", std::to_string(std::max({e1, e8, e16, en})));
-  std::printf("float FK: largest sphere-centre error %.2e m (widths 1, 8, 16, native)\n", std::max({e1, e8, e16, en}));
+  ::testing::Test::RecordProperty("float_fk_error_m", std::to_string(std::max({e1, e4, e8, e16, en})));
+  std::printf("float FK: largest sphere-centre error %.2e m (widths 1, 4, 8, 16, native)\n",
+              std::max({e1, e4, e8, e16, en}));
   // The requirement is 1e-5 m; the float margin of the checker must also cover the error.
-  for (double e : {e1, e8, e16, en}) {
+  for (double e : {e1, e4, e8, e16, en}) {
     EXPECT_LT(e, 1e-5);
     EXPECT_LT(e, kFloatMargin / 4);
   }

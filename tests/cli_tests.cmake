@@ -140,3 +140,14 @@ replan_cli_error(arm_experiment_bad_key
                  "^replan: error: experiment file '[^']*arm_bad_replanning_key\\.toml': line [0-9]+: key 'replanning\\.period': .*unknown replanning parameter"
                  arm experiment ${REPLAN_TEST_DATA}/arm_bad_replanning_key.toml)
 replan_cli_error(arm_unknown_command "^replan: error: unknown arm command 'fly'" arm fly)
+
+# `replan --version` names the SIMD kernel that runs; a REPLAN_SIMD this CPU cannot run is a
+# clear error.
+add_test(NAME cli.version_names_simd_kernel COMMAND replan_cli --version)
+set_tests_properties(cli.version_names_simd_kernel PROPERTIES
+  PASS_REGULAR_EXPRESSION "simd kernel: [a-z0-9]+ \\([0-9]+ lanes; compiled: ")
+add_test(NAME cli_error.unknown_simd_kernel
+         COMMAND ${CMAKE_COMMAND} -E env REPLAN_SIMD=avx1024 ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>--version"
+                 "-DREGEX=^replan: error: REPLAN_SIMD=avx1024: no such SIMD kernel on this CPU \\(available: "
+                 -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)

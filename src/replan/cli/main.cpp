@@ -9,6 +9,7 @@
 
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
+#include "replan/collision/simd_kernels.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
@@ -234,7 +235,7 @@ int main_impl(const std::vector<std::string>& argv) {
     return argv.empty() ? 2 : 0;
   }
   if (argv[0] == "--version") {
-    std::cout << "replan " << replan_version() << "\n";
+    std::cout << "replan " << replan_version() << "\n" << simd_kernel_summary() << "\n";
     return 0;
   }
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "replan/collision/capt_simd.hpp"
 #include "replan/core/error.hpp"
 
 namespace replan {
@@ -69,7 +70,7 @@ struct Builder {
       emit(p);
     }
     // Pad to whole SIMD vectors with points no sphere reaches.
-    while ((xs.size() - first) % Capt::kLanes != 0) {
+    while ((xs.size() - first) % Capt::kPadLanes != 0) {
       xs.push_back(1e18f);
       ys.push_back(1e18f);
       zs.push_back(1e18f);
@@ -165,6 +166,10 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
     hi[d] = std::numeric_limits<double>::infinity();
   }
   b.build(0, 0, own.data(), own.size(), lo, hi);
+}
+
+bool Capt::collides(float x, float y, float z, float r) const {
+  return capt_collides<simd::kNativeLanes>(layout(), x, y, z, r);
 }
 
 }  // namespace replan

@@ -1,31 +1,78 @@
 #pragma once
 // SIMD lanes for the arm's collision checking: gcc vector types (no library), one float per
-// lane. The native width is chosen at build time: 16 lanes with AVX-512, 8 with AVX/AVX2,
-// 1 (plain scalar code) otherwise; -DREPLAN_SIMD_LANES=N overrides it. Every width works on
-// every target (gcc splits or merges registers), so tests instantiate all of them.
+// lane. Every width W works on every target (gcc splits or merges registers), so tests
+// instantiate all of them; simd::kNativeLanes is the width that fits the compile target: 16
+// with AVX-512, 8 with AVX/AVX2, 4 with SSE2 or NEON, 1 otherwise.
+//
+// Everything here, and every template over W built on it (FK, sphere tests, the checker
+// kernel, CAPT scans), lives in an inline namespace named after the instruction set the
+// translation unit is compiled for (replan::simd_avx2, ...). Code compiled for two instruction
+// sets therefore never shares a symbol: the run-time dispatch of a portable build
+// (collision/simd_kernels.hpp) links kernels built with different -m flags side by side, and a
+// program compiled with other flags than the library gets its own copies instead of silently
+// calling code its CPU may not run. Code outside these namespaces has one layout for every
+// instruction set.
 #include <cstdint>
 
-// Passing 32- and 64-byte vectors by value on a target without AVX makes gcc note an ABI
-// difference (-Wpsabi); all such functions here are inline and never cross a library
-// boundary, so the note does not apply. Left on for the including file as well, whose SIMD
-// helpers (sphere tests, FK) are inline too.
-#pragma GCC diagnostic ignored "-Wpsabi"
+// The instruction set: REPLAN_SIMD_LEVEL 0 generic, 1 SSE2, 2 AVX, 3 AVX2 + FMA (x86-64-v3),
+// 4 AVX-512 (x86-64-v4), 5 NEON. It follows the compile flags, unless a kernel translation
+// unit sets it together with a matching `#pragma GCC target` region
+// (collision/arm_kernels.cpp): gcc does not redefine __AVX2__ and friends inside such a region.
+#define REPLAN_SIMD_INCLUDED 1
+#if !defined(REPLAN_SIMD_LEVEL)
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && defined(__AVX512VL__)
+#define REPLAN_SIMD_LEVEL 4
+#elif defined(__AVX2__) && defined(__FMA__)
+#define REPLAN_SIMD_LEVEL 3
+#elif defined(__AVX__)
+#define REPLAN_SIMD_LEVEL 2
+#elif defined(__SSE2__)
+#define REPLAN_SIMD_LEVEL 1
+#elif defined(__ARM_NEON)
+#define REPLAN_SIMD_LEVEL 5
+#else
+#define REPLAN_SIMD_LEVEL 0
+#endif
+#endif
 
-#if defined(__AVX512F__) || defined(__AVX2__) || defined(__AVX__) || defined(__SSE2__)
+#if REPLAN_SIMD_LEVEL >= 1 && REPLAN_SIMD_LEVEL <= 4
 #include <immintrin.h>
 #endif
 
-namespace replan::simd {
-
-#if defined(REPLAN_SIMD_LANES)
-inline constexpr int kNativeLanes = REPLAN_SIMD_LANES;
-#elif defined(__AVX512F__)
-inline constexpr int kNativeLanes = 16;
-#elif defined(__AVX2__) || defined(__AVX__)
-inline constexpr int kNativeLanes = 8;
+#if REPLAN_SIMD_LEVEL == 4
+#define REPLAN_SIMD_ISA avx512
+#define REPLAN_SIMD_NATIVE_LANES 16
+#elif REPLAN_SIMD_LEVEL == 3
+#define REPLAN_SIMD_ISA avx2
+#define REPLAN_SIMD_NATIVE_LANES 8
+#elif REPLAN_SIMD_LEVEL == 2
+#define REPLAN_SIMD_ISA avx
+#define REPLAN_SIMD_NATIVE_LANES 8
+#elif REPLAN_SIMD_LEVEL == 1
+#define REPLAN_SIMD_ISA sse2
+#define REPLAN_SIMD_NATIVE_LANES 4
+#elif REPLAN_SIMD_LEVEL == 5
+#define REPLAN_SIMD_ISA neon
+#define REPLAN_SIMD_NATIVE_LANES 4
 #else
-inline constexpr int kNativeLanes = 1;
+#define REPLAN_SIMD_ISA generic
+#define REPLAN_SIMD_NATIVE_LANES 1
 #endif
+
+#define REPLAN_SIMD_CONCAT_(a, b) a##b
+#define REPLAN_SIMD_CONCAT(a, b) REPLAN_SIMD_CONCAT_(a, b)
+#define REPLAN_SIMD_STRING_(a) #a
+#define REPLAN_SIMD_STRING(a) REPLAN_SIMD_STRING_(a)
+// Opens and closes the instruction-set namespace inside namespace replan.
+#define REPLAN_SIMD_NAMESPACE_BEGIN inline namespace REPLAN_SIMD_CONCAT(simd_, REPLAN_SIMD_ISA) {
+#define REPLAN_SIMD_NAMESPACE_END }
+
+namespace replan {
+REPLAN_SIMD_NAMESPACE_BEGIN
+namespace simd {
+
+inline constexpr int kNativeLanes = REPLAN_SIMD_NATIVE_LANES;
+inline constexpr const char* kIsaName = REPLAN_SIMD_STRING(REPLAN_SIMD_ISA);
 
 // gcc drops vector_size on dependent aliases, so each width is spelled out.
 template <int W>
@@ -80,13 +127,13 @@ inline F<W> max(F<W> a, F<W> b) {
 
 template <int W>
 inline F<W> sqrt(F<W> v) {
-#if defined(__AVX512F__)
+#if REPLAN_SIMD_LEVEL == 4
   if constexpr (W == 16) return reinterpret_cast<F<W>>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));  // (maskz: no gcc 12 false warning)
 #endif
-#if defined(__AVX__)
+#if REPLAN_SIMD_LEVEL >= 2 && REPLAN_SIMD_LEVEL <= 4
   if constexpr (W == 8) return reinterpret_cast<F<W>>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
 #endif
-#if defined(__SSE2__)
+#if REPLAN_SIMD_LEVEL >= 1 && REPLAN_SIMD_LEVEL <= 4
   if constexpr (W == 4) return reinterpret_cast<F<W>>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
 #endif
   F<W> r;
@@ -97,16 +144,16 @@ inline F<W> sqrt(F<W> v) {
 // One bit per lane that is set in m.
 template <int W>
 inline std::uint32_t bits(M<W> m) {
-#if defined(__AVX512F__)
+#if REPLAN_SIMD_LEVEL == 4
   if constexpr (W == 16) {
     const __m512i v = reinterpret_cast<__m512i>(m);
     return _mm512_test_epi32_mask(v, v);
   }
 #endif
-#if defined(__AVX__)
+#if REPLAN_SIMD_LEVEL >= 2 && REPLAN_SIMD_LEVEL <= 4
   if constexpr (W == 8) return static_cast<std::uint32_t>(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
 #endif
-#if defined(__SSE2__)
+#if REPLAN_SIMD_LEVEL >= 1 && REPLAN_SIMD_LEVEL <= 4
   if constexpr (W == 4) return static_cast<std::uint32_t>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
 #endif
   std::uint32_t r = 0;
@@ -145,4 +192,6 @@ inline void sincos(F<W> x, F<W>& s_out, F<W>& c_out) {
   c_out = cs;
 }
 
-}  // namespace replan::simd
+}  // namespace simd
+REPLAN_SIMD_NAMESPACE_END
+}  // namespace replan

@@ -1,0 +1,268 @@
+#pragma once
+// The arm's SIMD check, W configurations per block, over an ArmCheckData. Per block: forward
+// kinematics of all lanes, then per link its bounding sphere against each obstacle (nearest
+// first) before the link's own spheres, the point cloud through CAPT, and the SRDF's
+// self-collision pairs (bounding spheres first); the first colliding lane ends the check.
+// Motions are checked as a rake: the W lanes start spread evenly along the whole edge and
+// step together. Allocates nothing.
+//
+// This is the code the run-time dispatch compiles once per instruction set
+// (collision/arm_kernels.cpp); ArmChecker (arm_checker.hpp) is what planners use. Tests and
+// benchmarks use the kernel directly to compare widths.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "replan/collision/arm_check_data.hpp"
+#include "replan/collision/capt_simd.hpp"
+#include "replan/collision/obstacle_tests_simd.hpp"
+#include "replan/geometry/vec.hpp"
+#include "replan/robots/sphere_robot_simd.hpp"
+
+namespace replan {
+REPLAN_SIMD_NAMESPACE_BEGIN
+
+template <int D, int W>
+class ArmCheckerKernel {
+ public:
+  using F = simd::F<W>;
+  using Block = ConfigBlock<W>;
+  static constexpr int lanes = W;
+
+  explicit ArmCheckerKernel(const ArmCheckData& data) : d_(data) {}
+
+  // Free of collision (the joint limits are not checked).
+  bool state_free(const Vec<D>& q) const {
+    Block b;
+    for (int j = 0; j < D; ++j) b.q[j] = simd::broadcast<W>(static_cast<float>(q[j]));
+    return !block_collides(b);
+  }
+
+  // Every rake point free, for a motion whose ends are within the limits (so is the whole
+  // segment): points t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1). With
+  // motion_padding the motion is free when either
+  //  1. every rake point, the ends included, is free with the full motion padding, or
+  //  2. (tried only when 1 fails within `taper` steps of an end: a start or goal near contact)
+  //     the padding of a point u rake steps from the nearer end is motion_padding *
+  //     min(1, u / taper), and the steps of those tapers are also checked end_refinement
+  //     times finer.
+  bool motion_free(const Vec<D>& a, const Vec<D>& b) const {
+    const double len = distance(a, b);
+    const double steps = std::ceil(len * d_.params.resolution);
+    const int n = std::max(1, steps > 1e9 ? 1000000000 : static_cast<int>(steps));
+    const int per_lane = (n + 1 + W - 1) / W;  // points each lane visits
+    const F lane_start = simd::iota<W>() * static_cast<float>(per_lane);
+    const F last = simd::broadcast<W>(static_cast<float>(n));
+    Segment seg;
+    seg.n = static_cast<float>(n);
+    seg.inv_n = 1.0f / seg.n;
+    for (int j = 0; j < D; ++j) {
+      seg.base[j] = static_cast<float>(a[j]);
+      seg.delta[j] = static_cast<float>(b[j] - a[j]);
+    }
+    // 1: the full padding everywhere. A hit farther than the taper from both ends fails 2 too.
+    const F full = simd::broadcast<W>(d_.motion_pad);
+    bool near_end_hit = false;
+    for (int s = 0; s < per_lane && !near_end_hit; ++s) {
+      const F u = simd::min<W>(lane_start + static_cast<float>(s), last);
+      const std::uint32_t h = check<true>(point_block(seg, u), full);
+      if (h == 0) continue;
+      if (d_.motion_pad == d_.pad) return false;  // no motion padding: a hit is a hit
+      for (int lane = 0; lane < W; ++lane)
+        if ((h >> lane) & 1u) {
+          const float k = u[lane];
+          if (k > static_cast<float>(d_.zone_steps) && k < seg.n - static_cast<float>(d_.zone_steps)) return false;
+        }
+      // The same points with 2's tapered padding: a hit now fails 2 as well (the common case
+      // of a motion running into an obstacle near its far end costs one block, not a rerun).
+      if (points_collide(seg, u)) return false;
+      near_end_hit = true;
+    }
+    if (!near_end_hit) return true;
+
+    // 2. The taper zones (the first and last ceil(taper) steps), E times finer: u = j + i / E and
+    // n - u, i = 1..E-1. They fill the rake's spare lanes (slots k > n) first, then blocks of
+    // their own.
+    const int e = d_.params.motion_padding > 0.0 ? d_.params.end_refinement : 0;
+    const int per_end = e > 1 ? (e - 1) * d_.zone_steps : 0;
+    const int refine = 2 * per_end;
+    const int spare = per_lane * W - (n + 1);
+    auto refine_u = [&](int r) {
+      const int q = r < per_end ? r : r - per_end;
+      const float off = static_cast<float>(q / (e - 1)) + static_cast<float>(q % (e - 1) + 1) / static_cast<float>(e);
+      return r < per_end ? std::min(off, seg.n) : std::max(seg.n - off, 0.0f);
+    };
+    for (int s = 0; s < per_lane; ++s) {
+      F u = lane_start + static_cast<float>(s);
+      if (simd::bits<W>(u > last) != 0) {  // spare slots: refinement points, else the end
+        for (int lane = 0; lane < W; ++lane) {
+          const int k = static_cast<int>(u[lane]);
+          if (k <= n) continue;
+          const int r = k - n - 1;
+          u[lane] = r < refine ? refine_u(r) : seg.n;
+        }
+      }
+      u = simd::min<W>(u, last);
+      if (points_collide(seg, u)) return false;
+    }
+    for (int first = std::max(spare, 0); first < refine; first += W) {
+      F u{};
+      for (int lane = 0; lane < W; ++lane) u[lane] = refine_u(std::min(first + lane, refine - 1));
+      if (points_collide(seg, u)) return false;
+    }
+    return true;
+  }
+
+  // The motion at k evenly spaced interior points t = i / (k + 1), i = 1..k, W at a time (a
+  // sparse check for EIT*: false means the motion certainly collides).
+  bool motion_free_at(const Vec<D>& a, const Vec<D>& b, int k) const {
+    const float inv = 1.0f / static_cast<float>(k + 1);
+    for (int first = 1; first <= k; first += W) {
+      const F i = simd::min<W>(simd::iota<W>() + static_cast<float>(first), simd::broadcast<W>(static_cast<float>(k)));
+      const F t = i * inv;
+      Block blk;
+      for (int j = 0; j < D; ++j)
+        blk.q[j] = static_cast<float>(a[j]) + t * static_cast<float>(b[j] - a[j]);
+      if (check<true>(blk, simd::broadcast<W>(d_.motion_pad)) != 0) return false;
+    }
+    return true;
+  }
+
+  // Block level: does any lane collide (joint limits not checked)?
+  bool block_collides(const Block& q) const { return check<true>(q, simd::broadcast<W>(d_.pad)) != 0; }
+  // Block level: one bit per colliding lane.
+  std::uint32_t block_collision_mask(const Block& q) const { return check<false>(q, simd::broadcast<W>(d_.pad)); }
+
+  static void set_lane(Block& b, int lane, const Vec<D>& q) {
+    for (int j = 0; j < D; ++j) b.q[j][lane] = static_cast<float>(q[j]);
+  }
+
+ private:
+  struct Segment {
+    float base[D], delta[D];
+    float n, inv_n;
+  };
+
+  // Do the points u rake steps along the segment (u in [0, n]) collide, with padding tapered
+  // toward the ends?
+  static Block point_block(const Segment& seg, F u) {
+    Block blk;
+    const F t = u * seg.inv_n;
+    for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+    return blk;
+  }
+
+  bool points_collide(const Segment& seg, F u) const {
+    const Block blk = point_block(seg, u);
+    const F from_end = simd::min<W>(u, seg.n - u);
+    const F taper = simd::min<W>(from_end * d_.inv_taper, simd::broadcast<W>(1.0f));
+    return check<true>(blk, d_.pad + (d_.motion_pad - d_.pad) * taper) != 0;
+  }
+
+  struct Workspace {
+    BodyFrames<W> frames;
+    F sx[kMaxArmSpheres], sy[kMaxArmSpheres], sz[kMaxArmSpheres];
+    F bx[kMaxArmLinks], by[kMaxArmLinks], bz[kMaxArmLinks];  // link bounding sphere centres
+    bool done[kMaxArmLinks];
+  };
+
+  void link_spheres(Workspace& ws, int l) const {
+    if (ws.done[l]) return;
+    const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
+    for (int i = link.first; i < link.first + link.count; ++i) {
+      const SphereRobot::Sphere& s = d_.robot.spheres[static_cast<std::size_t>(i)];
+      const float v[3] = {s.x, s.y, s.z};
+      body_point<W>(ws.frames, link.body, v, ws.sx[i], ws.sy[i], ws.sz[i]);
+    }
+    ws.done[l] = true;
+  }
+
+  // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
+  template <bool kAny>
+  std::uint32_t check(const Block& q, F pad) const {
+    constexpr std::uint32_t kAll = simd::all_bits<W>();
+    Workspace ws;
+    forward_kinematics<W>(d_.robot, q, ws.frames);
+    const int nlinks = static_cast<int>(d_.robot.links.size());
+    for (int l = 0; l < nlinks; ++l) ws.done[l] = false;
+    std::uint32_t hit = 0;
+    const auto& obstacles = d_.env.obstacles();
+    const Capt* cloud = d_.env.cloud();
+    const CaptLayout tree = cloud != nullptr ? cloud->layout() : CaptLayout{};
+
+    // Tip links first: they reach into the scene, so they collide most often.
+    for (int l = nlinks - 1; l >= 0; --l) {
+      const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
+      body_point<W>(ws.frames, link.body, link.bc, ws.bx[l], ws.by[l], ws.bz[l]);
+      const F bx = ws.bx[l], by = ws.by[l], bz = ws.bz[l];
+      const F br = link.br + pad;
+      for (const PackedObstacle& o : obstacles) {
+        if ((simd::bits<W>(sphere_near<W>(o, bx, by, bz, br)) & ~hit) == 0) continue;
+        std::uint32_t near = simd::bits<W>(sphere_hits<W>(o, bx, by, bz, br)) & ~hit;
+        if (near == 0) continue;
+        link_spheres(ws, l);
+        for (int i = link.first; i < link.first + link.count; ++i) {
+          const F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad;
+          const std::uint32_t h = simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r)) & near;
+          if (h == 0) continue;
+          if constexpr (kAny) return h;
+          hit |= h;
+          near &= ~h;
+          if (hit == kAll) return hit;
+          if (near == 0) break;
+        }
+      }
+      if (cloud != nullptr) {
+        link_spheres(ws, l);
+        for (int i = link.first; i < link.first + link.count; ++i) {
+          const float r = d_.robot.spheres[static_cast<std::size_t>(i)].r;
+          for (int lane = 0; lane < W; ++lane) {
+            if (hit & (1u << lane)) continue;
+            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r + pad[lane] + d_.cloud_pad)) {
+              if constexpr (kAny) return 1u << lane;
+              hit |= 1u << lane;
+            }
+          }
+          if (hit == kAll) return hit;
+        }
+      }
+    }
+
+    if (!d_.params.self_collision) return hit;
+    for (const auto& [la, lb] : d_.robot.self_pairs) {
+      const SphereRobot::Link& a = d_.robot.links[static_cast<std::size_t>(la)];
+      const SphereRobot::Link& b = d_.robot.links[static_cast<std::size_t>(lb)];
+      const F dx = ws.bx[la] - ws.bx[lb], dy = ws.by[la] - ws.by[lb], dz = ws.bz[la] - ws.bz[lb];
+      const float rr = a.br + b.br;
+      const std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
+      if (near == 0) continue;
+      link_spheres(ws, la);
+      link_spheres(ws, lb);
+      // Each sphere of a against b's bounding sphere, then against b's spheres.
+      for (int i = a.first; i < a.first + a.count; ++i) {
+        const float ri = d_.robot.spheres[static_cast<std::size_t>(i)].r;
+        const F cx = ws.sx[i] - ws.bx[lb], cy = ws.sy[i] - ws.by[lb], cz = ws.sz[i] - ws.bz[lb];
+        const float rb = ri + b.br;
+        std::uint32_t close = simd::bits<W>(cx * cx + cy * cy + cz * cz <= rb * rb) & near & ~hit;
+        if (close == 0) continue;
+        for (int k = b.first; k < b.first + b.count; ++k) {
+          const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
+          const float rs = ri + d_.robot.spheres[static_cast<std::size_t>(k)].r;
+          const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= rs * rs) & close;
+          if (h == 0) continue;
+          if constexpr (kAny) return h;
+          hit |= h;
+          close &= ~h;
+          if (hit == kAll) return hit;
+          if (close == 0) break;
+        }
+      }
+    }
+    return hit;
+  }
+
+  const ArmCheckData& d_;
+};
+
+REPLAN_SIMD_NAMESPACE_END
+}  // namespace replan
