@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "replan/arm/motion_request.hpp"
+#include "replan/collision/simd_kernels.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
@@ -204,7 +205,7 @@ std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
   };
   s << "planner " << o.planner << ", budget " << o.budget << " s, resolution " << o.checker.resolution
     << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed
-    << (o.point_cloud ? ", point cloud" : "") << "\n\n";
+    << (o.point_cloud ? ", point cloud" : "") << ", simd " << default_simd_kernel().name << "\n\n";
   s << "| family | problems | solved | time p50 (us) | time p95 (us) | simplify p50 (us) | cost p50 | "
        "simplified cost p50 | fine invalid (raw) |";
   if (o.point_cloud) s << " true collisions | padding (m) | points | sample p50 (us) | filter p50 (us) | CAPT build p50 (us) |";

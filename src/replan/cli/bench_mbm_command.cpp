@@ -8,6 +8,7 @@
 #include "replan/benchmarks/mbm.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
+#include "replan/collision/simd_kernels.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/incremental/records_json.hpp"
@@ -137,6 +138,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   if (auto f = a.get("json")) {
     nlohmann::json j;
     j["version"] = replan_version();
+    j["simd_kernel"] = default_simd_kernel().name;
     j["options"] = {{"robot", urdf}, {"srdf", srdf}, {"problems", o.problems_dir}, {"planner", o.planner},
                     {"params", resolve_params(find_arm_planner(o.planner), o.params)},
                     {"budget", o.budget}, {"resolution", o.checker.resolution},

@@ -10,6 +10,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "replan/collision/simd_kernels.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/incremental/records_json.hpp"
@@ -117,7 +118,7 @@ std::string machine_description() {
       if (colon != std::string::npos) s << line.substr(colon + 2) << "; ";
       break;
     }
-  s << std::thread::hardware_concurrency() << " hardware threads";
+  s << std::thread::hardware_concurrency() << " hardware threads; " << simd_kernel_summary();
   return s.str();
 }
 
