@@ -9,3 +9,4 @@ step(${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE
 step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step(${WORK_DIR}/build/plan_one_query)
 step(${WORK_DIR}/build/arm_check_and_plan)
+step(${WORK_DIR}/build/custom_checker)
