@@ -1,4 +1,5 @@
-# A project that uses an installed replan: cmake -S examples -B build/examples
+# Programs that use an installed replan (each is built and run by the test
+# install.consumer_builds_and_runs): cmake -S examples -B build/examples
 #   -DCMAKE_PREFIX_PATH=<install prefix>
 cmake_minimum_required(VERSION 3.22)
 project(replan_examples LANGUAGES CXX)
@@ -11,3 +12,5 @@ add_executable(arm_check_and_plan arm_check_and_plan.cpp)
 target_link_libraries(arm_check_and_plan PRIVATE replan::replan)
 add_executable(custom_checker custom_checker.cpp)
 target_link_libraries(custom_checker PRIVATE replan::replan)
+add_executable(arm_plan arm_plan.cpp)
+target_link_libraries(arm_plan PRIVATE replan::replan)

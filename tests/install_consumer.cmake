@@ -10,3 +10,7 @@ step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step(${WORK_DIR}/build/plan_one_query)
 step(${WORK_DIR}/build/arm_check_and_plan)
 step(${WORK_DIR}/build/custom_checker)
+# The installed FR3 model and a MoveIt scene and request from the tests' data.
+step(${WORK_DIR}/build/arm_plan ${WORK_DIR}/prefix/share/replan/robots/fr3/fr3.urdf
+     ${WORK_DIR}/prefix/share/replan/robots/fr3/fr3.srdf ${EXAMPLES_DIR}/../tests/data/mbm_fr3/post/scene0001.yaml
+     ${EXAMPLES_DIR}/../tests/data/mbm_fr3/post/request0001.yaml)
