@@ -13,7 +13,7 @@ add_executable(replan_collision_tests ${REPLAN_COLLISION_TEST_SOURCES})
 target_link_libraries(replan_collision_tests PRIVATE replan::collision replan_warnings GTest::gtest GTest::gmock
                       GTest::gtest_main Eigen3::Eigen tinyxml2::tinyxml2)
 target_compile_definitions(replan_collision_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(replan_collision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS collision)
+gtest_discover_tests(replan_collision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-collision)
 
 add_executable(replan_tests ${REPLAN_TEST_SOURCES})
 target_link_libraries(replan_tests PRIVATE replan::replan replan_warnings GTest::gtest GTest::gmock
@@ -22,7 +22,7 @@ target_link_libraries(replan_tests PRIVATE Eigen3::Eigen tinyxml2::tinyxml2)  # 
 target_compile_definitions(replan_tests PRIVATE
   REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REPLAN_CLI="$<TARGET_FILE:replan_cli>")
 add_dependencies(replan_tests replan_cli)
-gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 
@@ -89,3 +89,18 @@ if(REPLAN_VIEWER_ENABLED AND REPLAN_CHROMIUM_EXECUTABLE)
 elseif(REPLAN_VIEWER_ENABLED)
   message(STATUS "chromium not found: the viewer's headless browser test is not registered")
 endif()
+
+# Labels: unit (the GoogleTest suites: ctest -L unit, well under a minute), unit-collision
+# (the part the other x86-64 levels build; one label, since gtest_discover_tests cannot set
+# two, that -L unit and -L collision both select), cli (the command end to end), slow (builds of their
+# own), browser (headless Chromium).
+get_property(REPLAN_SCRIPT_TESTS DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS REPLAN_SCRIPT_TESTS)
+  if(t MATCHES "^(cli|cli_error|experiment_cli)\\.")
+    set_property(TEST ${t} APPEND PROPERTY LABELS cli)
+  elseif(t MATCHES "^(install|build)\\.")
+    set_property(TEST ${t} APPEND PROPERTY LABELS slow)
+  elseif(t MATCHES "^viewer\\.")
+    set_property(TEST ${t} APPEND PROPERTY LABELS browser)
+  endif()
+endforeach()

@@ -123,7 +123,7 @@ replan_cli_error(mbm_unknown_planner "^replan: error: unknown arm planner 'prm'"
 replan_cli_error(mbm_missing_problems "^replan: error: problems '[^']*no_such_dir': not a directory$"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/no_such_dir)
 
-# Arm replanning (issue 10).
+# Arm replanning.
 replan_cli_error(arm_unknown_scenario "^replan: error: unknown arm scenario 'nope' \\(built-in: box-crossing"
                  arm demo --scenario nope)
 replan_cli_error(arm_bad_scenario_field
