@@ -10,6 +10,12 @@ target_link_libraries(replan_tests PRIVATE Eigen3::Eigen tinyxml2::tinyxml2)  # 
 target_compile_definitions(replan_tests PRIVATE
   REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REPLAN_CLI="$<TARGET_FILE:replan_cli>")
 add_dependencies(replan_tests replan_cli)
+# The tests instantiate every SIMD width; on a host without AVX-512 gcc notes that 64-byte
+# vector returns change the ABI (-Wpsabi) after the pragma in simd.hpp stops applying. The
+# helpers are inline and never cross a library boundary.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(replan_tests PRIVATE -Wno-psabi)
+endif()
 gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
