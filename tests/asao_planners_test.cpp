@@ -9,6 +9,7 @@
 
 #include "exact_checker.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/sensed_view.hpp"
 #include "replan/planners/aorrtc.hpp"
@@ -119,12 +120,6 @@ TEST(AsaoPlanners, PathsUnderDeadlinesAreValidOnWallGapAndDoubleEnclosure) {
         EXPECT_FALSE(exact::path_hits_boxes(r.path, rects)) << name << " " << world.name;
       }
   }
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 struct Closed {

@@ -18,7 +18,6 @@ namespace {
 
 using experiments::Connection;
 using experiments::Statement;
-using experiments::quantile;
 
 struct RunRow {
   bool reached = false;

@@ -6,7 +6,7 @@
 #include "replan/collision/point_cloud.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
-#include "replan/experiments/statistics.hpp"
+#include "replan/core/statistics.hpp"
 
 namespace replan {
 
@@ -95,7 +95,7 @@ Knots timed_path(const Path<kArmDof>& path, double t0, const std::vector<double>
   return k;
 }
 
-double percentile(const std::vector<double>& v, double p) { return v.empty() ? 0.0 : experiments::quantile(v, p); }
+double percentile(const std::vector<double>& v, double p) { return v.empty() ? 0.0 : quantile(v, p); }
 
 Vec<kArmDof> to_vec(const std::vector<double>& q) {
   Vec<kArmDof> v{};

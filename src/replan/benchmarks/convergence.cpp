@@ -10,7 +10,7 @@
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/incremental/summary.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/oracle/oracle.hpp"
 
 namespace replan {

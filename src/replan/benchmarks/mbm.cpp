@@ -10,6 +10,7 @@
 #include "replan/arm/motion_request.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/deadline.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/core/error.hpp"
 #include "replan/planners/simplifier.hpp"
 
@@ -18,15 +19,6 @@
 namespace replan {
 
 namespace {
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 double seconds_to_us(double s) { return s * 1e6; }
 

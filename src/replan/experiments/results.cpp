@@ -6,9 +6,9 @@
 #include <map>
 
 #include "replan/core/error.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/experiments/database.hpp"
-#include "replan/incremental/summary.hpp"
 
 namespace replan::experiments {
 

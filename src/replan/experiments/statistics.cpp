@@ -3,25 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace replan::experiments {
 
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+namespace {
 
-double binomial_cdf(long k, long n, double p) {
-  if (k < 0) return 0.0;
-  if (k >= n) return 1.0;
-  if (p <= 0.0) return 1.0;
-  if (p >= 1.0) return 0.0;
-  // Sum the pmf terms from the mode outwards in log space, relative to the largest term, so
-  // neither tail underflows before it matters.
+// P(X <= k) for every k = 0 ... n - 1. The pmf terms are summed in log space relative to the
+// largest term (at the mode), so neither tail underflows before it matters; one pass gives all
+// of them, so that a caller needing many (median_ci_ranks) does not pay O(n) for each.
+std::vector<double> binomial_cdfs(long n, double p) {
   const double lp = std::log(p), lq = std::log1p(-p);
   const double lgn = std::lgamma(static_cast<double>(n) + 1.0);
   auto log_pmf = [&](long i) {
@@ -32,14 +25,39 @@ double binomial_cdf(long k, long n, double p) {
   // The largest term is at the mode, floor((n + 1) p).
   const long mode = std::clamp(static_cast<long>(std::floor(static_cast<double>(n + 1) * p)), 0L, n);
   const double peak = log_pmf(mode);
-  double below = 0.0, total = 0.0;
+  std::vector<double> below(static_cast<std::size_t>(n));
+  double sum = 0.0;
   for (long i = 0; i <= n; ++i) {
-    const double t = std::exp(log_pmf(i) - peak);
-    total += t;
-    if (i <= k) below += t;
+    sum += std::exp(log_pmf(i) - peak);
+    if (i < n) below[static_cast<std::size_t>(i)] = sum;
   }
-  return std::clamp(below / total, 0.0, 1.0);
+  for (double& b : below) b = std::clamp(b / sum, 0.0, 1.0);
+  return below;
 }
+
+// binomial_cdf for every k from a table of binomial_cdfs (the edge cases included).
+class BinomialCdf {
+ public:
+  BinomialCdf(long n, double p) : n_(n), p_(p) {
+    if (n > 0 && p > 0.0 && p < 1.0) table_ = binomial_cdfs(n, p);
+  }
+  double operator()(long k) const {
+    if (k < 0) return 0.0;
+    if (k >= n_) return 1.0;
+    if (p_ <= 0.0) return 1.0;
+    if (p_ >= 1.0) return 0.0;
+    return table_[static_cast<std::size_t>(k)];
+  }
+
+ private:
+  long n_;
+  double p_;
+  std::vector<double> table_;
+};
+
+}  // namespace
+
+double binomial_cdf(long k, long n, double p) { return BinomialCdf(n, p)(k); }
 
 namespace {
 
@@ -60,6 +78,15 @@ double solve_decreasing(F f, double target) {
 Interval clopper_pearson(long k, long n, double confidence) {
   if (n <= 0) return {0.0, 1.0};
   k = std::clamp(k, 0L, n);
+  // A report asks for the same few (k, n) many times (every query of a success curve, every
+  // table): each costs 400 CDF evaluations, so they are remembered.
+  static std::mutex mutex;
+  static std::map<std::tuple<long, long, double>, Interval> known;
+  const auto key = std::make_tuple(k, n, confidence);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = known.find(key); it != known.end()) return it->second;
+  }
   const double alpha = 1.0 - confidence;
   Interval r{0.0, 1.0};
   // Lower bound: the p at which P(X >= k) = alpha / 2, i.e. 1 - cdf(k - 1) = alpha / 2.
@@ -67,6 +94,8 @@ Interval clopper_pearson(long k, long n, double confidence) {
   if (k > 0) r.lo = solve_decreasing([&](double p) { return binomial_cdf(k - 1, n, p); }, 1.0 - alpha / 2);
   // Upper bound: the p at which P(X <= k) = alpha / 2.
   if (k < n) r.hi = solve_decreasing([&](double p) { return binomial_cdf(k, n, p); }, alpha / 2);
+  const std::lock_guard<std::mutex> lock(mutex);
+  known.emplace(key, r);
   return r;
 }
 
@@ -74,10 +103,11 @@ MedianRanks median_ci_ranks(std::size_t n, double confidence) {
   MedianRanks best{0, n + 1, 1.0};
   if (n == 0) return best;
   const long nn = static_cast<long>(n);
+  const BinomialCdf cdf(nn, 0.5);
   // Coverage of [l, n + 1 - l] is P(l <= B <= n - l) = cdf(n - l) - cdf(l - 1); it falls as l
   // grows, so take the largest l that still reaches the confidence.
   for (long l = 1; 2 * l <= nn + 1; ++l) {
-    const double coverage = binomial_cdf(nn - l, nn, 0.5) - binomial_cdf(l - 1, nn, 0.5);
+    const double coverage = cdf(nn - l) - cdf(l - 1);
     if (coverage < confidence) break;
     best = {static_cast<std::size_t>(l), static_cast<std::size_t>(nn + 1 - l), coverage};
   }
@@ -90,7 +120,7 @@ MedianEstimate median_with_ci(std::vector<double> v, double confidence) {
   if (v.empty()) return m;
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
-  m.median = n % 2 == 1 ? v[n / 2] : (std::isinf(v[n / 2]) ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+  m.median = median(v);
   const MedianRanks r = median_ci_ranks(n, confidence);
   constexpr double inf = std::numeric_limits<double>::infinity();
   m.ci.lo = r.lower == 0 ? -inf : v[r.lower - 1];

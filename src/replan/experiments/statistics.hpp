@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "replan/core/statistics.hpp"  // quantile, median
+
 namespace replan::experiments {
 
 struct Interval {
@@ -15,10 +17,6 @@ struct Interval {
 
 // P(X <= k) for X ~ Binomial(n, p), summed in log space (exact to rounding for any n).
 double binomial_cdf(long k, long n, double p);
-
-// The p-quantile (p in [0, 1]) with linear interpolation between order statistics; NaN for
-// no values.
-double quantile(std::vector<double> values, double p);
 
 // Exact (Clopper-Pearson) two-sided interval for a proportion of `successes` out of `n`
 // trials, as fractions in [0, 1]. confidence = 0.95 gives the 95% interval. n = 0 gives [0, 1].

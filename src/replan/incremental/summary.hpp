@@ -4,6 +4,7 @@
 // that falls on a failure is infinite). Also the deadline overrun the planners achieved.
 #include <vector>
 
+#include "replan/core/statistics.hpp"
 #include "replan/incremental/simulation.hpp"
 
 namespace replan {
@@ -20,11 +21,6 @@ struct Summary {
   double max_overrun = 0.0;          // worst planning_time - budget over every query
   double p99_overrun = 0.0;
 };
-
-// Median with the usual even-count mean of the two middle values; +inf propagates.
-double median(std::vector<double> values);
-// The q-quantile (0-1) by the nearest-rank rule.
-double quantile(std::vector<double> values, double q);
 
 Summary summarize(const std::vector<RunRecord>& runs);
 
