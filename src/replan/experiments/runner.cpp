@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
-#include <cstdio>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -12,63 +10,10 @@
 
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/progress.hpp"
 #include "replan/incremental/records_json.hpp"
 
 namespace replan::experiments {
-
-namespace {
-
-std::string clock_text(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
-  const long s = std::lround(seconds);
-  char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
-  return buf;
-}
-
-class Progress {
- public:
-  Progress(const RunnerOptions& o, std::int64_t todo) : o_(o), todo_(todo) {}
-  void update(std::int64_t done, bool final = false) {
-    if (o_.progress == nullptr || todo_ == 0) return;
-    const double t = watch_.seconds();
-    const double eta = done > 0 ? t / static_cast<double>(done) * static_cast<double>(todo_ - done) : NAN;
-    const double frac = static_cast<double>(done) / static_cast<double>(todo_);
-    if (o_.progress_bar) {
-      if (!final && t - last_ < 0.2) return;
-      last_ = t;
-      constexpr int width = 30;
-      const int filled = static_cast<int>(frac * width);
-      std::string bar(static_cast<std::size_t>(filled), '#');
-      bar.resize(width, '.');
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "\r[%s] %lld/%lld runs %3.0f%%  elapsed %s  ETA %s ", bar.c_str(),
-                    static_cast<long long>(done), static_cast<long long>(todo_), 100.0 * frac,
-                    clock_text(t).c_str(), clock_text(eta).c_str());
-      *o_.progress << buf << (final ? "\n" : "") << std::flush;
-      return;
-    }
-    // Plain lines: every 10% or every 30 s, whichever comes first.
-    const std::int64_t step = std::max<std::int64_t>(1, todo_ / 10);
-    if (!final && done % step != 0 && t - last_ < 30.0) return;
-    if (final && done % step == 0) return;  // already printed
-    last_ = t;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "  %lld/%lld runs (%.0f%%), elapsed %s, ETA %s\n",
-                  static_cast<long long>(done), static_cast<long long>(todo_), 100.0 * frac,
-                  clock_text(t).c_str(), clock_text(eta).c_str());
-    *o_.progress << buf << std::flush;
-  }
-
- private:
-  const RunnerOptions& o_;
-  std::int64_t todo_;
-  Stopwatch watch_;
-  double last_ = 0.0;
-};
-
-}  // namespace
 
 RunOptima compute_optima(const World& world, const RunRecord& run,
                          const std::optional<OptimalCost>& world_cost) {
@@ -122,7 +67,7 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
   std::atomic<std::size_t> next{0};
   std::int64_t finished = 0;
   std::exception_ptr error;
-  Progress progress(options, static_cast<std::int64_t>(todo.size()));
+  Progress progress(options.progress, options.progress_bar, static_cast<std::int64_t>(todo.size()), "runs");
   const Stopwatch watch;
 
   auto worker = [&] {
