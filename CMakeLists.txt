@@ -95,6 +95,12 @@ include(CMakePackageConfigHelpers)
 install(TARGETS replan EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/replan)
+# Where `replan experiment report` finds figures.py: installed, relative to the installed CLI
+# (so that the prefix may move), else in this source tree.
+file(RELATIVE_PATH REPLAN_FIGURES_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/replan/figures.py)
+target_compile_definitions(replan_cli PRIVATE REPLAN_FIGURES_FROM_BINDIR="${REPLAN_FIGURES_FROM_BINDIR}"
+                           REPLAN_FIGURES_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/scripts/figures.py")
 install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/replan/robots)  # the FR3 model
 install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)

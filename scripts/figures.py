@@ -2,7 +2,7 @@
 """Draws the figures of a replan experiment report from the figure data that
 `replan experiment report` writes (figures.json), with matplotlib.
 
-usage: /usr/bin/python3 scripts/figures.py FIGURES.json OUT_DIR
+usage: /usr/bin/python3 scripts/figures.py FIGURES.json OUT_DIR [--formats png,svg,pdf] [--jobs N]
 
 Kinds (the seed paper's figures):
   paths              the paths travelled in the first runs, coloured by run order, one panel
@@ -11,22 +11,32 @@ Kinds (the seed paper's figures):
                      (Fig. 3)
   success_vs_query   success rate at query n with its 95% Clopper-Pearson band (Fig. 4)
   success_vs_budget  total success over a set of worlds against the planning budget (Fig. 5)
-Every figure is written as OUT_DIR/<file>.<format> for each format listed in the data.
+Every figure is written as OUT_DIR/<file>.<format> for each of --formats (default png; svg
+and pdf are vector copies, slower to write). Figures are drawn by --jobs worker processes
+(default: one per CPU). One line "figure K/N FILE" is printed as each figure is done.
 Uses Debian's python3-matplotlib (the install script installs it).
 """
+import argparse
 import json
 import math
+import multiprocessing
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    sys.stderr.write("figures.py: matplotlib is not installed for %s (Debian: apt-get install "
+                     "python3-matplotlib, or bash scripts/install-deps.sh)\n" % sys.executable)
+    sys.exit(3)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
+FORMATS = ("png", "svg", "pdf")
 UNSENSED = "#c8c8c8"
 OBSTACLE = "#303030"
 TRAVELLED = "#1a9641"
@@ -35,14 +45,18 @@ START = "#006400"
 GOAL = "#d7191c"
 
 
+def rect_collection(rects, alpha=1.0):
+    """The obstacles as one artist (one per rectangle is slow to draw with hundreds of them)."""
+    return PatchCollection([Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1]) for r in rects],
+                           facecolor=OBSTACLE, edgecolor="none", alpha=alpha, zorder=2)
+
+
 def draw_world(ax, world, obstacle_alpha=1.0):
     lox, loy, hix, hiy = world["bounds"]
     ax.set_xlim(lox, hix)
     ax.set_ylim(loy, hiy)
     ax.set_aspect("equal")  # worlds to scale
-    for r in world["rects"]:
-        ax.add_patch(Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1], facecolor=OBSTACLE,
-                               edgecolor="none", alpha=obstacle_alpha, zorder=2))
+    ax.add_collection(rect_collection(world["rects"], alpha=obstacle_alpha))
     ax.set_xlabel("x")
     ax.set_ylabel("y")
 
@@ -82,7 +96,9 @@ def panel_grid(n, max_cols=3, size=4.0, constrained=True):
 def fig_paths(f, data):
     world = data["worlds"][f["world"]]
     panels = f["panels"]
-    fig, axes = panel_grid(len(panels))
+    # Fixed margins: constrained layout measures every tick label of every panel, which took
+    # longer than drawing the paths.
+    fig, axes = panel_grid(len(panels), constrained=False)
     all_paths = [r["path"] for p in panels for r in p["runs"]]
     box = view_box(world, all_paths)
     runs_drawn = max(1, max(len(p["runs"]) for p in panels))
@@ -91,15 +107,13 @@ def fig_paths(f, data):
     norm = plt.Normalize(0, max(1, runs_drawn - 1))
     for ax, panel in zip(axes, panels):
         draw_world(ax, world)
-        runs = panel["runs"]
-        for k, run in enumerate(runs):
-            pts = run["path"]
-            if len(pts) < 2:
-                continue
-            colour = cmap(norm(k))
-            style = "-" if run["success"] else ":"
-            ax.plot([q[0] for q in pts], [q[1] for q in pts], style, color=colour, linewidth=1.0,
-                    alpha=0.8, zorder=4)
+        # One collection per line style: drawing hundreds of paths as separate lines is slow.
+        for success, style in ((True, "solid"), (False, "dotted")):
+            picked = [(k, run["path"]) for k, run in enumerate(panel["runs"])
+                      if run["success"] == success and len(run["path"]) >= 2]
+            if picked:
+                ax.add_collection(LineCollection([pts for _, pts in picked], colors=[cmap(norm(k)) for k, _ in picked],
+                                                 linestyles=style, linewidths=1.0, alpha=0.8, zorder=4))
         mark_start_goal(ax, world["start"], world["goal"])
         ax.set_xlim(box[0], box[1])
         ax.set_ylim(box[2], box[3])
@@ -108,7 +122,12 @@ def fig_paths(f, data):
         ax.set_title("%s\nsuccess %.0f%%, median length %s" % (panel["planner"], 100 * panel["success_rate"],
                                                               median_text), fontsize=10)
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
-    fig.colorbar(sm, ax=axes, shrink=0.8, label="run index (order in the experiment)")
+    width, height = fig.get_size_inches()
+    # Room in inches: the suptitle and two-line panel titles above, tick labels around.
+    fig.subplots_adjust(left=0.7 / width, right=1 - 1.3 / width, bottom=0.5 / height, top=1 - 0.85 / height,
+                        wspace=0.3, hspace=0.35)
+    fig.colorbar(sm, cax=fig.add_axes([1 - 1.0 / width, 0.15, 0.2 / width, 0.7]),
+                 label="run index (order in the experiment)")
     moving = "; moving obstacles drawn at time 0" if world.get("moving") else ""
     fig.suptitle(f["title"] + " (first %d runs; dotted = failed%s)" % (runs_drawn, moving))
     return fig
@@ -124,19 +143,17 @@ def fig_snapshots(f, data):
     for ax, panel in zip(axes, panels):
         lox, loy, hix, hiy = world["bounds"]
         ax.add_patch(Rectangle((lox, loy), hix - lox, hiy - loy, facecolor=UNSENSED, edgecolor="none", zorder=0))
-        discs = [Circle((c[0], c[1]), radius, facecolor="white", edgecolor="#9a9a9a", linewidth=0.4, zorder=1)
-                 for c in panel["discs"]]
-        for d in discs:
-            ax.add_patch(d)
-        # Obstacles: faint where unsensed (the planner assumes free space there), dark where sensed.
+        ax.add_collection(PatchCollection([Circle((c[0], c[1]), radius) for c in panel["discs"]], facecolor="white",
+                                          edgecolor="#9a9a9a", linewidth=0.4, zorder=1))
+        # Obstacles: faint where unsensed (the planner assumes free space there), dark where sensed:
+        # per disc, the rectangles it touches as one collection clipped to the disc.
         draw_world(ax, world, obstacle_alpha=0.18)
-        for r in world["rects"]:
-            for c in panel["discs"]:
-                if (max(r[0] - c[0], 0, c[0] - r[2]) ** 2 + max(r[1] - c[1], 0, c[1] - r[3]) ** 2) > radius * radius:
-                    continue
-                patch = Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1], facecolor=OBSTACLE, edgecolor="none", zorder=2)
-                ax.add_patch(patch)
-                patch.set_clip_path(Circle((c[0], c[1]), radius, transform=ax.transData))
+        for c in panel["discs"]:
+            near = [r for r in world["rects"]
+                    if max(r[0] - c[0], 0, c[0] - r[2]) ** 2 + max(r[1] - c[1], 0, c[1] - r[3]) ** 2 <= radius * radius]
+            if near:
+                sensed = ax.add_collection(rect_collection(near))
+                sensed.set_clip_path(Circle((c[0], c[1]), radius, transform=ax.transData))
         if len(panel["planned"]) >= 2:
             ax.plot([q[0] for q in panel["planned"]], [q[1] for q in panel["planned"]], "-", color=PLANNED,
                     linewidth=1.2, zorder=4, label="planned path")
@@ -220,26 +237,66 @@ KINDS = {"paths": fig_paths, "snapshots": fig_snapshots, "success_vs_query": fig
          "success_vs_budget": fig_success_vs_budget}
 
 
+def draw(task):
+    """Draws one figure in every format; runs in a worker process."""
+    index, formats, out = task
+    f = DATA["figures"][index]
+    fig = KINDS[f["kind"]](f, DATA)
+    for fmt in formats:
+        path = os.path.join(out, f["file"] + "." + fmt)
+        tmp = path + ".tmp." + str(os.getpid()) + "." + fmt
+        fig.savefig(tmp, dpi=130, format=fmt)
+        os.replace(tmp, path)  # whole or absent
+    plt.close(fig)
+    return f["file"]
+
+
+def formats_list(text):
+    formats = [f for f in text.split(",") if f]
+    for f in formats:
+        if f not in FORMATS:
+            raise argparse.ArgumentTypeError("'%s' is not one of %s" % (f, ", ".join(FORMATS)))
+    if not formats:
+        raise argparse.ArgumentTypeError("no format given")
+    return formats
+
+
 def main(argv):
-    if len(argv) != 3:
-        sys.stderr.write(__doc__)
-        return 2
-    with open(argv[1]) as fh:
-        data = json.load(fh)
-    out = argv[2]
-    os.makedirs(out, exist_ok=True)
-    formats = data.get("formats", ["png"])
-    for f in data["figures"]:
-        fig = KINDS[f["kind"]](f, data)
-        for fmt in formats:
-            path = os.path.join(out, f["file"] + "." + fmt)
-            tmp = path + ".tmp." + str(os.getpid()) + "." + fmt
-            fig.savefig(tmp, dpi=130, format=fmt)
-            os.replace(tmp, path)  # whole or absent
-        plt.close(fig)
-    print("%d figures in %s" % (len(data["figures"]), out))
+    parser = argparse.ArgumentParser(prog="figures.py", description=__doc__.split("\n\n")[0])
+    parser.add_argument("data", metavar="FIGURES.json")
+    parser.add_argument("out", metavar="OUT_DIR")
+    parser.add_argument("--formats", type=formats_list, default=["png"], help="comma-separated: png, svg, pdf")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes")
+    args = parser.parse_args(argv[1:])
+    global DATA
+    with open(args.data) as fh:
+        DATA = json.load(fh)
+    os.makedirs(args.out, exist_ok=True)
+    figures = DATA["figures"]
+    # The heaviest figures (most path points) first, so that no worker is left with one at the end.
+    order = sorted(range(len(figures)), key=lambda i: -len(json.dumps(figures[i])))
+    tasks = [(i, args.formats, args.out) for i in order]
+    done = 0
+
+    def report(name):
+        nonlocal done
+        done += 1
+        print("figure %d/%d %s" % (done, len(figures), name), flush=True)
+
+    jobs = max(1, min(args.jobs, len(tasks)))
+    if jobs == 1:
+        for t in tasks:
+            report(draw(t))
+    else:
+        # fork: the workers inherit DATA and the imported matplotlib instead of loading them again.
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            for name in pool.imap_unordered(draw, tasks):
+                report(name)
+    print("%d figures in %s" % (len(figures), args.out))
     return 0
 
+
+DATA = {}
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv))

@@ -306,7 +306,7 @@ TEST(ExperimentRunner, ReportHasTableOneAndFigureData) {
   EXPECT_THAT(tex, HasSubstr("\\toprule"));
   EXPECT_THAT(tex, HasSubstr("\\textbf{100\\%} {\\scriptsize[54.1, 100.0]}"));
   EXPECT_THAT(tex, HasSubstr("\\bottomrule"));
-  const auto figs = figure_data(r, {"png"});
+  const auto figs = figure_data(r);
   int paths = 0, snaps = 0, curves = 0, budgets = 0;
   for (const auto& f : figs.at("figures")) {
     const std::string kind = f.at("kind");
@@ -336,6 +336,46 @@ TEST(ExperimentRunner, ReportHasTableOneAndFigureData) {
   EXPECT_THAT(report, HasSubstr("[LaTeX](table-1000ms.tex)"));
   EXPECT_TRUE(fs::exists(dir + "/out/table-500ms.tex"));
   EXPECT_THAT(report, HasSubstr("name = \"tiny\""));  // the experiment file itself
+}
+
+TEST(ExperimentRunner, ReportLinksTheFiguresItsDrawerDrew) {
+  const std::string dir = scratch("drawer");
+  const ExperimentConfig c = write_and_load(dir, tiny_experiment(2));
+  run_experiment(c, dir + "/r.sqlite", {});
+  const Results r = load_results(dir + "/r.sqlite");
+  ReportRequest req;
+  req.out_dir = dir + "/out";
+  req.formats = {"png", "pdf"};
+  std::string given_json, given_dir;
+  // A stand-in for the figure script: draws the first figure only, as an empty PNG and PDF.
+  std::string first, second;
+  req.draw_figures = [&](const std::string& json, const std::string& fig_dir) {
+    given_json = json;
+    given_dir = fig_dir;
+    const auto figures = nlohmann::json::parse(read_file(json)).at("figures");
+    first = figures.at(0).at("file").get<std::string>();
+    second = figures.at(1).at("file").get<std::string>();
+    for (const char* ext : {".png", ".pdf"}) std::ofstream(fig_dir + "/" + first + ext) << "";
+    return std::string();
+  };
+  const ReportOutput out = write_report(r, req);
+  EXPECT_EQ(fs::path(given_json), fs::path(dir) / "out" / "figures.json");
+  EXPECT_EQ(fs::path(given_dir), fs::path(dir) / "out" / "figures");
+  EXPECT_TRUE(out.figures_problem.empty()) << out.figures_problem;
+  const std::string report = read_file(out.report_md);
+  EXPECT_THAT(report, HasSubstr("](figures/" + first + ".png)\n([PDF](figures/" + first + ".pdf))"));
+  EXPECT_THAT(out.files, ::testing::Contains("figures/" + first + ".pdf"));
+  EXPECT_THAT(report, ::testing::Not(HasSubstr("figures/" + second + ".png")));  // not drawn: not shown
+
+  // The drawer's problem reaches report.md; no drawer at all is a problem too.
+  req.draw_figures = [](const std::string&, const std::string&) { return std::string("matplotlib is missing"); };
+  req.out_dir = dir + "/failed";
+  EXPECT_THAT(read_file(write_report(r, req).report_md), HasSubstr("**Figures are missing**: matplotlib is missing"));
+  req.draw_figures = nullptr;
+  req.out_dir = dir + "/none";
+  const ReportOutput none = write_report(r, req);
+  EXPECT_THAT(none.figures_problem, HasSubstr("no figure drawer"));
+  EXPECT_TRUE(fs::exists(dir + "/none/figures.json"));
 }
 
 TEST(ExperimentRunner, ReportOfAnUnfinishedExperimentSaysSo) {

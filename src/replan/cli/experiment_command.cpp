@@ -9,6 +9,7 @@
 
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
+#include "replan/cli/figures.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/csv_export.hpp"
@@ -35,8 +36,9 @@ const char* kExperimentHelp =
     "      --oracle also computes the exact optimum of every query and world (suboptimality\n"
     "      in the report; after each run, outside the timed planning)\n"
     "  replan experiment report RESULTS.sqlite --out DIR [--no-figures] [--python EXE]\n"
-    "                            [--figures-script FILE] [--formats png,svg,pdf]\n"
-    "      DIR/report.md, Table I per budget (table-*.md, table-*.tex), figures/*.png|svg|pdf\n"
+    "                            [--figures-script FILE] [--formats png,svg,pdf] [--quiet]\n"
+    "      DIR/report.md, Table I per budget (table-*.md, table-*.tex), figures/*.png (and\n"
+    "      the vector copies --formats asks for: svg, pdf; slower)\n"
     "  replan experiment merge --out MERGED.sqlite SHARD.sqlite...\n"
     "      combine shard databases of one experiment\n"
     "  replan experiment export RESULTS.sqlite --csv DIR\n"
@@ -96,21 +98,8 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-std::string find_figures_script(const std::optional<std::string>& given) {
-  if (given) return *given;
-  if (const char* env = std::getenv("REPLAN_FIGURES_SCRIPT")) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const fs::path& candidate : {exe.parent_path() / "../../scripts/figures.py",
-                                     exe.parent_path() / "../share/replan/figures.py"})
-      if (fs::exists(candidate)) return fs::weakly_canonical(candidate).string();
-  }
-  return "";
-}
-
 int report(const std::vector<std::string>& argv) {
-  Args a("experiment report", argv, {"out", "python", "figures-script", "formats"}, {"help", "no-figures"});
+  Args a("experiment report", argv, {"out", "python", "figures-script", "formats"}, {"help", "no-figures", "quiet"});
   if (a.has("help")) {
     std::cout << kExperimentHelp;
     return 0;
@@ -120,7 +109,6 @@ int report(const std::vector<std::string>& argv) {
   ex::ReportRequest req;
   req.out_dir = a.require("out");
   req.figures = !a.has("no-figures");
-  if (auto p = a.get("python")) req.python = *p;
   if (auto f = a.get("formats")) {
     req.formats.clear();
     std::stringstream list(*f);
@@ -135,7 +123,9 @@ int report(const std::vector<std::string>& argv) {
       req.formats.insert(req.formats.begin(), "png");
     }
   }
-  req.figures_script = find_figures_script(a.get("figures-script"));
+  if (!a.has("quiet")) req.progress = &std::cerr;
+  req.draw_figures = figure_drawer(a.get("python").value_or("/usr/bin/python3"),
+                                   find_figures_script(a.get("figures-script")), req.formats, req.progress);
   const ex::Results results = ex::load_results(a.positional()[0]);
   const ex::ReportOutput out = ex::write_report(results, req);
   for (std::size_t b = 0; b < results.budgets.size(); ++b)

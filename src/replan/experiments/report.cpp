@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <set>
 #include <sstream>
 
-#include <sys/wait.h>
-
 #include "replan/core/atomic_file.hpp"
+#include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/database.hpp"
 
@@ -423,10 +422,9 @@ std::string set_worlds_markdown(const Results& r, int budget) {
 
 }  // namespace
 
-nlohmann::json figure_data(const Results& r, const std::vector<std::string>& formats) {
+nlohmann::json figure_data(const Results& r) {
   nlohmann::json j;
   j["experiment"] = r.name;
-  j["formats"] = formats;
   auto planners = nlohmann::json::array();
   for (const auto& p : r.planners) planners.push_back(p.label);
   j["planners"] = planners;
@@ -601,42 +599,26 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     write_file_atomically((fs::path(req.out_dir) / name).string(), text);
     out.files.push_back(name);
   };
+  const Stopwatch watch;
+  auto step = [&](const std::string& what) {
+    if (req.progress)
+      *req.progress << "report: " << what << " (elapsed " << fmt("%.1f", watch.seconds()) << " s)\n" << std::flush;
+  };
 
   // Figures first, so the report can say which exist.
   std::set<std::string> drawn;
   nlohmann::json figs;
   if (req.figures) {
-    figs = figure_data(r, req.formats);
+    step("figure data");
+    figs = figure_data(r);
     write("figures.json", figs.dump() + "\n");
+    step("drawing " + std::to_string(figs["figures"].size()) + " figures");
     const fs::path fig_dir = fs::path(req.out_dir) / "figures";
     fs::create_directories(fig_dir, ec);
-    if (req.figures_script.empty() || !fs::exists(req.figures_script)) {
-      out.figures_problem = "the figure script (scripts/figures.py) was not found";
-    } else {
-      const fs::path log = fig_dir / "figures.log";
-      auto quote = [](const std::string& s) {
-        std::string q = "'";
-        for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-        return q + "'";
-      };
-      const std::string cmd = quote(req.python) + " " + quote(req.figures_script) + " " +
-                              quote((fs::path(req.out_dir) / "figures.json").string()) + " " +
-                              quote(fig_dir.string()) + " > " + quote(log.string()) + " 2>&1";
-      const int status = std::system(cmd.c_str());
-      if (status != 0) {
-        std::string tail;
-        try {
-          tail = read_file(log.string());
-        } catch (const Error&) {
-        }
-        // The last line of the script's output says what went wrong.
-        while (!tail.empty() && tail.back() == '\n') tail.pop_back();
-        if (const auto nl = tail.rfind('\n'); nl != std::string::npos) tail = tail.substr(nl + 1);
-        out.figures_problem = "'" + req.python + " " + req.figures_script + "' failed (exit " +
-                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                              "; is python3-matplotlib installed? see figures/figures.log): " + tail;
-      }
-    }
+    if (!req.draw_figures)
+      out.figures_problem = "no figure drawer was given (figure data in figures.json)";
+    else
+      out.figures_problem = req.draw_figures((fs::path(req.out_dir) / "figures.json").string(), fig_dir.string());
     for (const auto& f : figs["figures"]) {
       const std::string base = f["file"].get<std::string>();
       if (fs::exists(fig_dir / (base + ".png"))) {
@@ -648,6 +630,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     out.figures_problem = "figures were turned off (--no-figures)";
   }
 
+  step("tables of " + std::to_string(r.budgets.size()) + " budgets");
   std::ostringstream md;
   md << "# Experiment report: " << r.name << "\n\n";
   if (!r.description.empty()) md << r.description << "\n\n";
@@ -751,6 +734,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
      << (r.file_text.empty() || r.file_text.back() == '\n' ? "" : "\n") << "```\n";
   write("report.md", md.str());
   out.report_md = (fs::path(req.out_dir) / "report.md").string();
+  step("done");
   return out;
 }
 

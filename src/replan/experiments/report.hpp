@@ -1,8 +1,10 @@
 #pragma once
 // The report of a results database, rebuilt from the database alone: the seed paper's Table I
 // per budget (Markdown and LaTeX/booktabs, best value in bold), a timing table, the figures
-// (drawn by scripts/figures.py with matplotlib from a JSON file of figure data written here)
-// and report.md linking everything with the configuration and version.
+// (figure data written here as JSON; the caller draws them, e.g. with scripts/figures.py) and
+// report.md linking everything with the configuration and version.
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -12,12 +14,17 @@
 
 namespace replan::experiments {
 
+// Draws every figure of the figure data file `figures_json` into `figure_dir` as
+// <file>.<format> for the request's formats; returns "" when drawn, else why not. The library
+// starts no processes: the caller (the CLI) supplies this.
+using FigureDrawer = std::function<std::string(const std::string& figures_json, const std::string& figure_dir)>;
+
 struct ReportRequest {
   std::string out_dir;
-  bool figures = true;
-  std::string python = "/usr/bin/python3";
-  std::string figures_script;  // scripts/figures.py; "" = figures off
-  std::vector<std::string> formats{"png", "svg", "pdf"};
+  bool figures = true;          // false: no figure data and no figures
+  FigureDrawer draw_figures;    // empty: figure data only
+  std::vector<std::string> formats{"png"};  // png first: report.md shows the PNGs
+  std::ostream* progress = nullptr;          // one line per step of the report (nullptr: none)
 };
 
 struct ReportOutput {
@@ -31,7 +38,7 @@ ReportOutput write_report(const Results& results, const ReportRequest& request);
 // Pieces, for tests: the Table I of one budget as Markdown and as LaTeX, and the figure data.
 std::string table_markdown(const Results& r, int budget);
 std::string table_latex(const Results& r, int budget);
-nlohmann::json figure_data(const Results& r, const std::vector<std::string>& formats);
+nlohmann::json figure_data(const Results& r);
 
 // "1 ms", "0.1 ms", "50 ms", "2 s".
 std::string budget_text(double seconds);
