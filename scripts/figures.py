@@ -37,6 +37,7 @@ from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
 FORMATS = ("png", "svg", "pdf")
+DATA = {}  # the figure data; main() loads it before the workers fork
 UNSENSED = "#c8c8c8"
 OBSTACLE = "#303030"
 TRAVELLED = "#1a9641"
@@ -295,8 +296,6 @@ def main(argv):
     print("%d figures in %s" % (len(figures), args.out))
     return 0
 
-
-DATA = {}
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv))

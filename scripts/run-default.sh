@@ -2,7 +2,8 @@
 # The main job: the default experiment (experiments/default.toml) into a fresh results
 # database, then the report (Table I per budget in Markdown and LaTeX, figures, report.md).
 # Usage: run-default.sh REPLAN_BINARY OUTPUT_DIR
-#   env: EXPERIMENT=FILE.toml, JOBS_EXPERIMENT=N, ORACLE=0 (skip the exact optima: no suboptimality)
+#   env: EXPERIMENT=FILE.toml, JOBS_EXPERIMENT=N, ORACLE=0 (skip the exact optima: no suboptimality),
+#        FORMATS=png,svg,pdf (vector copies of the figures too; slower)
 set -euo pipefail
 replan=${1:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
 out=${2:?usage: run-default.sh REPLAN_BINARY OUTPUT_DIR}
@@ -17,6 +18,6 @@ rm -f "$db" "$db-wal" "$db-shm"   # a fresh run each time (re-run the command by
 
 "$replan" experiment run "$experiment" --db "$db" --jobs "$jobs" "${oracle[@]}"
 echo
-"$replan" experiment report "$db" --out "$out"
+"$replan" experiment report "$db" --out "$out" --formats "${FORMATS:-png}"
 echo
 echo "report: $out/report.md (tables table-*.md / table-*.tex, figures in $out/figures/); results database: $db"

@@ -21,12 +21,13 @@ gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 
 # The installed package works for another project: install into a scratch prefix, build
-# examples/ against it with find_package(replan), run the example. (Not under sanitizers: the
-# example is built without them.)
+# examples/ against it with find_package(replan), run the example; the installed CLI uses the
+# installed figure script. (Not under sanitizers: the example is built without them.)
 if(NOT REPLAN_SANITIZE)
   add_test(NAME install.consumer_builds_and_runs
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
+                   -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/experiment_tiny.toml
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 endif()

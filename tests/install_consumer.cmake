@@ -1,5 +1,6 @@
 # Installs the build in BUILD_DIR into WORK_DIR/prefix, configures and builds EXAMPLES_DIR
-# against it, and runs the example; any failing step fails the test.
+# against it, and runs the example; the installed CLI finds the installed figure script. Any
+# failing step fails the test.
 file(REMOVE_RECURSE ${WORK_DIR})
 include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
@@ -7,3 +8,15 @@ step(${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE
      -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
 step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step(${WORK_DIR}/build/plan_one_query)
+
+# One run of EXPERIMENT and its report with a stand-in python (echo), which writes the command
+# it was given, the figure script first, into figures.log.
+set(cli ${WORK_DIR}/prefix/bin/replan)
+step(${cli} experiment run ${EXPERIMENT} --db ${WORK_DIR}/one.sqlite --shard 1/32 --quiet)
+step(${CMAKE_COMMAND} -E env --unset=REPLAN_FIGURES_SCRIPT
+     ${cli} experiment report ${WORK_DIR}/one.sqlite --out ${WORK_DIR}/report --python /bin/echo --quiet)
+file(READ ${WORK_DIR}/report/figures/figures.log log)
+string(FIND "${log}" "/share/replan/figures.py " installed)
+if(installed EQUAL -1)
+  message(FATAL_ERROR "the installed CLI did not run the installed figures.py: ${log}")
+endif()

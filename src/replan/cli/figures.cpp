@@ -37,7 +37,7 @@ std::vector<fs::path> default_locations() {
 
 std::string find_figures_script(const std::optional<std::string>& given) {
   if (given) return *given;
-  if (const char* env = std::getenv("REPLAN_FIGURES_SCRIPT")) return env;
+  if (const char* env = std::getenv("REPLAN_FIGURES_SCRIPT"); env != nullptr && *env != '\0') return env;
   for (const fs::path& candidate : default_locations())
     if (fs::exists(candidate)) return fs::weakly_canonical(candidate).string();
   return "";
