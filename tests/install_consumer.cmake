@@ -1,5 +1,6 @@
 # Installs the build in BUILD_DIR into WORK_DIR/prefix, configures and builds EXAMPLES_DIR
-# against it, and runs the example; any failing step fails the test.
+# against it, and runs the example; the installed CLI finds the installed figure script. Any
+# failing step fails the test.
 file(REMOVE_RECURSE ${WORK_DIR})
 include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
@@ -14,3 +15,15 @@ step(${WORK_DIR}/build/custom_checker)
 step(${WORK_DIR}/build/arm_plan ${WORK_DIR}/prefix/share/replan/robots/fr3/fr3.urdf
      ${WORK_DIR}/prefix/share/replan/robots/fr3/fr3.srdf ${EXAMPLES_DIR}/../tests/data/mbm_fr3/post/scene0001.yaml
      ${EXAMPLES_DIR}/../tests/data/mbm_fr3/post/request0001.yaml)
+
+# One run of EXPERIMENT and its report with a stand-in python (echo), which writes the command
+# it was given, the figure script first, into figures.log.
+set(cli ${WORK_DIR}/prefix/bin/replan)
+step(${cli} experiment run ${EXPERIMENT} --db ${WORK_DIR}/one.sqlite --shard 1/32 --quiet)
+step(${CMAKE_COMMAND} -E env --unset=REPLAN_FIGURES_SCRIPT
+     ${cli} experiment report ${WORK_DIR}/one.sqlite --out ${WORK_DIR}/report --python /bin/echo --quiet)
+file(READ ${WORK_DIR}/report/figures/figures.log log)
+string(FIND "${log}" "/share/replan/figures.py " installed)
+if(installed EQUAL -1)
+  message(FATAL_ERROR "the installed CLI did not run the installed figures.py: ${log}")
+endif()
