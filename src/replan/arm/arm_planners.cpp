@@ -26,68 +26,92 @@ class Wrapped final : public ArmPlanner {
   Planner planner_;
 };
 
-const ParamSpec kMaxIterations{"max_iterations", 0, 0, 1e15, true,
-                               "stop after this many samples (0 = only the time budget)"};
-const ParamSpec kRange{"range", kArmRange, 1e-9, 1e9, false, "longest edge added by one extension step (rad)"};
-const ParamSpec kBalance{"balance_ratio", 2.0, 1.0, 1e9, false,
-                         "grow the smaller tree while the tree sizes differ by more than this factor"};
-const ParamSpec kPasses{"smoothing_passes", 2, 0, 64, true, "corner-cutting passes after shortcutting"};
-const ParamSpec kCut{"cut_fraction", 0.25, 1e-6, 0.5, false,
-                     "how far along its two segments each smoothing pass cuts a corner"};
+// The 2D tables with the arm's defaults.
+const ParamTable<RrtConnectParams>& arm_rrt_connect() {
+  static const ParamTable<RrtConnectParams> t =
+      rrt_connect_table().with_defaults([](RrtConnectParams& p) { p.range = kArmRange; });
+  return t;
+}
+const ParamTable<RrtConnectParams>& arm_rrt_connect_smoothed() {
+  static const ParamTable<RrtConnectParams> t =
+      rrt_connect_smoothed_table().with_defaults([](RrtConnectParams& p) { p.range = kArmRange; });
+  return t;
+}
+const ParamTable<RrtStarParams>& arm_rrt_star() {
+  // 1.001 (the 2D default rewire factor) makes k = 795 ln n in 7-D: every vertex, O(n^2) checks.
+  static const ParamTable<RrtStarParams> t = rrt_star_table()
+                                                 .with_defaults([](RrtStarParams& p) {
+                                                   p.range = kArmRange;
+                                                   p.rewire_factor = kArmRewireFactor;
+                                                   p.informed = true;
+                                                 })
+                                                 .with_range("rewire_factor", 1e-4, 1e3);
+  return t;
+}
+const ParamTable<EitStarParams>& arm_eit_star() {
+  // The arm's checker reports its own motion effort.
+  static const ParamTable<EitStarParams> t = eit_star_table().without("effort_resolution");
+  return t;
+}
+const ParamTable<AorrtcParams>& arm_aorrtc() {
+  static const ParamTable<AorrtcParams> t =
+      aorrtc_table().with_defaults([](AorrtcParams& p) { p.range = kArmRange; });
+  return t;
+}
 
-std::vector<PlannerSpec> build_catalog() {
-  const EitStarParams e;
-  const AorrtcParams a;
-  return {
-      {"rrt-connect", "RRT-Connect", "bidirectional RRT, first path", {kRange, kBalance, kMaxIterations}},
-      {"rrt-connect-smoothed", "RRT-Connect (smoothed)", "RRT-Connect, then shortcutting and corner cutting",
-       {kRange, kBalance, kPasses, kCut, kMaxIterations}},
-      {"rrt-star", "RRT*", "RRT with choose-parent and rewiring; anytime",
-       {kRange,
-        // 1.001 (the 2D default) makes k = 795 ln n in 7-D: every vertex, O(n^2) checks.
-        {"rewire_factor", kArmRewireFactor, 1e-4, 1e3, false, "f in k = ceil(f * 2^(d+1) e (1 + 1/d) * ln n)"},
-        {"goal_bias", RrtStarParams{}.goal_bias, 0, 1, false, "probability that a sample is the goal"},
-        {"informed", 1, 0, 1, true, "1 = sample the informed set of the best solution"},
-        kMaxIterations}},
-      {"eit-star", "EIT*", "effort informed trees; anytime",
-       {{"batch_size", double(e.batch_size), 1, 1e7, true, "informed samples added per batch"},
-        {"radius_factor", e.radius_factor, 1e-3, 1e3, false, "f in k = ceil(f * (e + e/d) * ln n)"},
-        {"repair_factor", e.repair_factor, 1.0, 100, false, "growth of the sparse checks per edge after a repair"},
-        {"initial_sparse_checks", double(e.initial_sparse_checks), 1, 1e6, true,
-         "points per edge the reverse search checks before any repair"},
-        kMaxIterations}},
-      {"aorrtc", "AORRTC", "asymptotically optimal RRT-Connect; anytime, time-bounded",
-       {kRange, kBalance,
-        {"cost_resamples", double(a.cost_resamples), 0, 1e7, true, "most cheaper-parent retries after each extension"},
-        kPasses, kCut, kMaxIterations}},
+using ArmFactory = std::unique_ptr<ArmPlanner> (*)(const ParamValues& resolved);
+struct ArmEntry {
+  PlannerSpec spec;
+  ArmFactory make;
+};
+
+template <class Planner, auto Table>
+std::unique_ptr<ArmPlanner> make_wrapped(const ParamValues& v) {
+  return std::make_unique<Wrapped<Planner>>(Table().make(v));
+}
+
+template <class Planner, auto Table>
+ArmEntry arm_entry(const char* name, const char* display_name, const char* summary) {
+  return {{name, display_name, summary, Table().specs()}, make_wrapped<Planner, Table>};
+}
+
+const std::vector<ArmEntry>& arm_entries() {
+  static const std::vector<ArmEntry> entries{
+      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect>("rrt-connect", "RRT-Connect", "bidirectional RRT, first path"),
+      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect_smoothed>("rrt-connect-smoothed", "RRT-Connect (smoothed)",
+                                                      "RRT-Connect, then shortcutting and corner cutting"),
+      arm_entry<RrtStar<kArmDof, ArmChecker7>, arm_rrt_star>("rrt-star", "RRT*", "RRT with choose-parent and rewiring; anytime"),
+      arm_entry<EitStar<kArmDof, ArmChecker7>, arm_eit_star>("eit-star", "EIT*", "effort informed trees; anytime"),
+      arm_entry<Aorrtc<kArmDof, ArmChecker7>, arm_aorrtc>("aorrtc", "AORRTC", "asymptotically optimal RRT-Connect; anytime, time-bounded"),
   };
+  return entries;
+}
+
+const ArmEntry& find_arm_entry(const std::string& name) {
+  std::string known;
+  for (const ArmEntry& e : arm_entries()) {
+    if (e.spec.name == name) return e;
+    known += (known.empty() ? "" : ", ") + e.spec.name;
+  }
+  throw Error("unknown arm planner '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace
 
 const std::vector<PlannerSpec>& arm_planner_catalog() {
-  static const std::vector<PlannerSpec> catalog = build_catalog();
+  static const std::vector<PlannerSpec> catalog = [] {
+    std::vector<PlannerSpec> specs;
+    for (const ArmEntry& e : arm_entries()) specs.push_back(e.spec);
+    return specs;
+  }();
   return catalog;
 }
 
-const PlannerSpec& find_arm_planner(const std::string& name) {
-  std::string known;
-  for (const PlannerSpec& s : arm_planner_catalog()) {
-    if (s.name == name) return s;
-    known += (known.empty() ? "" : ", ") + s.name;
-  }
-  throw Error("unknown arm planner '" + name + "' (known: " + known + ")");
-}
+const PlannerSpec& find_arm_planner(const std::string& name) { return find_arm_entry(name).spec; }
 
 std::unique_ptr<ArmPlanner> make_arm_planner(const std::string& name, const ParamValues& overrides) {
-  const PlannerSpec& spec = find_arm_planner(name);
-  const ParamValues v = resolve_params(spec, overrides);
-  if (name == "rrt-connect" || name == "rrt-connect-smoothed")
-    return std::make_unique<Wrapped<RrtConnect<kArmDof, ArmChecker7>>>(
-        rrt_connect_params(v, name == "rrt-connect-smoothed"));
-  if (name == "rrt-star") return std::make_unique<Wrapped<RrtStar<kArmDof, ArmChecker7>>>(rrt_star_params(v));
-  if (name == "eit-star") return std::make_unique<Wrapped<EitStar<kArmDof, ArmChecker7>>>(eit_star_params(v));
-  return std::make_unique<Wrapped<Aorrtc<kArmDof, ArmChecker7>>>(aorrtc_params(v));
+  const ArmEntry& e = find_arm_entry(name);
+  return e.make(resolve_params(e.spec, overrides));
 }
 
 Problem<kArmDof> arm_problem(const ArmChecker7& checker, const std::vector<double>& start,

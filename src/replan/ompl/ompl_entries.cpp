@@ -52,32 +52,32 @@ using MakeOmpl = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
 constexpr const char* kExact = "exact_motion_check";
 constexpr const char* kResolution = "discrete_resolution";
 
-ParamSpec flag(const char* name, bool def, const char* doc) { return {name, def ? 1.0 : 0.0, 0, 1, true, doc}; }
+ParamSpec flag(const char* name, bool def, const char* doc) { return {name, def ? 1.0 : 0.0, 0, 1, ParamType::boolean, doc}; }
 
 std::vector<ParamSpec> common_params() {
   return {
-      {kExact, 1, 0, 1, true,
+      {kExact, 1, 0, 1, ParamType::boolean,
        "1 = replan's exact segment test as OMPL's motion validator; 0 = OMPL's default "
        "DiscreteMotionValidator (states at discrete_resolution), which can miss obstacles: "
        "replan's check then rejects such paths (invalid_path)"},
-      {kResolution, 0.01, 1e-6, 1, false,
+      {kResolution, 0.01, 1e-6, 1, ParamType::real,
        "with exact_motion_check = 0: OMPL's state validity checking resolution, a fraction of "
        "the space's extent (OMPL's default 0.01)"},
   };
 }
 
 ParamSpec range_param() {
-  return {"range", 0, 0, 1e9, false,
+  return {"range", 0, 0, 1e9, ParamType::real,
           "longest edge of one extension (0 = OMPL's default: 0.2 x the space's longest extent)"};
 }
-ParamSpec goal_bias_param() { return {"goal_bias", 0.05, 0, 1, false, "probability of sampling the goal"}; }
+ParamSpec goal_bias_param() { return {"goal_bias", 0.05, 0, 1, ParamType::real, "probability of sampling the goal"}; }
 ParamSpec rewire_param(double def) {
-  return {"rewire_factor", def, 1e-6, 1e6, false,
+  return {"rewire_factor", def, 1e-6, 1e6, ParamType::real,
           "scales the number (k-nearest) or radius of neighbours relative to the RGG minimum"};
 }
 ParamSpec k_nearest_param() { return flag("use_k_nearest", true, "1 = k nearest neighbours, 0 = a radius"); }
 ParamSpec attempts_param() {
-  return {"number_sampling_attempts", 100, 1, 1e9, true,
+  return {"number_sampling_attempts", 100, 1, 1e9, ParamType::integer,
           "samples tried per iteration when rejecting samples (informed / rejection sampling)"};
 }
 
@@ -85,7 +85,7 @@ std::vector<ParamSpec> rrt_star_params(bool informed) {
   std::vector<ParamSpec> p{range_param(), goal_bias_param(), rewire_param(1.1), k_nearest_param(),
                            flag("delay_collision_checking", true,
                                 "check the edges of neighbours in order of cost, only until one is valid"),
-                           {"prune_threshold", 0.05, 0, 1, false,
+                           {"prune_threshold", 0.05, 0, 1, ParamType::real,
                             "fractional cost improvement that triggers pruning the tree"},
                            attempts_param()};
   if (!informed) {
@@ -100,10 +100,10 @@ std::vector<ParamSpec> rrt_star_params(bool informed) {
 
 std::vector<ParamSpec> rrtx_params() {
   return {range_param(), goal_bias_param(), rewire_param(1.1), k_nearest_param(),
-          {"epsilon", 0, 0, 1e9, false, "consistency threshold: rewire when a cost improves by more"},
+          {"epsilon", 0, 0, 1e9, ParamType::real, "consistency threshold: rewire when a cost improves by more"},
           flag("update_children", true, "propagate a cost change to the children"),
-          {"rejection_variant", 0, 0, 3, true, "sample rejection variant (0 = none; 1-3 as in OMPL)"},
-          {"rejection_variant_alpha", 1, 0, 1e9, false, "alpha of the rejection variant"},
+          {"rejection_variant", 0, 0, 3, ParamType::integer, "sample rejection variant (0 = none; 1-3 as in OMPL)"},
+          {"rejection_variant_alpha", 1, 0, 1e9, ParamType::real, "alpha of the rejection variant"},
           flag("informed_sampling", false, "sample only the informed set of the solution"),
           flag("sample_rejection", false, "reject samples that cannot improve the solution"),
           attempts_param()};
@@ -111,10 +111,10 @@ std::vector<ParamSpec> rrtx_params() {
 
 std::vector<ParamSpec> bit_star_params() {
   return {rewire_param(1.1),
-          {"samples_per_batch", 100, 1, 1e9, true, "samples added per batch"},
+          {"samples_per_batch", 100, 1, 1e9, ParamType::integer, "samples added per batch"},
           k_nearest_param(),
           flag("use_graph_pruning", true, "prune samples and vertices that cannot improve the solution"),
-          {"prune_threshold_as_fractional_cost_change", 0.05, 0, 1, false,
+          {"prune_threshold_as_fractional_cost_change", 0.05, 0, 1, ParamType::real,
            "fractional cost improvement that triggers pruning"},
           flag("use_just_in_time_sampling", false, "sample only as far as the search needs"),
           flag("drop_unconnected_samples_on_prune", false, "drop unconnected samples when pruning"),
@@ -124,15 +124,15 @@ std::vector<ParamSpec> bit_star_params() {
 
 std::vector<ParamSpec> abit_star_params() {
   auto p = bit_star_params();
-  p.push_back({"initial_inflation_factor", 1e6, 1, 1e300, false, "initial heuristic inflation"});
-  p.push_back({"inflation_scaling_parameter", 10, 1e-12, 1e300, false, "how fast the inflation decays with batches"});
-  p.push_back({"truncation_scaling_parameter", 5, 1e-12, 1e300, false, "how fast the truncation decays with batches"});
+  p.push_back({"initial_inflation_factor", 1e6, 1, 1e300, ParamType::real, "initial heuristic inflation"});
+  p.push_back({"inflation_scaling_parameter", 10, 1e-12, 1e300, ParamType::real, "how fast the inflation decays with batches"});
+  p.push_back({"truncation_scaling_parameter", 5, 1e-12, 1e300, ParamType::real, "how fast the truncation decays with batches"});
   return p;
 }
 
 std::vector<ParamSpec> ait_star_params() {
   return {rewire_param(1.0),
-          {"samples_per_batch", 100, 1, 1e9, true, "samples added per batch"},
+          {"samples_per_batch", 100, 1, 1e9, ParamType::integer, "samples added per batch"},
           k_nearest_param(),
           flag("use_graph_pruning", true, "prune samples and vertices that cannot improve the solution"),
           flag("find_approximate_solutions", true,
@@ -176,7 +176,7 @@ const std::vector<OmplKind>& kinds() {
 
 std::string param_text(const ParamSpec& spec, double v) {
   char buf[64];
-  if (spec.integer) std::snprintf(buf, sizeof buf, "%.0f", v);
+  if (spec.type != ParamType::real) std::snprintf(buf, sizeof buf, "%.0f", v);
   else std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }

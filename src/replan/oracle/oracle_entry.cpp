@@ -37,26 +37,31 @@ class OraclePlanner2D final : public QueryPlanner2D {
 
 }  // namespace
 
+namespace {
+
+const ParamTable<OracleOptions>& oracle_table() {
+  static const ParamTable<OracleOptions> t =
+      ParamTable<OracleOptions>()
+          .add<&OracleOptions::tolerance>("tolerance", 1e-9, 0.1,
+                                          "refine arcs until (upper - lower) <= tolerance * lower for the query's cost")
+          .add<&OracleOptions::clearance>("clearance", 1e-15, 1e-4,
+                                          "clearance of the returned path from the obstacles, relative to the bounds' "
+                                          "larger side (obstacles are closed: touching is a collision)")
+          .add<&OracleOptions::max_refinements>("max_refinements", 0, 64,
+                                                "refinement rounds before accepting a gap above the tolerance");
+  return t;
+}
+
+}  // namespace
+
 std::vector<PlannerEntry> oracle_entries() {
   return {
       {{"oracle", "Oracle (exact optimum)",
         "shortest path of each query by visibility graph, arcs bounded by inscribed and "
         "circumscribed polygons; ignores the budget",
-        {
-            {"tolerance", 1e-4, 1e-9, 0.1, false,
-             "refine arcs until (upper - lower) <= tolerance * lower for the query's cost"},
-            {"clearance", 1e-9, 1e-15, 1e-4, false,
-             "clearance of the returned path from the obstacles, relative to the bounds' "
-             "larger side (obstacles are closed: touching is a collision)"},
-            {"max_refinements", 16, 0, 64, true,
-             "refinement rounds before accepting a gap above the tolerance"},
-        }},
+        oracle_table().specs()},
        [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-         OracleOptions o;
-         o.tolerance = v.at("tolerance");
-         o.clearance = v.at("clearance");
-         o.max_refinements = static_cast<int>(v.at("max_refinements"));
-         return std::make_unique<OraclePlanner2D>(o);
+         return std::make_unique<OraclePlanner2D>(oracle_table().make(v));
        }},
   };
 }

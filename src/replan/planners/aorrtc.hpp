@@ -37,8 +37,11 @@ template <int D, MotionValidator<D> Checker>
 class Aorrtc {
  public:
   explicit Aorrtc(AorrtcParams params = {})
-      : params_(params), connect_(RrtConnectParams{params.range, params.balance_ratio, true,
-                                                   params.simplifier, params.max_iterations}) {}
+      : params_(params), connect_(RrtConnectParams{.range = params.range,
+                                                   .balance_ratio = params.balance_ratio,
+                                                   .simplify = true,
+                                                   .simplifier = params.simplifier,
+                                                   .max_iterations = params.max_iterations}) {}
   const AorrtcParams& params() const { return params_; }
 
   PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,

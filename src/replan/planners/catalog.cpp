@@ -49,6 +49,18 @@ const PlannerSpec& find_planner(const std::string& name) {
   throw Error("unknown planner '" + name + "' (known:" + known.str() + ")");
 }
 
+void check_param_value(const std::string& planner, const ParamSpec& spec, double value) {
+  const bool whole = spec.type != ParamType::real;
+  if (std::isfinite(value) && value >= spec.min_value && value <= spec.max_value &&
+      (!whole || value == std::floor(value)))
+    return;
+  std::ostringstream ss;
+  ss << "planner '" << planner << "': parameter '" << spec.name << "' = " << value
+     << " is out of range: must be " << (whole ? "an integer " : "") << "in [" << spec.min_value
+     << ", " << spec.max_value << "]";
+  throw Error(ss.str());
+}
+
 ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides) {
   ParamValues values;
   for (const auto& p : spec.params) values[p.name] = p.default_value;
@@ -62,14 +74,7 @@ ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides
       throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" +
                   known.str() + ")");
     }
-    if (!std::isfinite(value) || value < found->min_value || value > found->max_value ||
-        (found->integer && value != std::floor(value))) {
-      std::ostringstream ss;
-      ss << "planner '" << spec.name << "': parameter '" << name << "' = " << value
-         << " is out of range: must be " << (found->integer ? "an integer " : "") << "in ["
-         << found->min_value << ", " << found->max_value << "]";
-      throw Error(ss.str());
-    }
+    check_param_value(spec.name, *found, value);
     values[name] = value;
   }
   return values;

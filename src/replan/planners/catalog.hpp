@@ -3,7 +3,6 @@
 // line, the paper's display names, and every parameter with its default and meaning. A
 // planner is instantiated from here with checked parameter values; the query-level call is
 // virtual (one call per query), the planner's inner loops are templates with no virtual calls.
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,18 +10,10 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
 #include "replan/environments/sensed_view.hpp"
+#include "replan/planners/param_table.hpp"
 #include "replan/planners/problem.hpp"
 
 namespace replan {
-
-struct ParamSpec {
-  std::string name;
-  double default_value;
-  double min_value;
-  double max_value;
-  bool integer;
-  std::string doc;
-};
 
 struct PlannerSpec {
   std::string name;          // command-line name, e.g. "rrt-connect-smoothed"
@@ -30,8 +21,6 @@ struct PlannerSpec {
   std::string summary;
   std::vector<ParamSpec> params;
 };
-
-using ParamValues = std::map<std::string, double>;
 
 // Plans one query in a 2D sensed view.
 class QueryPlanner2D {
