@@ -12,6 +12,7 @@ namespace {
 
 using testing_cli::read_json;
 using testing_cli::run_cli;
+using testing_cli::run_cli_stderr;
 using testing_cli::scratch_dir;
 
 const std::string kData = std::string(REPLAN_SOURCE_DIR) + "/tests/data/";
@@ -103,6 +104,30 @@ TEST(ArmCli, ExperimentResumesAndReportsThePlannersSideBySide) {
                              (dir / "e.db").string() + "' --report '" + (dir / "o.md").string() + "'");
   EXPECT_EQ(other.status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.md"));
+}
+
+// The replanning parameters and every arm planner's parameters come from their tables.
+TEST(ArmCli, ParamsListsTheReplanningAndThePlannerParameters) {
+  const auto r = run_cli("arm params");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("control_period = 0.02\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("evade = true\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  rrt-star  (RRT*): "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("      rewire_factor = 0.01  "), std::string::npos) << "the arm's default" << r.out;
+  EXPECT_NE(r.out.find("      max_iterations = 0  stop after"), std::string::npos) << r.out;
+}
+
+TEST(ArmCli, ExperimentPlannerParametersAreCheckedWhereWritten) {
+  const auto dir = scratch_dir();
+  std::ofstream(dir / "p.toml") << "scenarios = [\"box-crossing\"]\nseeds = { count = 1 }\n[[planners]]\n"
+                                   "name = \"eit-star\"\nparams = { batch_size = 2.5 }\n";
+  const auto r = run_cli_stderr("arm experiment '" + (dir / "p.toml").string() + "' --max-runs 0 --db '" +
+                                (dir / "p.db").string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("line 5: key 'planners[0].params.batch_size': planner 'eit-star': parameter 'batch_size' = "
+                       "2.5 is out of range: must be an integer"),
+            std::string::npos)
+      << r.out;
 }
 
 }  // namespace

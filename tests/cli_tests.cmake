@@ -131,6 +131,12 @@ replan_cli_error(arm_bad_scenario_field
                  arm demo --scenario ${REPLAN_TEST_DATA}/arm_bad_scenario.yaml)
 replan_cli_error(arm_unknown_replanning_param "^replan: error: --set: unknown replanning parameter 'period'"
                  arm demo --set period=0.01)
+replan_cli_error(arm_param_not_assignment "^replan: error: arm demo: option '--param': 'range' is not NAME=VALUE$"
+                 arm demo --param range)
+replan_cli_error(arm_set_not_number "^replan: error: option '--set control_period': 'fast' is not a number$"
+                 arm demo --set control_period=fast)
+replan_cli_error(arm_param_not_integer "^replan: error: planner 'eit-star': parameter 'batch_size' = 2\\.5 is out of range: must be an integer"
+                 arm demo --planner eit-star --param batch_size=2.5)
 replan_cli_error(arm_unknown_planner "unknown arm planner|no-such-planner"
                  arm demo --planner no-such-planner)
 replan_cli_error(arm_experiment_unknown_planner

@@ -39,13 +39,13 @@ void parse_planner(const TomlReader& r, const toml::table& t, const std::string&
   p.name = r.string(*name, key + ".name");
   p.label = p.name;
   if (const toml::node* l = t.get("label")) p.label = r.string(*l, key + ".label");
-  if (const toml::node* params = t.get("params"))
-    for (const auto& [k, v] : r.table(*params, key + ".params")) p.params[std::string(k.str())] = r.number(v, key + ".params." + std::string(k.str()));
+  const PlannerSpec* spec = nullptr;
   try {
-    (void)make_arm_planner(p.name, p.params);
+    spec = &find_arm_planner(p.name);
   } catch (const Error& e) {
     r.fail(t, key, e.what());
   }
+  if (const toml::node* params = t.get("params")) p.params = r.planner_params(*params, key + ".params", *spec);
   for (const ArmExperimentPlanner& other : c.planners)
     if (other.label == p.label) r.fail(t, key + ".label", "'" + p.label + "' is used twice (give each a label)");
   c.planners.push_back(std::move(p));

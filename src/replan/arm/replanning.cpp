@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "replan/collision/point_cloud.hpp"
 #include "replan/core/deadline.hpp"
@@ -177,49 +178,51 @@ void check_params(const ArmReplanningParams& p) {
 
 namespace {
 
-struct NumericField {
-  const char* name;
-  double ArmReplanningParams::*member;
-};
-constexpr NumericField kNumericFields[] = {
-    {"control_period", &ArmReplanningParams::control_period},
-    {"planning_budget", &ArmReplanningParams::planning_budget},
-    {"planning_iterations", &ArmReplanningParams::planning_iterations},
-    {"obstacle_speed_bound", &ArmReplanningParams::obstacle_speed_bound},
-    {"cloud_spacing", &ArmReplanningParams::cloud_spacing},
-    {"self_filter_margin", &ArmReplanningParams::self_filter_margin},
-    {"static_filter_margin", &ArmReplanningParams::static_filter_margin},
-    {"shadow_depth", &ArmReplanningParams::shadow_depth},
-    {"shadow_spacing", &ArmReplanningParams::shadow_spacing},
-    {"sensor_padding", &ArmReplanningParams::sensor_padding},
-    {"audit_step", &ArmReplanningParams::audit_step},
-    {"speed_padding_periods", &ArmReplanningParams::speed_padding_periods},
-    {"evade_samples", &ArmReplanningParams::evade_samples},
-};
+// Any finite value is accepted here: check_params checks the ranges, also of structs filled
+// in code.
+const ParamTable<ArmReplanningParams>& replanning_table() {
+  using P = ArmReplanningParams;
+  constexpr double big = std::numeric_limits<double>::max();
+  static const ParamTable<P> t =
+      ParamTable<P>()
+          .add<&P::control_period>("control_period", -big, big, "s per control period")
+          .add<&P::planning_budget>("planning_budget", -big, big, "s of wall time per plan")
+          .add<&P::planning_iterations>("planning_iterations", -big, big,
+                                        "> 0: stop each plan after this many planner iterations")
+          .add<&P::obstacle_speed_bound>("obstacle_speed_bound", -big, big, "m/s the map assumes obstacles never exceed")
+          .add<&P::cloud_spacing>("cloud_spacing", -big, big, "m: kept cloud points are at least this far apart")
+          .add<&P::self_filter_margin>("self_filter_margin", -big, big, "m: points this close to a robot sphere are the robot")
+          .add<&P::static_filter_margin>("static_filter_margin", -big, big, "m: points this close to the table are the table")
+          .add<&P::shadow_depth>("shadow_depth", -big, big, "m behind each seen point assumed occupied")
+          .add<&P::shadow_spacing>("shadow_spacing", -big, big, "m between shadow points along a ray")
+          .add<&P::sensor_padding>("sensor_padding", -big, big, "m; < 0: derived from the camera")
+          .add<&P::audit_step>("audit_step", -big, big, "m: the audit's largest motion between samples")
+          .add<&P::speed_padding_periods>("speed_padding_periods", -big, big,
+                                          "periods of obstacle motion the map pads the cloud by")
+          .add<&P::evade_samples>("evade_samples", -big, big, "configurations sampled within one period's reach")
+          .add<&P::evade>("evade", 0, 1, "1 = inside the padded map, move to the sampled configuration of most clearance")
+          .add<&P::record_cloud>("record_cloud", 0, 1, "1 = trace frames carry the filtered cloud");
+  return t;
+}
 
 }  // namespace
 
 const std::vector<std::string>& replanning_param_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const NumericField& f : kNumericFields) v.emplace_back(f.name);
-    v.emplace_back("evade");
-    v.emplace_back("record_cloud");
+    for (const ParamSpec& s : replanning_table().specs()) v.push_back(s.name);
     return v;
   }();
   return names;
 }
 
 void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value, const std::string& where) {
-  if (!std::isfinite(value)) throw Error(where + ": replanning parameter '" + name + "' must be finite");
-  for (const NumericField& f : kNumericFields)
-    if (name == f.name) {
-      p.*f.member = value;
-      return;
-    }
-  if (name == "evade" || name == "record_cloud") {
-    if (value != 0.0 && value != 1.0) throw Error(where + ": replanning parameter '" + name + "' must be 0 or 1");
-    (name == "evade" ? p.evade : p.record_cloud) = value == 1.0;
+  for (const ParamSpec& s : replanning_table().specs()) {
+    if (s.name != name) continue;
+    if (!std::isfinite(value)) throw Error(where + ": replanning parameter '" + name + "' must be finite");
+    if (s.type == ParamType::boolean && value != 0.0 && value != 1.0)
+      throw Error(where + ": replanning parameter '" + name + "' must be 0 or 1");
+    replanning_table().set(p, name, value);
     return;
   }
   std::string known;

@@ -72,6 +72,18 @@ std::uint64_t Args::unsigned_integer(const std::string& name, std::uint64_t fall
   return v ? parse_unsigned(*v, "option '--" + name + "'") : fallback;
 }
 
+ParamValues Args::assignments(const std::string& name) const {
+  ParamValues v;
+  for (const std::string& item : all(name)) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error(command_ + ": option '--" + name + "': '" + item + "' is not NAME=VALUE");
+    const std::string key = item.substr(0, eq);
+    v[key] = parse_number(item.substr(eq + 1), "option '--" + name + " " + key + "'");
+  }
+  return v;
+}
+
 double parse_number(const std::string& text, const std::string& what) {
   errno = 0;
   char* end = nullptr;

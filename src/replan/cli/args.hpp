@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "replan/planners/param_table.hpp"
+
 namespace replan::cli {
 
 class Args {
@@ -25,6 +27,9 @@ class Args {
 
   double number(const std::string& name, double fallback) const;
   std::uint64_t unsigned_integer(const std::string& name, std::uint64_t fallback) const;
+  // Every `--name NAME=VALUE` of a repeatable option, by NAME (a later one wins); VALUE is a
+  // number. The names and values are checked by whoever applies them (a parameter table).
+  ParamValues assignments(const std::string& name) const;
 
  private:
   std::string command_;

@@ -23,7 +23,7 @@ constexpr const char* kArmHelp =
     "       replan arm scenarios             the built-in scenarios\n"
     "       replan arm experiment FILE ...   many runs into a results database, and a report\n"
     "       replan arm report DB [--out F.md]  the report again, from the database\n"
-    "       replan arm params                the replanning parameters and their defaults\n"
+    "       replan arm params                the replanning and planner parameters, defaults\n"
     "       replan arm view TRACE --out PAGE.html\n";
 
 constexpr const char* kDemoHelp =
@@ -49,12 +49,6 @@ constexpr const char* kDemoHelp =
     "  --trace FILE.json     the whole run for the viewer (default arm-demo.trace.json)\n"
     "  --record-cloud        trace frames carry the filtered cloud\n"
     "  --html FILE.html      also write the viewer page\n";
-
-void parse_param(const std::string& text, ParamValues& out) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw Error("--param '" + text + "': expected NAME=VALUE");
-  out[text.substr(0, eq)] = parse_number(text.substr(eq + 1), "--param " + text.substr(0, eq));
-}
 
 RobotModel robot_from(const Args& a) {
   if (!a.has("robot")) {
@@ -83,7 +77,7 @@ int demo(const std::vector<std::string>& argv) {
   if (a.has("noise")) scenario.camera.noise_stddev = a.number("noise", 0.0);
   ArmReplanningParams p;
   p.planner = a.get("planner").value_or("aorrtc");
-  for (const std::string& s : a.all("param")) parse_param(s, p.planner_params);
+  p.planner_params = a.assignments("param");
   p.planning_budget = a.number("budget", p.planning_budget);
   p.planning_iterations = a.number("iterations", 0);
   p.control_period = a.number("period", p.control_period);
@@ -91,12 +85,7 @@ int demo(const std::vector<std::string>& argv) {
   p.shadow_depth = a.number("shadow", p.shadow_depth);
   p.cloud_spacing = a.number("spacing", p.cloud_spacing);
   p.record_cloud = a.has("record-cloud");
-  for (const std::string& text : a.all("set")) {
-    const auto eq = text.find('=');
-    if (eq == std::string::npos || eq == 0) throw Error("--set '" + text + "': expected NAME=VALUE");
-    const std::string name = text.substr(0, eq);
-    set_replanning_param(p, name, parse_number(text.substr(eq + 1), "--set " + name), "--set");
-  }
+  for (const auto& [name, value] : a.assignments("set")) set_replanning_param(p, name, value, "--set");
 
   const ArmRunResult r = run_arm_replanning(robot, scenario, p, seed);
   const nlohmann::json trace = arm_trace_json(r, scenario, robot, p);
@@ -177,6 +166,7 @@ int params_list() {
   const nlohmann::json j = arm_params_json(defaults);
   for (const std::string& n : replanning_param_names())
     std::cout << n << " = " << (j.contains(n) ? j[n].dump() : std::string("?")) << "\n";
+  std::cout << "\nplanners (--planner P, --param NAME=VALUE):\n" << planners_help(arm_planner_catalog());
   return 0;
 }
 

@@ -77,12 +77,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   const std::string srdf = a.get("srdf").value_or("");
   o.problems_dir = a.require("problems");
   o.planner = a.get("planner").value_or("rrt-connect");
-  for (const std::string& item : a.all("param")) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error("bench mbm: option '--param': '" + item + "' is not NAME=VALUE");
-    o.params[item.substr(0, eq)] = parse_number(item.substr(eq + 1), "option '--param " + item.substr(0, eq) + "'");
-  }
+  o.params = a.assignments("param");
   resolve_params(find_arm_planner(o.planner), o.params);  // unknown names and ranges fail here
   o.budget = a.number("budget", 1.0);
   if (!(o.budget > 0.0) || o.budget > 3600) throw Error("bench mbm: option '--budget': must be in (0, 3600]");

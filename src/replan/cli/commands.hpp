@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "replan/planners/catalog.hpp"
+
 namespace replan::cli {
 
 int bench_command(const std::vector<std::string>& argv);  // bench_command.cpp
@@ -14,6 +16,9 @@ int bench_mbm_command(const std::vector<std::string>& argv);  // bench_mbm_comma
 int experiment_command(const std::vector<std::string>& argv);
 // replan arm demo | scenarios | experiment | view (arm_command.cpp).
 int arm_command(const std::vector<std::string>& argv);
+// Each planner of `catalog` with its parameters and their defaults (main.cpp).
+std::string planners_help(const std::vector<PlannerSpec>& catalog);
+
 int arm_view_command(const std::vector<std::string>& argv);  // replan arm view (arm_view_command.cpp)
 
 }  // namespace replan::cli

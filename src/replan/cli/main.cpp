@@ -28,15 +28,19 @@ std::string worlds_help() {
          "  FILE.toml           any world file (see README: World files)\n";
 }
 
-std::string planners_help() {
+}  // namespace
+
+std::string planners_help(const std::vector<PlannerSpec>& catalog) {
   std::ostringstream s;
-  for (const auto& p : planner_catalog()) {
+  for (const auto& p : catalog) {
     s << "  " << p.name << "  (" << p.display_name << "): " << p.summary << "\n";
     for (const auto& q : p.params)
       s << "      " << q.name << " = " << q.default_value << "  " << q.doc << "\n";
   }
   return s.str();
 }
+
+namespace {
 
 const char* kMainHelp =
     "replan: real-time incremental motion planning by independent replanning.\n\n"
@@ -86,18 +90,6 @@ World load_world(const std::string& spec, std::uint64_t world_seed) {
   return load_world_file(spec);
 }
 
-ParamValues parse_params(const std::vector<std::string>& items) {
-  ParamValues v;
-  for (const auto& item : items) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error("run: option '--param': '" + item + "' is not NAME=VALUE");
-    const std::string name = item.substr(0, eq);
-    v[name] = parse_number(item.substr(eq + 1), "option '--param " + name + "'");
-  }
-  return v;
-}
-
 std::string format_summary(const RunSetConfig& c, const Summary& s) {
   auto num = [](double v, const char* unit) {
     if (!std::isfinite(v)) return std::string("inf");
@@ -133,7 +125,7 @@ int run_command(const std::vector<std::string>& argv) {
          {"help", "quiet"}, {"param"});
   if (a.has("help")) {
     std::cout << kRunHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
-              << planners_help();
+              << planners_help(planner_catalog());
     return 0;
   }
   if (!a.positional().empty()) throw Error("run: unexpected argument '" + a.positional()[0] + "'");
@@ -141,7 +133,7 @@ int run_command(const std::vector<std::string>& argv) {
   c.world_source = a.require("world");
   c.world = load_world(c.world_source, a.unsigned_integer("world-seed", 1));
   c.planner = a.require("planner");
-  c.planner_params = resolve_params(find_planner(c.planner), parse_params(a.all("param")));
+  c.planner_params = resolve_params(find_planner(c.planner), a.assignments("param"));
   c.options.budget = a.number("budget", 0.001);
   const std::uint64_t runs = a.unsigned_integer("runs", 1);
   if (runs < 1 || runs > 10000000) throw Error("run: option '--runs': must be in [1, 10000000]");
@@ -231,7 +223,7 @@ int plot_command(const std::vector<std::string>& argv) {
 int main_impl(const std::vector<std::string>& argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     std::cout << kMainHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
-              << planners_help();
+              << planners_help(planner_catalog());
     return argv.empty() ? 2 : 0;
   }
   if (argv[0] == "--version") {

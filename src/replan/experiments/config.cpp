@@ -67,17 +67,7 @@ void parse_planner(const Reader& r, const toml::table& t, const std::string& key
   p.label = spec->display_name;
   if (const toml::node* l = t.get("label")) p.label = r.string(*l, key + ".label");
   ParamValues overrides;
-  if (const toml::node* params = t.get("params")) {
-    for (const auto& [k, v] : r.table(*params, key + ".params")) {
-      const std::string pk = key + ".params." + std::string(k.str());
-      overrides[std::string(k.str())] = r.number(v, pk);
-      try {
-        resolve_params(*spec, {{std::string(k.str()), overrides[std::string(k.str())]}});
-      } catch (const Error& e) {
-        r.fail(k.source(), pk, e.what());
-      }
-    }
-  }
+  if (const toml::node* params = t.get("params")) overrides = r.planner_params(*params, key + ".params", *spec);
   p.params = resolve_params(*spec, overrides);
   for (const auto& other : c.planners)
     if (other.label == p.label)

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "replan/core/error.hpp"
+#include "replan/planners/catalog.hpp"
 
 namespace replan::experiments {
 
@@ -76,6 +77,21 @@ struct TomlReader {
     const toml::array* a = n.as_array();
     if (a == nullptr) fail(n, key, "must be an array");
     return *a;
+  }
+  // The table of a planner's parameter overrides, each checked against `spec` where it is written.
+  ParamValues planner_params(const toml::node& n, const std::string& key, const PlannerSpec& spec) const {
+    ParamValues overrides;
+    for (const auto& [k, v] : table(n, key)) {
+      const std::string name(k.str());
+      const double value = number(v, key + "." + name);
+      try {
+        resolve_params(spec, {{name, value}});
+      } catch (const Error& e) {
+        fail(k.source(), key + "." + name, e.what());
+      }
+      overrides[name] = value;
+    }
+    return overrides;
   }
   // A non-empty array of distinct positive numbers (planning budgets).
   std::vector<double> distinct_positives(const toml::node& n, const std::string& key, const std::string& what) const {
