@@ -1,5 +1,5 @@
 // Microbenchmarks of the exact-optimum oracle: one sensed query (20 rectangles, 100 sensor
-// discs: the reference size) and the full-knowledge optimum of a world. The oracle
+// discs: a large sensed query) and the full-knowledge optimum of a world. The oracle
 // object is reused across iterations, as the oracle planner reuses it across queries.
 #include <benchmark/benchmark.h>
 

@@ -4,7 +4,7 @@
 
 usage: /usr/bin/python3 scripts/figures.py FIGURES.json OUT_DIR [--formats png,svg,pdf] [--jobs N]
 
-Kinds (the seed paper's figures):
+Kinds (Sabbadini et al.'s figures):
   paths              the paths travelled in the first runs, coloured by run order, one panel
                      per planner (Fig. 2)
   snapshots          the intermediate paths of one run at chosen queries, sensed area shaded
@@ -103,7 +103,7 @@ def fig_paths(f, data):
     all_paths = [r["path"] for p in panels for r in p["runs"]]
     box = view_box(world, all_paths)
     runs_drawn = max(1, max(len(p["runs"]) for p in panels))
-    # Hue by run order (red ... violet), as in the seed paper's Fig. 2.
+    # Hue by run order (red ... violet), as in Sabbadini et al.'s Fig. 2.
     cmap = ListedColormap(plt.get_cmap("hsv")([0.85 * k / 255 for k in range(256)]))
     norm = plt.Normalize(0, max(1, runs_drawn - 1))
     for ax, panel in zip(axes, panels):

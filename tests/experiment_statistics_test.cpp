@@ -1,4 +1,4 @@
-// The statistics of the experiment report against the issue's test vectors and against
+// The statistics of the experiment report against the intervals printed in Sabbadini et al.'s Table I and against
 // Boost.Math (an independent implementation of the beta and binomial distributions).
 #include <gtest/gtest.h>
 
@@ -19,10 +19,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TEST(ExperimentStatistics, ClopperPearsonMatchesTheIssueVectors) {
+TEST(ExperimentStatistics, ClopperPearsonMatchesThePublishedIntervals) {
   struct V {
     long k, n;
-    double lo, hi;  // percent, one decimal as printed in the seed paper
+    double lo, hi;  // percent, one decimal as printed in Sabbadini et al.
   };
   for (const V v : {V{91, 100, 83.6, 95.8}, V{79, 100, 69.7, 86.5}, V{100, 100, 96.4, 100.0},
                     V{1, 100, 0.0, 5.4}}) {

@@ -230,7 +230,7 @@ TEST(RrtX, ConsistentWhenPiecesDisappearAndMove) {
   }
 }
 
-// The seed paper's set-up: change detection is measured, recorded and not counted; with
+// Sabbadini et al.'s set-up: change detection is measured, recorded and not counted; with
 // count_change_detection it is counted (and nothing is left uncounted).
 TEST(RrtX, ChangeDetectionTimeIsRecordedAndOptionallyCounted) {
   const World w = double_enclosure();

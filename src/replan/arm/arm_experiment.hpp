@@ -1,8 +1,8 @@
 #pragma once
 // Arm replanning experiments: scenarios x planners x budgets x seeds of run_arm_replanning,
-// from a TOML file, into a results database (SQLite, the Experiments issue's format family:
+// from a TOML file, into a results database (SQLite, in the form of the 2D experiments' databases:
 // the experiment's file and resolved configuration, the sessions that ran it, one row per
-// finished run with every metric and its per-cycle times). Format (README, "Arm replanning"):
+// finished run with every metric and its per-cycle times). Format (docs/arm-replanning.md):
 //
 //   name = "arm-replanning"              # default: the file's stem
 //   description = "..."

@@ -2,7 +2,7 @@
 // The planners on the arm: the same templates as in 2D (RrtConnect, RrtStar, EitStar, Aorrtc)
 // instantiated for the robot's 7-D configuration space and the SIMD ArmChecker. Names and
 // parameters are those of the 2D catalog; only the defaults are the arm's (documented in the
-// README). The query-level call is virtual, the planners' inner loops are not.
+// docs/arm-planning.md). The query-level call is virtual, the planners' inner loops are not.
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +21,7 @@ using ArmChecker7 = ArmChecker<kArmDof>;
 // The arm's default checker for planning: 32 rake points per unit of joint-space distance and
 // 4 mm of motion padding (see ArmCheckerParams: tapered near a motion end that is near
 // contact, where the steps are checked 4x finer): a margin for the motion between rake points.
-// With it no MBM path collided when re-checked at 8x the resolution (README, "Arm planning").
+// With it no MBM path collided when re-checked at 8x the resolution (docs/arm-planning.md).
 inline ArmCheckerParams arm_planning_checker_params() {
   ArmCheckerParams p;
   p.resolution = 32.0;

@@ -1,6 +1,6 @@
 #pragma once
 // An arm replanning run as JSON: the summary (`replan arm demo --summary`) and the whole trace
-// the viewer replays (format "replan-arm-trace", version 1; README "Arm replanning").
+// the viewer replays (format "replan-arm-trace", version 1; docs/arm-replanning.md).
 #include <nlohmann/json.hpp>
 
 #include "replan/arm/replanning.hpp"

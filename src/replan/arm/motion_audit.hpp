@@ -1,5 +1,5 @@
 #pragma once
-// The independent check of what the arm actually did (issue 10): the executed motion, sampled
+// The independent check of what the arm actually did: the executed motion, sampled
 // finely in time, against the TRUE obstacle geometry at its true positions. It shares nothing
 // with the planner's checker: double-precision forward kinematics (RobotModel), the exact
 // sphere-primitive distances of collision/primitives.hpp, no cloud, no padding, no SIMD.

@@ -1,6 +1,6 @@
 #pragma once
-// Replanning from scratch around moving obstacles (issue 10; the seed paper's robot
-// experiment, simulated). Each control period T, at t_k = k T:
+// Replanning from scratch around moving obstacles (the robot experiment of
+// Sabbadini et al., simulated). Each control period T, at t_k = k T:
 //   1. the camera takes a cloud of the world at t_k (the robot at q(t_k));
 //   2. the cloud is filtered: self filter, known-static filter, shadows, spacing  } timed:
 //   3. CAPT is built over it                                                      } the

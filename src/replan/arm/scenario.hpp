@@ -1,5 +1,5 @@
 #pragma once
-// An arm replanning scenario (issue 10): the robot at a table, a start and a goal
+// An arm replanning scenario: the robot at a table, a start and a goal
 // configuration, known static geometry (the table), and obstacles moving on trajectories the
 // planner is never told. Only the simulator (the world, the camera, the audit) evaluates
 // `scene_at(t)`; the planner sees the camera's cloud.
@@ -98,7 +98,7 @@ const std::vector<std::string>& builtin_scenario_names();
 // Throws replan::Error listing the built-in names when `name` is not one.
 ScenarioSpec builtin_scenario(const std::string& name);
 
-// A built-in name, or a scenario YAML file (see README "Arm replanning"). Errors name the
+// A built-in name, or a scenario YAML file (see docs/arm-replanning.md). Errors name the
 // file, the field and the problem.
 ScenarioSpec load_scenario(const std::string& name_or_path);
 ScenarioSpec parse_scenario_yaml(const std::string& yaml, const std::string& source);

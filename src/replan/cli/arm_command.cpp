@@ -123,7 +123,7 @@ constexpr const char* kExperimentHelp =
     "Runs every scenario x planner x budget x seed of the experiment file that the results\n"
     "database lacks (an interrupted experiment resumes), then writes the report, rebuilt from the\n"
     "database. Defaults: --db results/<name>.arm.db, --report results/<name>.arm.md.\n"
-    "The file format is in the README (\"Arm replanning\").\n";
+    "The file format is in docs/arm-replanning.md.\n";
 
 int experiment(const std::vector<std::string>& argv) {
   for (const std::string& s : argv)

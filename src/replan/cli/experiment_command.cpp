@@ -1,5 +1,5 @@
 // `replan experiment run | report | merge | export | status`: experiment files to a results
-// database, and the database to the seed paper's tables and figures.
+// database, and the database to Sabbadini et al.'s tables and figures.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -45,7 +45,7 @@ const char* kExperimentHelp =
     "      every table as a flat CSV file\n"
     "  replan experiment status RESULTS.sqlite\n"
     "      finished and expected runs\n\n"
-    "The experiment file format is described in the README (section Experiments).\n";
+    "The experiment file format is described in docs/experiments.md.\n";
 
 std::string join_command(const std::string& sub, const std::vector<std::string>& argv) {
   std::string s = "replan experiment " + sub;

@@ -25,7 +25,7 @@ std::string worlds_help() {
   return "  wall-gap            a wall across X with one 0.04 gap at y = 0; sensor range 0.075\n"
          "  double-enclosure    start and goal in enclosures open away from each other; 0.05\n"
          "  random-rectangles   20 random rectangles, identified by --world-seed; 0.1\n"
-         "  FILE.toml           any world file (see README: World files)\n";
+         "  FILE.toml           any world file (see docs/worlds-and-sensing.md)\n";
 }
 
 }  // namespace
@@ -63,7 +63,7 @@ const char* kMainHelp =
 
 const char* kRunHelp =
     "usage: replan run --world W --planner P [options]\n\n"
-    "Simulates the seed paper's incremental loop: plan from the robot's position with what it\n"
+    "Simulates Sabbadini et al.'s incremental loop: plan from the robot's position with what it\n"
     "has sensed, follow the path to the edge of the sensed disc, sense, plan again.\n\n"
     "options:\n"
     "  --world W          built-in world name or world file (required)\n"

@@ -1,5 +1,5 @@
 #pragma once
-// A point-cloud stand-in for a scene of primitives (issue 9's --point-cloud): each primitive's
+// A point-cloud stand-in for a scene of primitives (`replan bench mbm --point-cloud`): each primitive's
 // surface covered by a deterministic pattern with a known covering radius
 // (collision/surface_cover.hpp), optionally its deep inside too, thinned by the spacing
 // filter, plus the sphere padding that makes "free against the cloud" imply "free against the
@@ -10,7 +10,7 @@
 //   every sphere with r >= fill_radius that touches the SOLID (also wholly inside it).
 //
 // Without the fill, a sphere wholly inside a solid, deeper than r below every face, is not
-// seen (nor would a depth camera see it); see README "Point-cloud scenes" for what a planner
+// seen (nor would a depth camera see it); see docs/arm-collision-checking.md, "Point-cloud scenes", for what a planner
 // needs then.
 #include <cstddef>
 

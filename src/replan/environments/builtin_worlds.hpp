@@ -1,6 +1,6 @@
 #pragma once
-// The three built-in worlds of the seed paper, in X = [-1, 1]^2. Every number that defines
-// them is a named default here and in the README.
+// The three built-in worlds of Sabbadini et al., in X = [-1, 1]^2. Every number that defines
+// them is a named default here and in docs/worlds-and-sensing.md.
 #include <cstdint>
 #include <string>
 #include <vector>

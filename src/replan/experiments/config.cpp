@@ -20,7 +20,7 @@ namespace replan::experiments {
 
 namespace {
 
-// The seed paper's planners, by display name and the command-line name they will carry: a
+// Sabbadini et al.'s planners, by display name and the command-line name they will carry: a
 // name from this list that the catalog lacks is "not available yet", not "unknown".
 const std::vector<std::pair<std::string, std::string>>& paper_planners() {
   static const std::vector<std::pair<std::string, std::string>> names{

@@ -1,7 +1,7 @@
 #pragma once
 // An experiment: planners (with parameters) x worlds x planning budgets x runs, a master seed
 // and the simulation options, read from a TOML file. Every default lives in ExperimentConfig
-// below; a file states only what differs. Format (see README, "Experiments"):
+// below; a file states only what differs. Format (see docs/experiments.md):
 //
 //   name = "wall-gap-quick"          # default: the file's stem
 //   description = "..."              # optional
@@ -86,7 +86,7 @@ std::string config_hash(const ExperimentConfig& config);
 // 64-bit FNV-1a of `text` as 16 hex digits (configuration hashes).
 std::string fnv1a_hex(const std::string& text);
 
-// Finds a catalog planner by command-line name or display name. A planner of the seed paper
+// Finds a catalog planner by command-line name or display name. A planner of Sabbadini et al.
 // that is not in this build gets "planner 'EIT*' is not available in this build yet
 // (available: ...)"; anything else "unknown planner ...".
 const PlannerSpec& find_planner_by_any_name(const std::string& name);

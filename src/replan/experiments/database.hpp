@@ -5,7 +5,7 @@
 // run and per query everything needed to redraw every figure (paths, sensed discs). Each
 // finished run is written in one transaction, so a killed runner leaves whole runs only.
 //
-// Tables (see README, "Results database"): experiment, sessions, planners, planner_params,
+// Tables (see docs/experiments.md, "Results database"): experiment, sessions, planners, planner_params,
 // worlds, budgets, runs, queries. Paths are BLOBs of little-endian doubles x0 y0 x1 y1 ...
 // Optimal costs (columns optimal_cost_lower/upper) are NULL unless an oracle filled them.
 #include <cstdint>

@@ -8,7 +8,7 @@
 // columns stay NULL and the report leaves suboptimality out. Nothing else in experiments/
 // depends on the oracle, so it can land independently.
 //
-// To connect the visibility-graph oracle (issue 4; replan/oracle/oracle.hpp), once at start-up
+// To connect the visibility-graph oracle (replan/oracle/oracle.hpp), once at start-up
 // (the CLI marks the place in experiment_command.cpp, before run_experiment):
 //   namespace ex = replan::experiments;
 //   ex::set_optimal_cost_provider({

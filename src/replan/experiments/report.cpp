@@ -662,7 +662,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     md << "; runs executed one at a time";
   md << "\n\n";
 
-  md << "Metrics, as in the seed paper's Table I: success rate with its Clopper-Pearson 95% interval; "
+  md << "Metrics, as in Sabbadini et al.'s Table I: success rate with its Clopper-Pearson 95% interval; "
         "median global path length, global solution time (sum of the planning times) and number "
         "of queries, where a failed run counts as infinite, with nonparametric 95% intervals from "
         "order statistics. Bold marks the best value of each row. Aggregate rows over a set of "

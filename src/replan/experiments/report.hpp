@@ -1,5 +1,5 @@
 #pragma once
-// The report of a results database, rebuilt from the database alone: the seed paper's Table I
+// The report of a results database, rebuilt from the database alone: Sabbadini et al.'s Table I
 // per budget (Markdown and LaTeX/booktabs, best value in bold), a timing table, the figures
 // (figure data written here as JSON; the caller draws them, e.g. with scripts/figures.py) and
 // report.md linking everything with the configuration and version.

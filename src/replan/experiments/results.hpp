@@ -1,6 +1,6 @@
 #pragma once
 // A results database read back for reporting: the experiment's planners, worlds and budgets,
-// every run's outcome and metrics, and the statistics of the seed paper per cell (planner x
+// every run's outcome and metrics, and the statistics of Sabbadini et al. per cell (planner x
 // world x budget) and per world set.
 #include <cstdint>
 #include <optional>

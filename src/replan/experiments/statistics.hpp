@@ -1,5 +1,5 @@
 #pragma once
-// The statistics of the seed paper's Table I and Figure 4: Clopper-Pearson intervals for
+// The statistics of Sabbadini et al.'s Table I and Figure 4: Clopper-Pearson intervals for
 // success rates, medians with nonparametric (order-statistic) confidence intervals where
 // failures count as +infinity, success rate at query n, and ranks across planners.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// The incremental planning loop of the seed paper (Algorithm 1). The robot knows the obstacles
+// The incremental planning loop of Sabbadini et al. (Algorithm 1). The robot knows the obstacles
 // inside the union of the sensor discs B(r_s, x_j) centred at its replanning points (only
 // those sensed within the retrospective horizon tau of robot time); unsensed space is free.
 // Each query plans from x_i to the goal with a fresh (cleared) planner and the budget (RRT^X

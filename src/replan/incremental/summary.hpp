@@ -1,5 +1,5 @@
 #pragma once
-// Per-run-set statistics of the seed paper: success rate and the medians of global path
+// Per-run-set statistics of Sabbadini et al.: success rate and the medians of global path
 // length, global solution time and queries, where failed runs count as infinite (a median
 // that falls on a failure is infinite). Also the deadline overrun the planners achieved.
 #include <vector>

@@ -95,7 +95,7 @@ inline const ParamTable<RrtXParams>& rrtx_table() {
           .add<&RrtXParams::count_change_detection>(
               "count_change_detection", 0, 1,
               "1 = the time spent finding the edges that obstacle changes invalidate counts against the "
-              "budget (0, as in the seed paper: measured, recorded as uncounted_time, not counted)")
+              "budget (0, as in Sabbadini et al.: measured, recorded as uncounted_time, not counted)")
           .max_iterations();
   return t;
 }

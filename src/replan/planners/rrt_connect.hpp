@@ -4,7 +4,7 @@
 // the other tree toward the new vertex; the trees swap roles. The straight start-goal motion is
 // tried first, and the trees are kept balanced (the smaller one grows while the sizes differ
 // by more than `balance_ratio`). With `simplify`, the path is shortcut (and optionally
-// corner-smoothed) before it is returned: "RRT-Connect (smoothed)" of the seed paper.
+// corner-smoothed) before it is returned: "RRT-Connect (smoothed)" of Sabbadini et al..
 //
 // One template for every dimension and checker. The planner object owns its trees and reuses
 // their memory from query to query; each solve() starts from empty trees (no plan reuse).

@@ -1,7 +1,7 @@
 #pragma once
 // RRT* (Karaman & Frazzoli, 2011): RRT with choose-parent and rewiring over the k nearest
 // vertices, k = ceil(f * k_rrt * ln n) with k_rrt = 2^(d+1) e (1 + 1/d) (about 32.6 f ln n in
-// 2D; f is the rewire factor, 1.001 in the seed paper). A fraction `goal_bias` of the samples
+// 2D; f is the rewire factor, 1.001 in Sabbadini et al.). A fraction `goal_bias` of the samples
 // is the goal itself; the goal joins the tree as an ordinary vertex once a steer reaches it,
 // and rewiring then keeps lowering its cost. With `informed`, samples come from the informed
 // set of the best solution (Gammell et al.) and samples that cannot improve it are skipped.

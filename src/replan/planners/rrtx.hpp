@@ -33,7 +33,7 @@
 // radius of a ball expected to hold k(n) of n uniform samples.
 //
 // Cost of change detection: finding the edges whose validity changed is timed on its own and
-// reported in PlanResult::uncounted_seconds; by default (as in the seed paper) the deadline is
+// reported in PlanResult::uncounted_seconds; by default (as in Sabbadini et al.) the deadline is
 // extended by that time, so it does not count against the budget. count_change_detection
 // counts it instead.
 //
@@ -65,7 +65,7 @@ namespace replan {
 struct RrtXParams {
   double range = 0.3;                 // delta: longest edge, steering distance
   double rewire_factor = 1.1;         // f in k = ceil(f * k_rrt * ln n) (OMPL's RRTXstatic default)
-  double epsilon = 0.0;               // consistency threshold (the seed paper: 0)
+  double epsilon = 0.0;               // consistency threshold (Sabbadini et al.: 0)
   double goal_bias = 0.05;            // probability that a sample is the robot's state
   bool stop_at_first_solution = false;  // "RRT^X (initial)"
   bool count_change_detection = false;  // count the edge rechecks against the budget
