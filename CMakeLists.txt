@@ -66,24 +66,45 @@ if(REPLAN_PORTABLE AND CMAKE_CXX_FLAGS MATCHES "-march=native")
                       "CMAKE_CXX_FLAGS ('${CMAKE_CXX_FLAGS}'); use the 'portable' preset")
 endif()
 
-# replan_collision: robot models and the arm's collision checking (robots/, collision/), with
-# their SIMD kernels. Every .cpp there joins it; adding a file needs no edit here.
-file(GLOB REPLAN_COLLISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/robots/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/*.cpp)
-set(REPLAN_KERNEL_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/arm_kernels.cpp)
-add_library(replan_collision ${REPLAN_COLLISION_SOURCES})
-add_library(replan::collision ALIAS replan_collision)
-set_target_properties(replan_collision PROPERTIES EXPORT_NAME collision)
-target_include_directories(replan_collision PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-                                                   $<INSTALL_INTERFACE:include>)
-target_compile_features(replan_collision PUBLIC cxx_std_20)
-# What every user of the SIMD headers needs: the note explained above, for the user's code too.
+include(cmake/replan_library.cmake)
+# The libraries, one per concept, each depending only on those before it (docs/architecture.md):
+#   planning (header-only) <- collision <- arm <- viewer
+#   planning <- simulation <- [ompl] <- catalog <- experiments, benchmarks <- the CLI
+replan_library(planning HEADER_ONLY FOLDERS core geometry spaces planners)
+replan_library(collision FOLDERS robots collision PUBLIC replan_planning
+               PRIVATE tinyxml2::tinyxml2 yaml-cpp)
+replan_library(simulation FOLDERS environments incremental oracle
+               PUBLIC replan_planning nlohmann_json::nlohmann_json
+               PRIVATE tomlplusplus::tomlplusplus Boost::headers)
+if(REPLAN_OMPL_ENABLED)
+  replan_library(ompl FOLDERS ompl PUBLIC replan_simulation
+                 PRIVATE $<BUILD_INTERFACE:replan_ompl_deps> $<LINK_ONLY:${REPLAN_OMPL_LIBRARY}>)
+  set(REPLAN_OMPL_TARGET replan_ompl)
+endif()
+replan_library(catalog FOLDERS catalog PUBLIC replan_simulation ${REPLAN_OMPL_TARGET})
+replan_library(arm FOLDERS arm PUBLIC replan_collision PRIVATE yaml-cpp)
+replan_library(viewer FOLDERS viewer PUBLIC replan_arm replan_simulation nlohmann_json::nlohmann_json)
+replan_library(experiments FOLDERS experiments
+               PUBLIC replan_catalog replan_arm replan_viewer nlohmann_json::nlohmann_json
+               PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Threads::Threads)
+replan_library(benchmarks FOLDERS benchmarks PUBLIC replan_catalog replan_arm PRIVATE yaml-cpp)
+if(REPLAN_OMPL_ENABLED)
+  target_compile_definitions(replan_catalog PUBLIC REPLAN_WITH_OMPL=1)
+endif()
+# replan::replan: all of the above, for programs that use the whole toolkit.
+add_library(replan INTERFACE)
+add_library(replan::replan ALIAS replan)
+target_link_libraries(replan INTERFACE replan_experiments replan_benchmarks)
+set_property(GLOBAL APPEND PROPERTY REPLAN_LIBRARY_TARGETS replan)
+
+# What every user of the SIMD headers needs: the -Wpsabi note explained above, for their code too.
 target_compile_options(replan_collision INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
-target_link_libraries(replan_collision PRIVATE $<BUILD_INTERFACE:replan_warnings> tinyxml2::tinyxml2 yaml-cpp)
+set(REPLAN_KERNEL_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/arm_kernels.cpp)
 if(REPLAN_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   # The kernel source once per x86-64 level; its #pragma GCC target region raises the level.
-  list(REMOVE_ITEM REPLAN_COLLISION_SOURCES ${REPLAN_KERNEL_SOURCE})
-  set_property(TARGET replan_collision PROPERTY SOURCES ${REPLAN_COLLISION_SOURCES})
+  get_target_property(_collision_sources replan_collision SOURCES)
+  list(REMOVE_ITEM _collision_sources ${REPLAN_KERNEL_SOURCE})
+  set_property(TARGET replan_collision PROPERTY SOURCES ${_collision_sources})
   foreach(level IN ITEMS 1 3 4)
     add_library(replan_kernels_${level} OBJECT ${REPLAN_KERNEL_SOURCE})
     target_compile_definitions(replan_kernels_${level} PRIVATE REPLAN_KERNEL_LEVEL=${level})
@@ -100,27 +121,6 @@ else()
 endif()
 message(STATUS "replan: ${REPLAN_BUILD_KIND} build (REPLAN_PORTABLE=${REPLAN_PORTABLE})")
 
-# replan: everything else under src/replan, except the CLI's and optional bridges'.
-file(GLOB_RECURSE REPLAN_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/*.cpp)
-list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/(cli|robots|collision)/")
-if(NOT REPLAN_OMPL_ENABLED)
-  list(FILTER REPLAN_LIBRARY_SOURCES EXCLUDE REGEX "/src/replan/ompl/")
-endif()
-add_library(replan ${REPLAN_LIBRARY_SOURCES})
-add_library(replan::replan ALIAS replan)
-target_include_directories(replan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-                                         $<INSTALL_INTERFACE:include>)
-target_compile_features(replan PUBLIC cxx_std_20)
-target_link_libraries(replan PUBLIC replan_collision nlohmann_json::nlohmann_json
-                      PRIVATE $<BUILD_INTERFACE:replan_warnings> tomlplusplus::tomlplusplus
-                              Boost::headers)
-target_link_libraries(replan PRIVATE SQLite::SQLite3 Threads::Threads)
-target_link_libraries(replan PRIVATE tinyxml2::tinyxml2 yaml-cpp)  # robot models, MoveIt scenes
-if(REPLAN_OMPL_ENABLED)
-  target_compile_definitions(replan PUBLIC REPLAN_WITH_OMPL=1)
-  target_link_libraries(replan PRIVATE $<BUILD_INTERFACE:replan_ompl_deps>
-                        $<LINK_ONLY:${REPLAN_OMPL_LIBRARY}>)
-endif()
 set_source_files_properties(src/replan/incremental/records_json.cpp PROPERTIES
   COMPILE_DEFINITIONS "REPLAN_VERSION=\"${REPLAN_VERSION_STRING}\"")
 # The FR3 model is compiled in (robots/fr3_model.hpp), so `replan arm` needs no files.
@@ -135,11 +135,12 @@ add_executable(replan_cli ${REPLAN_CLI_SOURCES})
 set_target_properties(replan_cli PROPERTIES OUTPUT_NAME replan)
 target_link_libraries(replan_cli PRIVATE replan::replan replan_warnings)
 
-# Installation: the library, its headers, the CLI and a CMake package, so that another
-# project can find_package(replan) and link replan::replan (see examples/).
+# Installation: the libraries, their public headers, the CLI and a CMake package, so that
+# another project can find_package(replan) and link replan::planning, replan::arm, ... (examples/).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS replan replan_collision EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+get_property(REPLAN_LIBRARY_TARGETS GLOBAL PROPERTY REPLAN_LIBRARY_TARGETS)
+install(TARGETS ${REPLAN_LIBRARY_TARGETS} EXPORT replanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS replan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/replan)
 # Where `replan experiment report` finds figures.py: installed, relative to the installed CLI
@@ -148,7 +149,12 @@ file(RELATIVE_PATH REPLAN_FIGURES_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/replan/figures.py)
 target_compile_definitions(replan_cli PRIVATE REPLAN_FIGURES_FROM_BINDIR="${REPLAN_FIGURES_FROM_BINDIR}"
                            REPLAN_FIGURES_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/scripts/figures.py")
-install(DIRECTORY src/replan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# The public headers of each library's folders; internal/ headers stay in the source tree.
+get_property(REPLAN_LIBRARY_FOLDERS GLOBAL PROPERTY REPLAN_LIBRARY_FOLDERS)
+foreach(folder IN LISTS REPLAN_LIBRARY_FOLDERS)
+  install(DIRECTORY src/replan/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/replan
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE)
+endforeach()
 install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/replan/robots)  # the FR3 model
 install(EXPORT replanTargets NAMESPACE replan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/replan)
 configure_package_config_file(cmake/replanConfig.cmake.in

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "replan/environments/builtin_worlds.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/kd_tree.hpp"
 
 namespace replan {

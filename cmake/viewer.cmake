@@ -4,7 +4,7 @@
 # OFF leaves it out. At build time: viewer/package.json and package-lock.json are copied into
 # <build>/viewer, `npm ci` installs the pinned three and esbuild there (node_modules never lands
 # in the source tree), viewer/build.cjs bundles viewer/src and writes the page as a generated C++
-# source. Sets REPLAN_VIEWER_ENABLED. Included after the replan target is defined.
+# source. Sets REPLAN_VIEWER_ENABLED. Included after the replan_viewer target is defined.
 set(REPLAN_WITH_VIEWER AUTO CACHE STRING "The arm-trace viewer page (AUTO, ON or OFF; needs node and npm)")
 set_property(CACHE REPLAN_WITH_VIEWER PROPERTY STRINGS AUTO ON OFF)
 set(REPLAN_VIEWER_ENABLED OFF)
@@ -53,8 +53,8 @@ if(REPLAN_VIEWER_ENABLED)
     WORKING_DIRECTORY ${_viewer_dir}
     COMMENT "viewer: bundling viewer/src with three.js into the page"
     VERBATIM)
-  target_sources(replan PRIVATE ${_viewer_dir}/viewer_page_data.cpp)
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/replan/arm/viewer_page.cpp PROPERTIES
+  target_sources(replan_viewer PRIVATE ${_viewer_dir}/viewer_page_data.cpp)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/replan/viewer/viewer_page.cpp PROPERTIES
                               COMPILE_DEFINITIONS REPLAN_HAVE_VIEWER=1)
   message(STATUS "node and npm found: building the arm-trace viewer (replan arm view)")
 endif()

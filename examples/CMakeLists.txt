@@ -7,10 +7,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(replan REQUIRED)
 add_executable(plan_one_query plan_one_query.cpp)
-target_link_libraries(plan_one_query PRIVATE replan::replan)
+target_link_libraries(plan_one_query PRIVATE replan::catalog)        # 2D simulation, planners by name
 add_executable(arm_check_and_plan arm_check_and_plan.cpp)
-target_link_libraries(arm_check_and_plan PRIVATE replan::replan)
+target_link_libraries(arm_check_and_plan PRIVATE replan::benchmarks)  # MotionBenchMaker requests
 add_executable(custom_checker custom_checker.cpp)
-target_link_libraries(custom_checker PRIVATE replan::replan)
+target_link_libraries(custom_checker PRIVATE replan::planning)     # header-only: planners, spaces
 add_executable(arm_plan arm_plan.cpp)
-target_link_libraries(arm_plan PRIVATE replan::replan)
+target_link_libraries(arm_plan PRIVATE replan::arm replan::benchmarks)  # arm planners; MotionBenchMaker requests

@@ -5,7 +5,7 @@
 #include <exception>
 
 #include <replan/arm/arm_planners.hpp>
-#include <replan/arm/motion_request.hpp>
+#include <replan/benchmarks/motion_request.hpp>
 #include <replan/collision/scene_yaml.hpp>
 #include <replan/planners/simplifier.hpp>
 

@@ -2,6 +2,7 @@
 // whole incremental runs. Build it against an installed replan (see README: Using the library).
 #include <cstdio>
 
+#include <replan/catalog/planner_catalog.hpp>
 #include <replan/environments/builtin_worlds.hpp>
 #include <replan/environments/sensed_view.hpp>
 #include <replan/incremental/simulation.hpp>

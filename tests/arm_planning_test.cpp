@@ -9,7 +9,7 @@
 
 #include "arm_reference.hpp"
 #include "replan/arm/arm_planners.hpp"
-#include "replan/arm/motion_request.hpp"
+#include "replan/benchmarks/motion_request.hpp"
 #include "replan/benchmarks/mbm.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/error.hpp"

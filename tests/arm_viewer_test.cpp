@@ -15,7 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
-#include "replan/arm/viewer_page.hpp"
+#include "replan/viewer/viewer_page.hpp"
+#include "replan/viewer/trace_check.hpp"
 #include "replan/core/error.hpp"
 
 namespace {

@@ -13,7 +13,7 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/sensed_view.hpp"
 #include "replan/planners/aorrtc.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/eit_star.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/rrt_star.hpp"

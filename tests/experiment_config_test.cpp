@@ -10,7 +10,7 @@
 
 #include "replan/core/error.hpp"
 #include "replan/experiments/config.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan::experiments {
 namespace {

@@ -15,7 +15,7 @@
 #include "replan/experiments/database.hpp"
 #include "replan/experiments/runner.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 namespace {

@@ -15,7 +15,7 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/free_space.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/rrt_connect.hpp"
 
 namespace replan {

@@ -8,7 +8,7 @@
 
 #include "replan/arm/arm_planners.hpp"
 #include "replan/core/error.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/planner_params.hpp"
 
 namespace replan {

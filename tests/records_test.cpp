@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "replan/core/atomic_file.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/records_json.hpp"

@@ -14,7 +14,7 @@
 #include "replan/environments/sensed_view.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/rrt_star.hpp"
 #include "replan/planners/rrtx.hpp"
 

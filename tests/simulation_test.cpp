@@ -19,6 +19,7 @@
 
 #include "cli_run.hpp"
 #include "exact_checker.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/free_space.hpp"

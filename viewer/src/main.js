@@ -1,5 +1,5 @@
 // replan arm-trace viewer: replays a trace ("replan-arm-trace", written by
-// src/replan/arm/arm_trace_json.cpp) in 3D.
+// src/replan/viewer/trace_json.cpp) in 3D.
 // The robot is drawn from its collision spheres (coloured per link), the static obstacles (the
 // table) and the moving obstacles at their per-frame poses, the current plan of the end effector
 // as a line, optionally the filtered cloud. Positions and obstacle poses are interpolated between

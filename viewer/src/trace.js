@@ -1,5 +1,5 @@
 // Reading a replan arm trace (format "replan-arm-trace", version 1, written by
-// src/replan/arm/arm_trace_json.cpp) and sampling it at any time between frames. No three.js here: plain arrays, so it is easy to test.
+// src/replan/viewer/trace_json.cpp) and sampling it at any time between frames. No three.js here: plain arrays, so it is easy to test.
 
 function fail(field, problem) {
   throw new Error('trace: field \'' + field + '\': ' + problem);
@@ -29,7 +29,7 @@ function checkShape(o, field) {
 }
 
 // Validates the parts the viewer draws; throws an Error naming the field. The C++ side
-// (src/replan/arm/viewer_trace_check.cpp) makes the same checks before it writes a page.
+// (src/replan/viewer/trace_check.cpp) makes the same checks before it writes a page.
 export function checkTrace(trace) {
   if (trace === null || typeof trace !== 'object') fail('(top level)', 'expected an object');
   if (trace.format !== 'replan-arm-trace') fail('format', 'expected "replan-arm-trace"');

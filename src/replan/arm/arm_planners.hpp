@@ -10,7 +10,7 @@
 #include "replan/collision/arm_checker.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/planners/planner_spec.hpp"
 #include "replan/planners/problem.hpp"
 
 namespace replan {

@@ -22,7 +22,7 @@
 #include "replan/arm/arm_planners.hpp"
 #include "replan/arm/motion_audit.hpp"
 #include "replan/arm/scenario.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/planners/planner_spec.hpp"
 
 namespace replan {
 

@@ -7,7 +7,7 @@
 
 #include "replan/core/error.hpp"
 #include "replan/core/random.hpp"
-#include "replan/core/yaml_source.hpp"
+#include "replan/core/internal/yaml_source.hpp"
 
 namespace replan {
 

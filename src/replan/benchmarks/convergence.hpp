@@ -11,7 +11,7 @@
 
 #include "replan/environments/sensed_view.hpp"
 #include "replan/environments/world.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "replan/arm/motion_request.hpp"
+#include "replan/benchmarks/motion_request.hpp"
 #include "replan/collision/simd_kernels.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/deadline.hpp"

@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "replan/arm/arm_experiment.hpp"
-#include "replan/arm/arm_trace_json.hpp"
-#include "replan/arm/viewer_page.hpp"
+#include "replan/experiments/arm_experiment.hpp"
+#include "replan/viewer/trace_json.hpp"
+#include "replan/viewer/viewer_page.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"

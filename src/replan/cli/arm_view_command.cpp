@@ -1,12 +1,13 @@
 // `replan arm view TRACE.json --out PAGE.html [--title TEXT]`: writes the self-contained viewer
-// page (src/replan/arm/viewer_page.hpp) for an arm trace; open it in any browser, offline.
+// page (src/replan/viewer/viewer_page.hpp) for an arm trace; open it in any browser, offline.
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "replan/arm/viewer_page.hpp"
+#include "replan/viewer/viewer_page.hpp"
+#include "replan/viewer/trace_check.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"

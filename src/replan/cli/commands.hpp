@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan::cli {
 

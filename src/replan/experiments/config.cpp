@@ -14,7 +14,7 @@
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
-#include "replan/experiments/toml_reader.hpp"
+#include "replan/experiments/internal/toml_reader.hpp"
 
 namespace replan::experiments {
 

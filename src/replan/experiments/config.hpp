@@ -35,7 +35,7 @@
 
 #include "replan/environments/world.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan::experiments {
 

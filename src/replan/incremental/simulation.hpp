@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "replan/environments/world.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/incremental/query_planner.hpp"
 
 namespace replan {
 

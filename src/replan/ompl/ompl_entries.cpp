@@ -35,8 +35,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "replan/core/error.hpp"
-#include "replan/ompl/ompl_validity.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/ompl/internal/ompl_validity.hpp"
+#include "replan/ompl/ompl_entries.hpp"
 
 namespace replan {
 

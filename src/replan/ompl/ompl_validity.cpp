@@ -1,4 +1,4 @@
-#include "replan/ompl/ompl_validity.hpp"
+#include "replan/ompl/internal/ompl_validity.hpp"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "replan/oracle/boost_geometry.hpp"
+#include "replan/oracle/internal/boost_geometry.hpp"
 
 namespace replan::oracle {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <utility>
 
-#include "replan/oracle/boost_geometry.hpp"
+#include "replan/oracle/internal/boost_geometry.hpp"
 
 namespace replan::oracle {
 

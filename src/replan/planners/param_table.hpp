@@ -8,11 +8,14 @@
 #include <concepts>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "replan/core/error.hpp"
 
 namespace replan {
 
@@ -33,7 +36,17 @@ using ParamValues = std::map<std::string, double>;
 
 // Throws replan::Error "planner 'P': parameter 'N' = V is out of range: ..." unless `value`
 // is finite, in the spec's range and, for integer and boolean parameters, a whole number.
-void check_param_value(const std::string& planner, const ParamSpec& spec, double value);
+inline void check_param_value(const std::string& planner, const ParamSpec& spec, double value) {
+  const bool whole = spec.type != ParamType::real;
+  if (std::isfinite(value) && value >= spec.min_value && value <= spec.max_value &&
+      (!whole || value == std::floor(value)))
+    return;
+  std::ostringstream ss;
+  ss << "planner '" << planner << "': parameter '" << spec.name << "' = " << value
+     << " is out of range: must be " << (whole ? "an integer " : "") << "in [" << spec.min_value
+     << ", " << spec.max_value << "]";
+  throw Error(ss.str());
+}
 
 template <class P>
 class ParamTable {

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "replan/arm/arm_experiment.hpp"
+#include "replan/experiments/arm_experiment.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/sqlite.hpp"
 #include "replan/experiments/statistics.hpp"

@@ -1,7 +1,8 @@
 // Catalog entries of RRT^X and RRT^X (initial): the one planner family whose graph persists
 // across the queries of a run (begin_run starts a new one).
 #include "replan/planners/planner_params.hpp"
-#include "replan/planners/table_entry.hpp"
+#include "replan/catalog/table_entry.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 

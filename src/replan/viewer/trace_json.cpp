@@ -1,4 +1,4 @@
-#include "replan/arm/arm_trace_json.hpp"
+#include "replan/viewer/trace_json.hpp"
 
 #include <cmath>
 

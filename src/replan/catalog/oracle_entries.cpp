@@ -2,7 +2,7 @@
 // of replan::Oracle), the best any planner replanning from scratch can do. It ignores the
 // budget (it is a yardstick, not a real-time planner): its queries record their true time.
 #include "replan/oracle/oracle.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Typed reads from a parsed experiment file (toml++) whose errors name the file, the line and
 // the key: "experiment file 'F': line 3: key 'planners[1].name': problem". Shared by the 2D
-// experiment files (experiments/config.hpp) and the arm experiment files (arm/arm_experiment.hpp).
+// experiment files (experiments/config.hpp) and the arm experiment files (experiments/arm_experiment.hpp).
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -12,7 +12,7 @@
 #include <toml++/toml.h>
 
 #include "replan/core/error.hpp"
-#include "replan/planners/catalog.hpp"
+#include "replan/planners/planner_spec.hpp"
 
 namespace replan::experiments {
 

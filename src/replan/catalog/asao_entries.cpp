@@ -1,6 +1,7 @@
 // Catalog entries of the almost-surely asymptotically optimal planners: RRT*, EIT*, AORRTC.
 #include "replan/planners/planner_params.hpp"
-#include "replan/planners/table_entry.hpp"
+#include "replan/catalog/table_entry.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 

@@ -1,4 +1,4 @@
-#include "replan/arm/motion_request.hpp"
+#include "replan/benchmarks/motion_request.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "replan/core/error.hpp"
-#include "replan/core/yaml_source.hpp"
+#include "replan/core/internal/yaml_source.hpp"
 
 namespace replan {
 

@@ -1,11 +1,11 @@
-// validate_arm_trace (viewer_page.hpp): the same checks as the page's checkTrace
+// validate_arm_trace (trace_check.hpp): the same checks as the page's checkTrace
 // (viewer/src/trace.js), so that `replan arm view` refuses, with the file and the field, every
 // trace the page would refuse, instead of writing a page that only shows an error.
 #include <cmath>
 #include <cstddef>
 #include <string>
 
-#include "replan/arm/viewer_page.hpp"
+#include "replan/viewer/trace_check.hpp"
 #include "replan/core/error.hpp"
 
 namespace replan {

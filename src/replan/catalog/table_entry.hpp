@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "replan/planners/catalog.hpp"
+#include "replan/incremental/query_planner.hpp"
 
 namespace replan {
 

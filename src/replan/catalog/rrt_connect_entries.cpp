@@ -1,6 +1,7 @@
 // Catalog entries of RRT-Connect and RRT-Connect (smoothed).
 #include "replan/planners/planner_params.hpp"
-#include "replan/planners/table_entry.hpp"
+#include "replan/catalog/table_entry.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 

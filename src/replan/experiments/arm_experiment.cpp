@@ -1,4 +1,4 @@
-#include "replan/arm/arm_experiment.hpp"
+#include "replan/experiments/arm_experiment.hpp"
 
 #include <filesystem>
 #include <map>
@@ -8,13 +8,13 @@
 
 #include <toml++/toml.h>
 
-#include "replan/arm/arm_trace_json.hpp"
+#include "replan/viewer/trace_json.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/database.hpp"
 #include "replan/experiments/sqlite.hpp"
-#include "replan/experiments/toml_reader.hpp"
+#include "replan/experiments/internal/toml_reader.hpp"
 #include "replan/incremental/records_json.hpp"
 
 namespace replan {

@@ -1,4 +1,4 @@
-#include "replan/arm/viewer_page.hpp"
+#include "replan/viewer/viewer_page.hpp"
 
 #include <cstddef>
 #include <string_view>

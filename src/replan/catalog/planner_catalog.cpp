@@ -1,9 +1,11 @@
-#include "replan/planners/catalog.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 
-#include <cmath>
 #include <sstream>
 
 #include "replan/core/error.hpp"
+#ifdef REPLAN_WITH_OMPL
+#include "replan/ompl/ompl_entries.hpp"
+#endif
 
 namespace replan {
 
@@ -47,37 +49,6 @@ const PlannerSpec& find_planner(const std::string& name) {
   std::ostringstream known;
   for (const auto& s : planner_catalog()) known << " " << s.name;
   throw Error("unknown planner '" + name + "' (known:" + known.str() + ")");
-}
-
-void check_param_value(const std::string& planner, const ParamSpec& spec, double value) {
-  const bool whole = spec.type != ParamType::real;
-  if (std::isfinite(value) && value >= spec.min_value && value <= spec.max_value &&
-      (!whole || value == std::floor(value)))
-    return;
-  std::ostringstream ss;
-  ss << "planner '" << planner << "': parameter '" << spec.name << "' = " << value
-     << " is out of range: must be " << (whole ? "an integer " : "") << "in [" << spec.min_value
-     << ", " << spec.max_value << "]";
-  throw Error(ss.str());
-}
-
-ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides) {
-  ParamValues values;
-  for (const auto& p : spec.params) values[p.name] = p.default_value;
-  for (const auto& [name, value] : overrides) {
-    const ParamSpec* found = nullptr;
-    for (const auto& p : spec.params)
-      if (p.name == name) found = &p;
-    if (found == nullptr) {
-      std::ostringstream known;
-      for (const auto& p : spec.params) known << " " << p.name;
-      throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" +
-                  known.str() + ")");
-    }
-    check_param_value(spec.name, *found, value);
-    values[name] = value;
-  }
-  return values;
 }
 
 std::unique_ptr<QueryPlanner2D> make_planner(const std::string& name, const ParamValues& overrides) {

@@ -1,0 +1,38 @@
+# replan_library(<name> FOLDERS <folder>... [HEADER_ONLY] [PUBLIC <dep>...] [PRIVATE <dep>...])
+#
+# One library per concept. Every .cpp directly in the named folders of src/replan joins the
+# target replan_<name>, exported as replan::<name>, so adding a file needs no edit here. A
+# folder's internal/ headers serve its .cpp files only and are never installed.
+# HEADER_ONLY makes an INTERFACE library and refuses a .cpp in its folders.
+function(replan_library name)
+  cmake_parse_arguments(arg "HEADER_ONLY" "" "FOLDERS;PUBLIC;PRIVATE" ${ARGN})
+  set(target replan_${name})
+  set(sources)
+  foreach(folder IN LISTS arg_FOLDERS)
+    if(NOT IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/replan/${folder})
+      message(FATAL_ERROR "replan_library(${name}): no folder src/replan/${folder}")
+    endif()
+    file(GLOB folder_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/replan/${folder}/*.cpp)
+    list(APPEND sources ${folder_sources})
+  endforeach()
+  set(include_dirs $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+  if(arg_HEADER_ONLY)
+    if(sources)
+      message(FATAL_ERROR "replan::${name} is header-only, but has sources: ${sources}")
+    endif()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${include_dirs})
+    target_compile_features(${target} INTERFACE cxx_std_20)
+    target_link_libraries(${target} INTERFACE ${arg_PUBLIC})
+  else()
+    add_library(${target} ${sources})
+    target_include_directories(${target} PUBLIC ${include_dirs})
+    target_compile_features(${target} PUBLIC cxx_std_20)
+    target_link_libraries(${target} PUBLIC ${arg_PUBLIC}
+                          PRIVATE $<BUILD_INTERFACE:replan_warnings> ${arg_PRIVATE})
+  endif()
+  add_library(replan::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY REPLAN_LIBRARY_TARGETS ${target})
+  set_property(GLOBAL APPEND PROPERTY REPLAN_LIBRARY_FOLDERS ${arg_FOLDERS})
+endfunction()
