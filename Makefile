@@ -1,7 +1,7 @@
 # The two commands of the README, and a few helpers. Each installs what it needs first.
 JOBS ?= $(shell nproc)
 
-.PHONY: run run-sets test test-asan test-isa bench deps build clean
+.PHONY: run test test-asan test-isa bench deps build clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -13,10 +13,6 @@ build: deps
 # The main job: the default experiment and a readable report in results/.
 run: build
 	bash scripts/run-default.sh build/release/replan results
-
-# The earlier default: one `replan run` per run set, JSON summaries and traces, SVG pictures.
-run-sets: build
-	bash scripts/run-sets.sh build/release/replan results/run-sets
 
 # Build and run every test.
 test: build

@@ -58,8 +58,6 @@ replan_cli_error(missing_planner "^replan: error: run: option '--planner' is req
 replan_cli_error(unknown_command "^replan: error: unknown command 'fly'" fly)
 replan_cli_error(plot_missing_trace "^replan: error: cannot read '[^']*no_such_trace\\.json'"
                  plot ${REPLAN_TEST_DATA}/no_such_trace.json --out plot.svg)
-replan_cli_error(report_not_json "^replan: error: summary file '[^']*bad_syntax\\.toml': not valid JSON"
-                 report ${REPLAN_TEST_DATA}/bad_syntax.toml)
 replan_cli_error(param_of_other_variant "planner 'rrt-connect': unknown parameter 'smoothing_passes'"
                  run --world wall-gap --planner rrt-connect --param smoothing_passes=1)
 

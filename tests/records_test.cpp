@@ -9,7 +9,6 @@
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/records_json.hpp"
-#include "replan/incremental/report.hpp"
 #include "replan/incremental/trace_svg.hpp"
 
 namespace replan {
@@ -97,36 +96,6 @@ TEST(Records, BrokenTraceNamesTheFile) {
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr(path));
-  }
-  std::filesystem::remove(path);
-}
-
-TEST(Records, ReportHasOneRowPerSummary) {
-  std::vector<RunRecord> runs;
-  const RunSetConfig c = double_enclosure_config(runs);
-  const Summary s = summarize(runs);
-  const std::string a = temp_path("a.summary.json"), b = temp_path("b.summary.json");
-  write_file_atomically(a, summary_json(c, s).dump());
-  write_file_atomically(b, summary_json(c, s).dump());
-  const std::string report = markdown_report({a, b});
-  std::filesystem::remove(a);
-  std::filesystem::remove(b);
-  std::size_t rows = 0;
-  for (std::size_t at = report.find("| double-enclosure | rrt-connect-smoothed | 10000 | 3 |");
-       at != std::string::npos; at = report.find("| double-enclosure |", at + 1))
-    ++rows;
-  EXPECT_EQ(rows, 2u);
-  EXPECT_THAT(report, HasSubstr("master seed 7"));
-}
-
-TEST(Records, ReportRejectsIncompleteSummary) {
-  const std::string path = temp_path("incomplete.summary.json");
-  write_file_atomically(path, "{\"config\": {\"world_name\": \"x\"}}");
-  try {
-    markdown_report({path});
-    ADD_FAILURE() << "no error";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("summary file '" + path + "': field 'world_seed': missing"));
   }
   std::filesystem::remove(path);
 }

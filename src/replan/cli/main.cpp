@@ -15,7 +15,6 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/incremental/records_json.hpp"
-#include "replan/incremental/report.hpp"
 #include "replan/incremental/trace_svg.hpp"
 
 namespace replan::cli {
@@ -48,7 +47,6 @@ const char* kMainHelp =
     "  replan run --world W --planner P [options]   simulate incremental planning runs\n"
     "  replan world export --world W [--world-seed N] [--out FILE]   write a world file\n"
     "  replan world check FILE                      validate a world file\n"
-    "  replan report SUMMARY.json... [--out FILE]   a Markdown table from summary files\n"
     "  replan bench convergence [options]           single-query convergence of every planner\n"
     "  replan plot TRACE.json [--run K] --out FILE.svg   draw run K (default 0) of a trace\n"
     "  replan experiment run|report|merge|export|status ...   experiment files, results database,\n"
@@ -192,18 +190,6 @@ int world_command(const std::vector<std::string>& argv) {
   throw Error("world: unknown subcommand '" + argv[0] + "' (export, check)");
 }
 
-int report_command(const std::vector<std::string>& argv) {
-  Args a("report", argv, {"out"}, {"help"});
-  if (a.has("help") || a.positional().empty()) {
-    std::cout << "usage: replan report SUMMARY.json... [--out FILE]\n";
-    return a.has("help") ? 0 : 2;
-  }
-  const std::string text = markdown_report(a.positional());
-  if (auto out = a.get("out")) write_file_atomically(*out, text);
-  std::cout << text;
-  return 0;
-}
-
 int plot_command(const std::vector<std::string>& argv) {
   Args a("plot", argv, {"run", "out"}, {"help"});
   if (a.has("help") || a.positional().size() != 1) {
@@ -233,7 +219,6 @@ int main_impl(const std::vector<std::string>& argv) {
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (argv[0] == "run") return run_command(rest);
   if (argv[0] == "world") return world_command(rest);
-  if (argv[0] == "report") return report_command(rest);
   if (argv[0] == "plot") return plot_command(rest);
   if (argv[0] == "bench") return bench_command(rest);
   if (argv[0] == "experiment") return experiment_command(rest);
