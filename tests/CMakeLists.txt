@@ -2,20 +2,23 @@ find_package(GTest REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)  # the arm tests' independent FK reference
 include(GoogleTest)
 
-file(GLOB REPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The suites mirror src/replan/: tests/<folder>/*_test.cpp tests src/replan/<folder>/; shared
+# helpers (independent reference checkers, CLI runners, CMake test scripts) are in support/.
+file(GLOB_RECURSE REPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The robot-model and collision tests (FK, CAPT, the checker and its SIMD kernels) link only
 # replan::collision: the builds for each x86-64 level (.ci/run) build just these.
-set(REPLAN_COLLISION_TEST_SOURCES arm_capt_test.cpp arm_checker_test.cpp arm_cloud_scene_test.cpp
-    arm_fk_test.cpp arm_model_test.cpp)
-list(TRANSFORM REPLAN_COLLISION_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+file(GLOB REPLAN_COLLISION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/collision/*_test.cpp)
 list(REMOVE_ITEM REPLAN_TEST_SOURCES ${REPLAN_COLLISION_TEST_SOURCES})
 add_executable(replan_collision_tests ${REPLAN_COLLISION_TEST_SOURCES})
+target_include_directories(replan_collision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(replan_collision_tests PRIVATE replan::collision replan_warnings GTest::gtest GTest::gmock
                       GTest::gtest_main Eigen3::Eigen tinyxml2::tinyxml2)
 target_compile_definitions(replan_collision_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(replan_collision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-collision)
 
 add_executable(replan_tests ${REPLAN_TEST_SOURCES})
+target_include_directories(replan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(replan_tests PRIVATE replan::replan replan_warnings GTest::gtest GTest::gmock
                       GTest::gtest_main)
 target_link_libraries(replan_tests PRIVATE Eigen3::Eigen tinyxml2::tinyxml2)  # the arm tests' references
@@ -24,7 +27,7 @@ target_compile_definitions(replan_tests PRIVATE
 add_dependencies(replan_tests replan_cli)
 gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
 
 # The installed package works for another project: install into a scratch prefix, build
 # examples/ against it with find_package(replan), run the example; the installed CLI uses the
@@ -35,7 +38,7 @@ if(NOT REPLAN_SANITIZE)
                    -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
                    -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/experiment_tiny.toml
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_consumer.cmake)
 endif()
 
 # The experiment commands end to end; figures only where Debian's matplotlib is installed.
@@ -52,7 +55,7 @@ add_test(NAME experiment_cli.pipeline
                  -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/experiment_tiny.toml
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_pipeline
                  -DFIGURES=${REPLAN_TEST_FIGURES}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_pipeline.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiments/experiment_pipeline.cmake)
 
 # The project builds and runs without OMPL (only where it is built with OMPL, and not under
 # sanitizers: one extra configuration of the library and CLI, Debug, a few minutes of CPU).
@@ -60,7 +63,7 @@ if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
   add_test(NAME build.without_ompl
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_ompl
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/without_ompl.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/without_ompl.cmake)
   # COST: scheduled first, so its build overlaps the other tests instead of ending the run.
   set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800 COST 10000)
 endif()
@@ -70,7 +73,7 @@ endif()
 find_program(REPLAN_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 if(REPLAN_VIEWER_ENABLED AND REPLAN_CHROMIUM_EXECUTABLE)
   add_test(NAME viewer.headless_chromium
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_chromium.py
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_headless_chromium.py
                    --replan $<TARGET_FILE:replan_cli> --chromium ${REPLAN_CHROMIUM_EXECUTABLE}
                    --trace ${CMAKE_CURRENT_SOURCE_DIR}/data/arm_trace_small.json
                    --work-dir ${CMAKE_CURRENT_BINARY_DIR}/viewer_headless_chromium)
@@ -83,7 +86,7 @@ if(REPLAN_VIEWER_ENABLED AND REPLAN_CHROMIUM_EXECUTABLE)
                    --trace ${_demo_trace})
   set_tests_properties(viewer.demo_trace PROPERTIES FIXTURES_SETUP viewer_demo_trace)
   add_test(NAME viewer.headless_chromium_demo
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_headless_chromium.py
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_headless_chromium.py
                    --replan $<TARGET_FILE:replan_cli> --chromium ${REPLAN_CHROMIUM_EXECUTABLE}
                    --trace ${_demo_trace} --work-dir ${CMAKE_CURRENT_BINARY_DIR}/viewer_headless_chromium_demo)
   set_tests_properties(viewer.headless_chromium_demo PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED viewer_demo_trace)

@@ -1,7 +1,7 @@
 // The arm-trace viewer page (replan::viewer_html) and `replan arm view`: the trace embedded so
 // that no trace text can end its script element, the title escaped, the page self-contained,
 // the command's errors naming the file and the field. (The page running in a browser is checked
-// by tests/viewer_headless_chromium.py.)
+// by tests/viewer/viewer_headless_chromium.py.)
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>

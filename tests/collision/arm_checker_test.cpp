@@ -1,4 +1,4 @@
-// The whole-robot check against brute force in double precision (tests/arm_reference.hpp:
+// The whole-robot check against brute force in double precision (tests/support/arm_reference.hpp:
 // independent FK, every sphere against every primitive and self pair), on MotionBenchMaker
 // scenes and near contact; SIMD widths agree; the rake against the dense reference; every
 // kernel this CPU runs gives the same verdicts.

@@ -1,5 +1,5 @@
 // Planning on the arm: every arm planner's paths re-checked by an independent fine-resolution
-// double-precision checker (tests/arm_reference.hpp), determinism by seed, and the
+// double-precision checker (tests/support/arm_reference.hpp), determinism by seed, and the
 // MotionBenchMaker request loader's errors.
 #include <gtest/gtest.h>
 

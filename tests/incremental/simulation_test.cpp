@@ -1,5 +1,5 @@
 // Tests of the incremental planning loop, RRT-Connect, the summary statistics and the CLI.
-// Collision claims are verified with tests/exact_checker.hpp, which shares no code with the
+// Collision claims are verified with tests/support/exact_checker.hpp, which shares no code with the
 // planner's checker.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

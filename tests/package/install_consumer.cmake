@@ -2,7 +2,7 @@
 # against it, and runs the example; the installed CLI finds the installed figure script. Any
 # failing step fails the test.
 file(REMOVE_RECURSE ${WORK_DIR})
-include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake)
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
 # No -march (nor any other flag): the arm example must work with the compiler's defaults.
 step(${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS="

@@ -1,5 +1,5 @@
 // Forward kinematics against an independent reference: the URDF walked with Eigen transforms
-// (tests/arm_reference.hpp), every sphere centre within 1e-5 m, for the double-precision model
+// (tests/support/arm_reference.hpp), every sphere centre within 1e-5 m, for the double-precision model
 // and every SIMD width.
 #include <gtest/gtest.h>
 

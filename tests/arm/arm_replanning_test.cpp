@@ -1,5 +1,5 @@
 // The arm replanning loop (arm/replanning.hpp): runs re-checked by the Eigen reference robot
-// of tests/arm_reference.hpp against the true obstacles, the velocity limits, determinism,
+// of tests/support/arm_reference.hpp against the true obstacles, the velocity limits, determinism,
 // holding and evasion. Plans stop after a number of iterations, so runs repeat exactly.
 #include <gtest/gtest.h>
 

@@ -298,7 +298,7 @@ TEST(AsaoPlanners, ReusedPlannerMatchesAFreshOne) {
   }
 }
 
-// (One implementation in any dimension: tests/dimension_test.cpp plans in 7-D with each.)
+// (One implementation in any dimension: tests/planners/dimension_test.cpp plans in 7-D with each.)
 
 // --- the k-d tree against brute force --------------------------------------------------------
 

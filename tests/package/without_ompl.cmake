@@ -2,7 +2,7 @@
 # with REPLAN_WITH_OMPL=OFF and REPLAN_WITH_VIEWER=OFF (no tests or benchmarks, Debug for a quick
 # compile; one build covers both options), builds the library and the CLI, and checks that
 # replan's planners run while `ompl:RRTConnect` and `arm view` say what replan was built without.
-include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake)
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR} -DCMAKE_BUILD_TYPE=Debug
      -DREPLAN_WITH_OMPL=OFF -DREPLAN_WITH_VIEWER=OFF -DREPLAN_BUILD_TESTS=OFF -DREPLAN_BUILD_BENCHMARKS=OFF)
 if(step_out MATCHES "building the OMPL bridge")

@@ -1,6 +1,6 @@
 # CLI error handling: each bad input must end with exit status 2 and one stderr line
 # "replan: error: ..." that names the problem. Fixture worlds are in tests/data/.
-set(REPLAN_TEST_DATA ${CMAKE_CURRENT_LIST_DIR}/data)
+set(REPLAN_TEST_DATA ${CMAKE_CURRENT_LIST_DIR}/../data)
 
 # replan_cli_error(NAME REGEX ARGS...): `replan ARGS...` must fail with a message matching REGEX.
 function(replan_cli_error name regex)
@@ -8,7 +8,7 @@ function(replan_cli_error name regex)
   list(JOIN ARGN "$<SEMICOLON>" args)
   add_test(NAME cli_error.${name}
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>${args}"
-                   "-DREGEX=${regex}" -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)
+                   "-DREGEX=${regex}" -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_error.cmake)
 endfunction()
 
 set(ok_run --planner rrt-connect --budget 0.001)
@@ -99,7 +99,7 @@ foreach(planner rrtx rrtx-initial)
            COMMAND ${CMAKE_COMMAND}
                    "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>run$<SEMICOLON>--world$<SEMICOLON>wall-gap$<SEMICOLON>--planner$<SEMICOLON>${planner}$<SEMICOLON>--runs$<SEMICOLON>3$<SEMICOLON>--budget$<SEMICOLON>0.001$<SEMICOLON>--param$<SEMICOLON>epsilon=0.01$<SEMICOLON>--quiet$<SEMICOLON>--trace$<SEMICOLON>${trace}"
                    "-DREGEX=^wall-gap [|] RRT\\^X[^|]* [|] budget 0.001 s [|] 3 runs [|] success"
-                   -DFILE=${trace} "-DFILE_REGEX=\"uncounted_time\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+                   -DFILE=${trace} "-DFILE_REGEX=\"uncounted_time\":" -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_run.cmake)
 endforeach()
 # Arm planning on MotionBenchMaker-style problems (replan's FR3 and a test scene): a run that
 # writes JSON, and malformed request and scene files.
@@ -109,7 +109,7 @@ add_test(NAME cli.bench_mbm_fr3
          COMMAND ${CMAKE_COMMAND}
                  "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>bench$<SEMICOLON>mbm$<SEMICOLON>--robot$<SEMICOLON>${PROJECT_SOURCE_DIR}/robots/fr3/fr3.urdf$<SEMICOLON>--srdf$<SEMICOLON>${PROJECT_SOURCE_DIR}/robots/fr3/fr3.srdf$<SEMICOLON>--problems$<SEMICOLON>${REPLAN_TEST_DATA}/mbm_fr3$<SEMICOLON>--quiet$<SEMICOLON>--json$<SEMICOLON>${mbm_json}"
                  "-DREGEX=[|] all [|] 2 [|] 2 [|]"
-                 -DFILE=${mbm_json} "-DFILE_REGEX=\"median_cost_simplified\":" -P ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+                 -DFILE=${mbm_json} "-DFILE_REGEX=\"median_cost_simplified\":" -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_run.cmake)
 replan_cli_error(mbm_bad_request
                  "^replan: error: request '[^']*mbm_bad_request/post/request0001\\.yaml': field 'goal_constraints\\[0\\]\\.joint_constraints\\[3\\]\\.position': 'bent' is not a number$"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_request --quiet)
@@ -154,4 +154,4 @@ add_test(NAME cli_error.unknown_simd_kernel
          COMMAND ${CMAKE_COMMAND} -E env REPLAN_SIMD=avx1024 ${CMAKE_COMMAND}
                  "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>--version"
                  "-DREGEX=^replan: error: REPLAN_SIMD=avx1024: no such SIMD kernel on this CPU \\(available: "
-                 -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)
+                 -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_error.cmake)

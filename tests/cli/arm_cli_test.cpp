@@ -1,5 +1,5 @@
 // `replan arm demo | experiment | report`: the summary and trace files, repeatable runs, and
-// an experiment that resumes into its results database. (Bad input: tests/cli_tests.cmake.)
+// an experiment that resumes into its results database. (Bad input: tests/cli/cli_tests.cmake.)
 #include <gtest/gtest.h>
 
 #include <filesystem>

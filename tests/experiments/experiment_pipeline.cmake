@@ -3,7 +3,7 @@
 #   cmake -DREPLAN=... -DEXPERIMENT=... -DWORK_DIR=... [-DFIGURES=ON] -P experiment_pipeline.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
-include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake)
 function(expect_file f)
   if(NOT EXISTS ${f})
     message(FATAL_ERROR "missing: ${f}")

@@ -1,5 +1,5 @@
 // Arm replanning scenarios (arm/scenario.hpp) and the independent motion audit
-// (arm/motion_audit.hpp), against the Eigen reference robot of tests/arm_reference.hpp.
+// (arm/motion_audit.hpp), against the Eigen reference robot of tests/support/arm_reference.hpp.
 #include <gtest/gtest.h>
 
 #include <map>
