@@ -103,8 +103,8 @@ int demo(const std::vector<std::string>& argv) {
             << "  path length:    " << r.path_length << " rad\n"
             << std::setprecision(2) << "  planning:       p50 " << 1e3 * r.planning_p50 << " ms, p99 "
             << 1e3 * r.planning_p99 << " ms\n"
-            << "  cycle:          p50 " << 1e3 * r.cycle_p50 << " ms, p99 " << 1e3 * r.cycle_p99
-            << " ms (cloud filter p50 " << 1e3 * r.filter_p50 << " ms, CAPT p50 " << 1e3 * r.capt_p50 << " ms, "
+            << "  cycle:          p50 " << 1e3 * r.cycle_p50 << " ms, p99 " << 1e3 * r.cycle_p99 << " ms, "
+            << r.overruns << " over the period (cloud filter p50 " << 1e3 * r.filter_p50 << " ms, CAPT p50 " << 1e3 * r.capt_p50 << " ms, "
             << std::setprecision(0) << r.points_p50 << " points)\n"
             << std::setprecision(1) << "  map padding:    " << 1e3 * r.sensor_padding << " mm sensor + "
             << 1e3 * r.speed_padding << " mm obstacle motion\n"
