@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "replan/viewer/trace_json.hpp"
 #include "replan/viewer/viewer_page.hpp"
 #include "replan/viewer/trace_check.hpp"
 #include "replan/core/error.hpp"
@@ -228,6 +229,23 @@ TEST(ArmViewerCli, ErrorsNameFileAndFieldAndExit2) {
   EXPECT_NE(r.out.find("--out"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out)) << "no page is written on an error";
   std::filesystem::remove_all(dir);
+}
+
+// The recorded parameters come from the replanning parameter table: every field, as its type.
+TEST(ArmTraceJson, ParamsRecordEveryReplanningParameter) {
+  replan::ArmReplanningParams p;
+  p.record_cloud = true;
+  p.control_period = 0.03;
+  const json j = replan::arm_params_json(p);
+  for (const replan::ParamSpec& spec : replan::replanning_param_specs()) {
+    ASSERT_TRUE(j.contains(spec.name)) << spec.name;
+    if (spec.type == replan::ParamType::boolean) {
+      EXPECT_TRUE(j[spec.name].is_boolean()) << spec.name;
+    }
+  }
+  EXPECT_EQ(j["record_cloud"], true);
+  EXPECT_DOUBLE_EQ(j["control_period"].get<double>(), 0.03);
+  EXPECT_EQ(j["planner"], p.planner);
 }
 
 }  // namespace

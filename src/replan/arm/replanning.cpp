@@ -101,6 +101,13 @@ const ParamTable<ArmReplanningParams>& replanning_table() {
 
 }  // namespace
 
+const std::vector<ParamSpec>& replanning_param_specs() {
+  static const std::vector<ParamSpec> specs = replanning_table().specs();
+  return specs;
+}
+
+ParamValues replanning_param_values(const ArmReplanningParams& p) { return replanning_table().values(p); }
+
 const std::vector<std::string>& replanning_param_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;

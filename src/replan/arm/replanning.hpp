@@ -64,6 +64,10 @@ struct ArmReplanningParams {
 // naming `where` and the field for an unknown name or a bad value.
 void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value, const std::string& where);
 const std::vector<std::string>& replanning_param_names();
+// Every replanning parameter (name, type, meaning) and p's values of them, by name: what is
+// recorded with results and listed by `replan arm params`.
+const std::vector<ParamSpec>& replanning_param_specs();
+ParamValues replanning_param_values(const ArmReplanningParams& p);
 
 // Pixel footprint at the working range (camera to target + 0.5 m) times 1.5 (surfaces up to
 // ~48 degrees from the ray), plus the spacing filter and the clamped noise.

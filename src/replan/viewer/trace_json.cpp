@@ -1,6 +1,7 @@
 #include "replan/viewer/trace_json.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "replan/incremental/records_json.hpp"
 
@@ -65,24 +66,18 @@ nlohmann::json scenario_spec_json(const ScenarioSpec& spec) {
 nlohmann::json arm_params_json(const ArmReplanningParams& p) {
   nlohmann::json planner_params = nlohmann::json::object();
   for (const auto& [k, v] : p.planner_params) planner_params[k] = v;
-  return {{"planner", p.planner},
-          {"planner_params", planner_params},
-          {"control_period", p.control_period},
-          {"planning_budget", p.planning_budget},
-          {"planning_iterations", p.planning_iterations},
-          {"obstacle_speed_bound", p.obstacle_speed_bound},
-          {"cloud_spacing", p.cloud_spacing},
-          {"self_filter_margin", p.self_filter_margin},
-          {"static_filter_margin", p.static_filter_margin},
-          {"shadow_depth", p.shadow_depth},
-          {"shadow_spacing", p.shadow_spacing},
-          {"sensor_padding", p.sensor_padding},
-          {"audit_step", p.audit_step},
-          {"evade", p.evade},
-          {"evade_samples", p.evade_samples},
-          {"speed_padding_periods", p.speed_padding_periods},
-          {"resolution", p.checker.resolution},
-          {"motion_padding", p.checker.motion_padding}};
+  nlohmann::json j = {{"planner", p.planner}, {"planner_params", planner_params}};
+  // Every field of the replanning parameter table, as its type (so no field can be left out).
+  const ParamValues values = replanning_param_values(p);
+  for (const ParamSpec& spec : replanning_param_specs()) {
+    const double v = values.at(spec.name);
+    if (spec.type == ParamType::boolean) j[spec.name] = v != 0.0;
+    else if (spec.type == ParamType::integer) j[spec.name] = static_cast<std::int64_t>(v);
+    else j[spec.name] = v;
+  }
+  j["resolution"] = p.checker.resolution;
+  j["motion_padding"] = p.checker.motion_padding;
+  return j;
 }
 
 nlohmann::json arm_summary_json(const ArmRunResult& r, const ArmReplanningParams& params) {
