@@ -14,3 +14,8 @@ add_executable(custom_checker custom_checker.cpp)
 target_link_libraries(custom_checker PRIVATE replan::planning)     # header-only: planners, spaces
 add_executable(arm_plan arm_plan.cpp)
 target_link_libraries(arm_plan PRIVATE replan::arm replan::benchmarks)  # arm planners; MotionBenchMaker requests
+# The README's quick start, extracted by the install test (tests/package/install_consumer.cmake).
+if(README_EXAMPLE)
+  add_executable(readme_example ${README_EXAMPLE})
+  target_link_libraries(readme_example PRIVATE replan::catalog)
+endif()

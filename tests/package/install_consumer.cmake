@@ -1,13 +1,25 @@
 # Installs the build in BUILD_DIR into WORK_DIR/prefix, configures and builds EXAMPLES_DIR
-# against it, and runs the example; the installed CLI finds the installed figure script. Any
-# failing step fails the test.
+# against it, with the README's C++ quick start, and runs the examples; the installed CLI finds
+# the installed figure script. Any failing step fails the test.
 file(REMOVE_RECURSE ${WORK_DIR})
 include(${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake)
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
 # No -march (nor any other flag): the arm example must work with the compiler's defaults.
+# The README's first C++ block, as written there, so that the README cannot show code that fails.
+file(READ ${EXAMPLES_DIR}/../README.md readme)
+string(FIND "${readme}" "```cpp\n" begin)
+if(begin EQUAL -1)
+  message(FATAL_ERROR "README.md has no ```cpp block")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${readme}" ${begin} -1 readme)
+string(FIND "${readme}" "```" end)
+string(SUBSTRING "${readme}" 0 ${end} readme_example)
+file(WRITE ${WORK_DIR}/readme_example.cpp "${readme_example}")
 step(${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS="
-     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DREADME_EXAMPLE=${WORK_DIR}/readme_example.cpp)
 step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+step(${WORK_DIR}/build/readme_example)
 step(${WORK_DIR}/build/plan_one_query)
 step(${WORK_DIR}/build/arm_check_and_plan)
 step(${WORK_DIR}/build/custom_checker)
