@@ -78,11 +78,13 @@ int run(const std::vector<std::string>& argv) {
     std::cerr << "experiment run: --jobs " << o.jobs
               << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with every run)\n";
   // Suboptimality: with --oracle the visibility-graph oracle fills the optimal-cost columns
-  // (experiments/optimal_cost.hpp). The free functions build their own Oracle: thread-safe.
+  // (experiments/optimal_cost.hpp). One Oracle per worker thread (thread-safe): it keeps the
+  // obstacle unions of a run's earlier queries, which the next query's view mostly repeats.
   if (a.has("oracle"))
     ex::set_optimal_cost_provider(
         {[](const SensedView& v, const Vec2& s, const Vec2& g) -> std::optional<ex::OptimalCost> {
-           const OracleResult r = optimal_query_cost(v, s, g);
+           thread_local Oracle oracle;
+           const OracleResult r = oracle.solve(v, s, g);
            return ex::OptimalCost{r.lower, r.upper};
          },
          [](const World& w) -> std::optional<ex::OptimalCost> {

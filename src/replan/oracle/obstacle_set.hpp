@@ -11,6 +11,7 @@
 // clockwise). A pinch is a point where the union's boundary touches itself (two rectangles
 // meeting at a corner only): no path may pass through it.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "replan/geometry/box.hpp"
@@ -46,7 +47,32 @@ struct ObstacleSet {
   bool touches(std::size_t r, const Vec2& p) const;
 };
 
-// Builds the union of `polygons` (convex, counter-clockwise) and of the frame around `bounds`.
+// Builds the union of `polygons` (convex, counter-clockwise) and of the frame around `bounds`,
+// every union from scratch.
 void build_obstacle_set(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet& out);
+
+// The same obstacle set, reusing the unions of earlier builds. Within a query the refinement
+// rounds change only a few polygons, and between the queries of a run the known pieces only
+// grow (new pieces come last), so most groups of overlapping polygons start with the same
+// polygons as a group of an earlier build. Each group is unioned in the same order as from
+// scratch (its polygons by index, the frame last), and the union of its longest remembered
+// prefix is taken from the cache: the result is identical to build_obstacle_set's, bit for
+// bit. Unions not used for a while are dropped, so memory stays bounded over many queries.
+class ObstacleSetBuilder {
+ public:
+  ObstacleSetBuilder();
+  ~ObstacleSetBuilder();
+  ObstacleSetBuilder(ObstacleSetBuilder&&) noexcept;
+  ObstacleSetBuilder& operator=(ObstacleSetBuilder&&) noexcept;
+
+  void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet& out);
+  void clear();                  // forgets every remembered union
+  std::size_t cached() const;    // remembered unions
+
+  struct Cache;  // defined in obstacle_set.cpp
+
+ private:
+  std::unique_ptr<Cache> cache_;
+};
 
 }  // namespace replan::oracle

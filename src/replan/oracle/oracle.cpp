@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "replan/core/error.hpp"
 
@@ -17,6 +18,12 @@ constexpr double kInitialStep = 0.35;
 constexpr double kMinStep = 2e-3;
 // Refinement stops when the gap has not shrunk for this many rounds.
 constexpr int kStallRounds = 3;
+
+// Bitwise: polygons computed from equal bits are equal bits.
+bool same_piece(const SensedView::Piece& a, const SensedView::Piece& b) {
+  return a.whole == b.whole && std::memcmp(&a.rect, &b.rect, sizeof a.rect) == 0 &&
+         std::memcmp(&a.disc, &b.disc, sizeof a.disc) == 0;
+}
 
 bool valid_path(const SensedView& view, const Path<2>& path) {
   for (const Vec2& p : path)
@@ -63,9 +70,26 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
   std::vector<char> stale(n, 1);
   for (std::size_t i = 0; i < n; ++i) pieces_[i] = view.piece(i);
 
+  auto build_set = [&](const std::vector<oracle::Polygon>& polygons, const Box2& b,
+                       oracle::ObstacleSet& out) {
+    if (options_.incremental) unions_.build(polygons, b, out);
+    else oracle::build_obstacle_set(polygons, b, out);
+  };
   Path<2> lower_path;
   double best_gap = std::numeric_limits<double>::infinity();
   int stalled = 0;
+  // The pieces the previous query had at the same index keep its first-round polygons.
+  std::vector<char> reused(n, 0);
+  if (options_.incremental) {
+    const std::size_t known = first_clearance_ == clearance ? std::min(n, first_pieces_.size()) : 0;
+    for (std::size_t i = 0; i < known; ++i) {
+      if (!same_piece(pieces_[i], first_pieces_[i])) continue;
+      inner_[i] = first_inner_[i];
+      outer_[i] = first_outer_[i];
+      stale[i] = 0;
+      reused[i] = 1;
+    }
+  }
   for (int round = 0;; ++round) {
     for (std::size_t i = 0; i < n; ++i) {
       if (!stale[i]) continue;
@@ -73,8 +97,20 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
       oracle::outer_polygon(pieces_[i], step_[i], clearance, outer_[i]);
       stale[i] = 0;
     }
+    if (round == 0 && options_.incremental) {
+      first_pieces_.resize(n);
+      first_inner_.resize(n);
+      first_outer_.resize(n);
+      first_clearance_ = clearance;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (reused[i]) continue;
+        first_pieces_[i] = pieces_[i];
+        first_inner_[i] = inner_[i];
+        first_outer_[i] = outer_[i];
+      }
+    }
     result.refinements = round;
-    oracle::build_obstacle_set(inner_, bounds, lower_set_);
+    build_set(inner_, bounds, lower_set_);
     double lower = 0.0;
     if (!search_.solve(lower_set_, bounds, start, goal, nullptr, lower_path, lower)) {
       // Even the smaller obstacles block every path: the true ones do too.
@@ -87,7 +123,7 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
     // Rounds only refine, so every round's lower bound is valid; keep the best.
     result.lower = round == 0 ? lower : std::max(result.lower, lower);
 
-    oracle::build_obstacle_set(outer_, bounds, upper_set_);
+    build_set(outer_, bounds, upper_set_);
     Path<2> upper_path;
     double upper = 0.0;
     if (search_.solve(upper_set_, bounds, start, goal, &view, upper_path, upper) &&

@@ -34,6 +34,10 @@ struct OracleOptions {
   double tolerance = 1e-4;  // target relative gap: upper - lower <= tolerance * lower
   double clearance = 1e-9;  // of the upper-bound path, relative to the bounds' larger side
   int max_refinements = 16; // refinement rounds before giving up on the tolerance
+  // Reuse the previous query's piece polygons and the obstacle unions of earlier rounds and
+  // queries (oracle::ObstacleSetBuilder); the result is the same, bit for bit, either way.
+  // False: everything from scratch (the reference the tests compare against).
+  bool incremental = true;
 };
 
 enum class OracleStatus {
@@ -58,7 +62,8 @@ struct OracleResult {
   double relative_gap() const;
 };
 
-// Keeps its buffers between calls: use one per thread for many queries.
+// Keeps its buffers and the obstacle unions between calls: use one per thread for many
+// queries, the queries of one run in order (each view then mostly extends the previous one).
 class Oracle {
  public:
   explicit Oracle(const OracleOptions& options = {});
@@ -71,6 +76,12 @@ class Oracle {
   std::vector<double> step_;
   std::vector<oracle::Polygon> inner_, outer_;
   oracle::ObstacleSet lower_set_, upper_set_;
+  oracle::ObstacleSetBuilder unions_;
+  // The previous query's pieces and their first-round polygons (the clearance they were
+  // grown by): the next query's view repeats most pieces, in the same order.
+  std::vector<SensedView::Piece> first_pieces_;
+  std::vector<oracle::Polygon> first_inner_, first_outer_;
+  double first_clearance_ = 0.0;
   oracle::VisibilitySearch search_;
 };
 
