@@ -15,6 +15,8 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/free_space.hpp"
 #include "replan/incremental/simulation.hpp"
+#include "replan/oracle/obstacle_set.hpp"
+#include "replan/oracle/piece_polygons.hpp"
 #include "replan/planners/catalog.hpp"
 #include "replan/planners/rrt_connect.hpp"
 
@@ -373,6 +375,126 @@ TEST(Oracle, IncrementalRunsNeverBeatTheFullKnowledgeOptimum) {
     const OracleResult best = optimal_world_cost(w);
     EXPECT_GE(run.path_length, best.lower);
   }
+}
+
+// The views of an incremental run: the robot senses, then either follows the oracle's path to
+// the edge of its sensor disc or takes a random free step (so that runs wander and knowledge
+// piles up, as with the sampling planners), and its view keeps every disc sensed so far.
+struct Walk {
+  std::vector<SensedView> views;
+  std::vector<Vec2> starts;
+};
+
+Walk random_walk(const World& w, std::uint64_t seed, int queries) {
+  Walk walk;
+  const SensedView truth = full_knowledge_view(w);
+  SensedView view(w.bounds);
+  Oracle oracle;
+  Rng rng(seed);
+  Vec2 x = w.start;
+  for (int i = 0; i < queries && x != w.goal; ++i) {
+    const Disc disc{x, w.sensor_range};
+    for (const auto& o : w.obstacles) view.add(o.at(0.0), disc);
+    walk.views.push_back(view);
+    walk.starts.push_back(x);
+    if (rng.uniform01() < 0.25) {
+      const OracleResult r = oracle.solve(view, x, w.goal);
+      Path<2> followed;
+      if (r.reachable()) {
+        x = follow_until_exit(r.path, disc, followed) ? w.goal : followed.back();
+        continue;
+      }
+    }
+    for (int tries = 0; tries < 50; ++tries) {
+      const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
+      const Vec2 y = x + Vec2{std::cos(a), std::sin(a)} * (0.9 * w.sensor_range);
+      if (truth.state_valid(y) && truth.motion_valid(x, y)) {
+        x = y;
+        break;
+      }
+    }
+  }
+  return walk;
+}
+
+TEST(Oracle, IncrementalOracleMatchesTheFromScratchOneOnEveryQuery) {
+  // One incremental oracle across every run (its remembered unions and polygons carry over
+  // from run to run, as in `experiment run`), against everything rebuilt at each query.
+  OracleOptions scratch_options;
+  scratch_options.incremental = false;
+  Oracle incremental, scratch(scratch_options);
+  std::size_t queries = 0, most_pieces = 0, refined = 0;
+  std::vector<World> worlds = {wall_gap(), double_enclosure()};
+  for (std::uint64_t seed : {1, 2, 3, 7}) worlds.push_back(random_rectangles(seed));
+  for (const World& w : worlds)
+    for (std::uint64_t seed : {1, 2}) {
+      SCOPED_TRACE(w.name + " seed " + std::to_string(seed));
+      const Walk walk = random_walk(w, seed, 60);
+      for (std::size_t q = 0; q < walk.views.size(); ++q) {
+        SCOPED_TRACE("query " + std::to_string(q));
+        const OracleResult a = scratch.solve(walk.views[q], walk.starts[q], w.goal);
+        const OracleResult b = incremental.solve(walk.views[q], walk.starts[q], w.goal);
+        ASSERT_EQ(a.status, b.status);
+        EXPECT_EQ(a.lower, b.lower);
+        EXPECT_EQ(a.upper, b.upper);
+        EXPECT_EQ(a.path, b.path);
+        EXPECT_EQ(a.refinements, b.refinements);
+        ++queries;
+        most_pieces = std::max(most_pieces, walk.views[q].piece_count());
+        refined += a.refinements > 0;
+      }
+    }
+  // The walks are long and crowded enough to exercise the reuse, refinement rounds included.
+  EXPECT_GE(queries, 400u);
+  EXPECT_GE(most_pieces, 40u);
+  EXPECT_GE(refined, 40u);
+}
+
+TEST(Oracle, ObstacleSetBuilderMatchesTheFromScratchUnionAndStaysBounded) {
+  // Pieces of one rectangle from discs along it (all overlapping: one long group), of a box on
+  // the bounds' edge (the frame's group) and two touching boxes, added a few at a time and
+  // some re-made coarser or finer, as the oracle's rounds and queries do.
+  const World w = random_rectangles(4);
+  const Box2 bounds = w.bounds;
+  std::vector<SensedView::Piece> pieces;
+  for (int k = 0; k < 120; ++k) {
+    const double t = -0.9 + 1.8 * k / 119.0;
+    pieces.push_back({{{-0.95, -0.3}, {0.95, -0.2}}, {{t, -0.35}, 0.12}, false});
+    if (k % 10 == 0) pieces.push_back({{{0.9, 0.2}, {1.0, 0.4}}, {{0.95, 0.15 + 0.003 * k}, 0.1}, false});
+    if (k % 15 == 0) pieces.push_back({{{0.1, 0.5}, {0.3, 0.7}}, {{0.3, 0.6}, 0.05 + 0.001 * k}, false});
+  }
+  pieces.push_back({{{0.3, 0.5}, {0.4, 0.7}}, {{0.0, 0.0}, 1e9}, true});
+  oracle::ObstacleSetBuilder builder;
+  oracle::ObstacleSet a, b;
+  std::vector<oracle::Polygon> polygons;
+  std::size_t most_cached = 0;
+  Rng rng(5);
+  for (std::size_t n = 1; n <= pieces.size(); n += 1 + n % 3) {
+    for (int round = 0; round < 3; ++round) {
+      polygons.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double step = round == 0 || rng.uniform01() < 0.9 ? 0.35 : 0.35 / (1 << (round + 1));
+        oracle::inner_polygon(pieces[i], step, polygons[i]);
+      }
+      oracle::build_obstacle_set(polygons, bounds, a);
+      builder.build(polygons, bounds, b);
+      ASSERT_EQ(a.pts, b.pts) << n << " pieces, round " << round;
+      ASSERT_EQ(a.regions.size(), b.regions.size());
+      for (std::size_t r = 0; r < a.regions.size(); ++r) {
+        EXPECT_EQ(a.regions[r].ring_begin, b.regions[r].ring_begin);
+        EXPECT_EQ(a.regions[r].ring_end, b.regions[r].ring_end);
+      }
+      ASSERT_EQ(a.rings.size(), b.rings.size());
+      EXPECT_EQ(a.pinches, b.pinches);
+      EXPECT_EQ(a.merged, b.merged);
+      most_cached = std::max(most_cached, builder.cached());
+    }
+  }
+  EXPECT_GT(most_cached, 0u);
+  // Unions unused for a while are dropped: a few groups' worth per recent build, not one per build.
+  EXPECT_LE(most_cached, 300u);
+  builder.clear();
+  EXPECT_EQ(builder.cached(), 0u);
 }
 
 TEST(Oracle, CatalogPlannerReturnsTheUpperBoundPath) {
