@@ -22,9 +22,17 @@ RunOptima compute_optima(const World& world, const RunRecord& run,
   const auto& provider = optimal_cost_provider();
   if (!provider.query) return out;
   SensedView view(world.bounds);
+  int view_first = -1, view_last = -1;  // the sensed queries the view holds
   for (const auto& q : run.query_records) {
-    view.clear();
-    for (int j = q.first_sensed_query; j <= q.index; ++j) {
+    // The view of queries [first, index] is that of [first, index - 1] plus query index's
+    // disc (the same add() calls in the same order): rebuilding it at every query would be
+    // quadratic in a run's queries (up to 1000).
+    int from = q.first_sensed_query;
+    if (from == view_first && view_last == q.index - 1) from = q.index;
+    else view.clear();
+    view_first = q.first_sensed_query;
+    view_last = q.index;
+    for (int j = from; j <= q.index; ++j) {
       const auto& sensed = run.query_records[static_cast<std::size_t>(j)];
       const Disc disc{sensed.start, run.sensor_range};
       for (const auto& o : world.obstacles) view.add(o.at(sensed.robot_time), disc);
