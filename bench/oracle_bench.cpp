@@ -1,6 +1,7 @@
 // Microbenchmarks of the exact-optimum oracle: one sensed query (20 rectangles, 100 sensor
 // discs: a large sensed query) and the full-knowledge optimum of a world. The oracle
-// object is reused across iterations, as the oracle planner reuses it across queries.
+// object (its buffers) is reused across iterations, but it builds every union from scratch:
+// one iteration costs what a query with no earlier ones to build on does.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -41,6 +42,12 @@ SensedQuery sensed_random_world(std::uint64_t seed, double radius) {
   return q;
 }
 
+OracleOptions from_scratch() {
+  OracleOptions o;
+  o.incremental = false;
+  return o;
+}
+
 void report(benchmark::State& state, const OracleResult& r, std::size_t pieces) {
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["vertices"] = static_cast<double>(r.vertices);
@@ -53,7 +60,8 @@ void report(benchmark::State& state, const OracleResult& r, std::size_t pieces) 
 void BM_OracleSensedQuery(benchmark::State& state) {
   const SensedQuery q = sensed_random_world(static_cast<std::uint64_t>(state.range(0)),
                                             static_cast<double>(state.range(1)) * 1e-3);
-  Oracle oracle;
+  // From scratch: reusing the unions would make every iteration after the first a cache hit.
+  Oracle oracle(from_scratch());
   OracleResult r;
   for (auto _ : state) {
     r = oracle.solve(q.view, q.start, q.goal);
@@ -75,7 +83,7 @@ void BM_OracleFullKnowledge(benchmark::State& state) {
                   : state.range(0) == 1 ? double_enclosure()
                                         : wall_gap();
   const SensedView view = full_knowledge_view(w);
-  Oracle oracle;
+  Oracle oracle(from_scratch());
   OracleResult r;
   for (auto _ : state) {
     r = oracle.solve(view, w.start, w.goal);
