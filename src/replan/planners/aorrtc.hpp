@@ -21,6 +21,7 @@
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_connect.hpp"
+#include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
 
 namespace replan {
@@ -49,26 +50,29 @@ class Aorrtc {
     const Stopwatch clock;
     PlanResult<D> result = connect_.solve(problem, checker, deadline, rng);
     if (!result.solved()) return result;
+    // The first phase's samples count toward the same cap.
+    const Termination termination = Termination::for_problem(problem, deadline, params_.max_iterations);
     const InformedSampler<D> sampler(problem.space, problem.start, problem.goal);
     const Vec<D>* roots[2] = {&problem.start, &problem.goal};
 
-    while (!reaches_lower_bound(problem, result.cost) && !deadline.expired() && !capped(result)) {
+    while (!termination.reached(result.cost) && !termination.expired() &&
+           !termination.capped(result.iterations)) {
       const double c_best = result.cost;
       trees_[0].reset(problem.start);
       trees_[1].reset(problem.goal);
       int grow = 0;
       bool improved = false;
-      while (!improved && !deadline.expired() && !capped(result)) {
+      while (!improved && !termination.expired() && !termination.capped(result.iterations)) {
         ++result.iterations;
         Side& a = trees_[grow];
         Side& b = trees_[1 - grow];
         const Vec<D>& root_a = *roots[grow];
         const Vec<D>& root_b = *roots[1 - grow];
         const Vec<D> x = sampler.sample(rng, c_best);
-        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, deadline, rng);
+        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, termination, rng);
         if (v != Side::none) {
           const std::uint32_t w = connect(b, root_b, a.states[v], c_best - a.costs[v], checker,
-                                          deadline, rng);
+                                          termination, rng);
           if (w != Side::none) {
             const Side& from_start = grow == 0 ? a : b;
             const Side& from_goal = grow == 0 ? b : a;
@@ -77,7 +81,7 @@ class Aorrtc {
             std::reverse(candidate_.begin(), candidate_.end());
             const std::uint32_t after = from_goal.parents[grow == 0 ? w : v];
             from_goal.append_to_root(after, candidate_);
-            simplify_path(candidate_, checker, params_.simplifier, deadline, scratch_);
+            simplify_path(candidate_, checker, params_.simplifier, termination.deadline(), scratch_);
             if (path_length(candidate_) < c_best) {
               std::swap(result.path, candidate_);
               record_improvement(result, clock);
@@ -133,13 +137,9 @@ class Aorrtc {
     }
   };
 
-  bool capped(const PlanResult<D>& r) const {
-    return params_.max_iterations != 0 && r.iterations >= params_.max_iterations;
-  }
-
   // Extends `a` toward x under a sampled cost; returns the new vertex or none.
   std::uint32_t extend(Side& a, const Vec<D>& root_a, const Vec<D>& root_b, const Vec<D>& x,
-                       double c_best, const Checker& checker, const Deadline& deadline, Rng& rng) {
+                       double c_best, const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(x, root_a);
     const double hi = c_best - distance(x, root_b);
     if (lo >= hi) return Side::none;
@@ -153,7 +153,7 @@ class Aorrtc {
     if (cost + distance(to, root_b) >= c_best) return Side::none;
     if (!checker.motion_valid(from, to)) return Side::none;
     std::uint32_t parent = near;
-    cost_resample(a, root_a, to, parent, cost, checker, deadline, rng);
+    cost_resample(a, root_a, to, parent, cost, checker, termination, rng);
     return a.add(to, cost, parent);
   }
 
@@ -161,9 +161,9 @@ class Aorrtc {
   // the cheaper edge collides. Polls the deadline: with costly motion checks (the arm's) a
   // thousand retries would overrun a millisecond budget.
   void cost_resample(const Side& a, const Vec<D>& root_a, const Vec<D>& x, std::uint32_t& parent,
-                     double& cost, const Checker& checker, const Deadline& deadline, Rng& rng) {
+                     double& cost, const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(x, root_a);
-    for (int i = 0; i < params_.cost_resamples && cost > lo && !deadline.expired(); ++i) {
+    for (int i = 0; i < params_.cost_resamples && cost > lo && !termination.expired(); ++i) {
       const double target = rng.uniform(lo, cost);
       const std::uint32_t u = a.nearest_within(x, target);
       if (u == Side::none || u == parent) break;
@@ -177,7 +177,7 @@ class Aorrtc {
   // Greedily extends `b` toward q while the total cost stays below the bound; `budget` is
   // what b's side of a solution through q may cost. Returns the vertex at q or none.
   std::uint32_t connect(Side& b, const Vec<D>& root_b, const Vec<D>& q, double budget,
-                        const Checker& checker, const Deadline& deadline, Rng& rng) {
+                        const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(q, root_b);
     if (lo >= budget) return Side::none;
     std::uint32_t at = b.nearest_within(q, rng.uniform(lo, budget));
@@ -190,7 +190,7 @@ class Aorrtc {
       if (!checker.motion_valid(from, to)) return Side::none;
       at = b.add(to, b.costs[at] + distance(from, to), at);
       if (reaches) return at;
-      if (deadline.expired()) return Side::none;
+      if (termination.expired()) return Side::none;
     }
   }
 

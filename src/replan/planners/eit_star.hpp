@@ -31,6 +31,7 @@
 #include "replan/planners/edge_set.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
+#include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
 
 namespace replan {
@@ -58,7 +59,8 @@ class EitStar {
     const Stopwatch clock;
     PlanResult<D> result;
     if (answered_without_search(problem, checker, result, clock)) return result;
-    Search s{*this, problem, checker, deadline, rng, result, clock};
+    Search s{*this, problem, checker,
+             Termination::for_problem(problem, deadline, params_.max_iterations), rng, result, clock};
     s.run();
     return result;
   }
@@ -89,7 +91,7 @@ class EitStar {
     EitStar& p;
     const Problem<D>& problem;
     const Checker& checker;
-    const Deadline& deadline;
+    const Termination termination;
     Rng& rng;
     PlanResult<D>& result;
     const Stopwatch& clock;
@@ -103,7 +105,7 @@ class EitStar {
     void run() {
       p.reset(problem);
       while (!out_of_time) {
-        if (p.params_.max_iterations != 0 && result.iterations >= p.params_.max_iterations) {
+        if (termination.capped(result.iterations)) {
           if (!result.solved()) result.status = PlanStatus::iteration_cap;
           return;
         }
@@ -115,7 +117,7 @@ class EitStar {
     }
 
     bool expired() {
-      if (!out_of_time && deadline.expired()) out_of_time = true;
+      if (!out_of_time && termination.expired()) out_of_time = true;
       return out_of_time;
     }
 
@@ -128,8 +130,12 @@ class EitStar {
           if (p.alive_[i] && p.vertex_[i] == none && !sampler.can_improve(p.x_[i], c_best))
             p.alive_[i] = 0;
       for (int added = 0, attempts = 0; added < p.params_.batch_size; ++attempts) {
-        if ((attempts & 15) == 0 && expired()) return false;
-        if (p.params_.max_iterations != 0 && result.iterations >= p.params_.max_iterations) break;
+        // A sample and its state check cost little more than a clock read: poll every 16.
+        if (termination.expired_every(static_cast<std::uint64_t>(attempts), 16)) {
+          out_of_time = true;
+          return false;
+        }
+        if (termination.capped(result.iterations)) break;
         ++result.iterations;
         const Vec<D> x = sampler.sample(rng, c_best);
         if (!checker.state_valid(x)) continue;
@@ -290,7 +296,7 @@ class EitStar {
           c_best = p.tree_.cost(p.vertex_[goal_id]);
           p.tree_.path_to(p.vertex_[goal_id], result.path);
           record_improvement(result, clock);
-          if (reaches_lower_bound(problem, c_best)) return true;
+          if (termination.reached(c_best)) return true;
           if (first) {  // from least effort to least cost, with final heuristics
             advance_reverse_search(false);
             refill_forward_queue();

@@ -26,12 +26,6 @@ template <int D, MotionValidator<D> Checker>
 bool answered_without_search(const Problem<D>& problem, const Checker& checker,
                              PlanResult<D>& result, const Stopwatch& clock);
 
-// A cost that no path between start and goal can beat (up to rounding): the straight line.
-template <int D>
-bool reaches_lower_bound(const Problem<D>& problem, double cost) {
-  return cost <= distance(problem.start, problem.goal) * (1.0 + 1e-12);
-}
-
 // Records the path of a new best solution. A tree's bookkept cost can fall by a rounding
 // error while the path's length does not: only a strictly shorter path is an improvement.
 template <int D>

@@ -17,6 +17,7 @@
 #include "replan/core/random.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/simplifier.hpp"
+#include "replan/planners/termination.hpp"
 #include "replan/planners/tree.hpp"
 
 namespace replan {
@@ -41,6 +42,7 @@ class RrtConnect {
   PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
                       Rng& rng) {
     const Stopwatch clock;
+    const Termination termination(deadline, params_.max_iterations);
     PlanResult<D> result;
     if (answered_without_search(problem, checker, result, clock)) return result;
     trees_[0].clear();
@@ -49,12 +51,8 @@ class RrtConnect {
     trees_[1].add(problem.goal, Tree<D>::no_parent);
     int grow = 0;  // index of the tree extended toward the sample this iteration
     for (;;) {
-      if (deadline.expired()) {
-        result.status = PlanStatus::timeout;
-        return result;
-      }
-      if (params_.max_iterations != 0 && result.iterations >= params_.max_iterations) {
-        result.status = PlanStatus::iteration_cap;
+      if (const auto stop = termination.stop(result.iterations); stop != Termination::Stop::none) {
+        result.status = unsolved_status(stop);
         return result;
       }
       ++result.iterations;
@@ -64,7 +62,7 @@ class RrtConnect {
       std::uint32_t added = 0;
       if (extend(a, sample, checker, added) != Step::trapped) {
         std::uint32_t reached = 0;
-        if (connect(b, a.state(added), checker, deadline, reached)) {
+        if (connect(b, a.state(added), checker, termination, reached)) {
           // Tree 0 is rooted at the start: build start -> ... -> goal.
           const Tree<D>& from_start = grow == 0 ? a : b;
           const Tree<D>& from_goal = grow == 0 ? b : a;
@@ -75,7 +73,7 @@ class RrtConnect {
           // The meeting vertex is in both trees: skip its copy in the goal tree.
           const std::uint32_t after = from_goal.parent(i_goal);
           if (after != Tree<D>::no_parent) from_goal.append_path_to_root(after, result.path);
-          return finish(result, checker, deadline, clock);
+          return finish(result, checker, termination, clock);
         }
       }
       grow = choose_next(grow);
@@ -98,12 +96,12 @@ class RrtConnect {
   }
 
   // Extends `tree` toward q repeatedly until it reaches q (true) or is blocked (false).
-  bool connect(Tree<D>& tree, const Vec<D>& q, const Checker& checker, const Deadline& deadline,
-               std::uint32_t& reached) {
+  bool connect(Tree<D>& tree, const Vec<D>& q, const Checker& checker,
+               const Termination& termination, std::uint32_t& reached) {
     for (;;) {
       const Step s = extend(tree, q, checker, reached);
       if (s == Step::reached) return true;
-      if (s == Step::trapped || deadline.expired()) return false;
+      if (s == Step::trapped || termination.expired()) return false;
     }
   }
 
@@ -115,10 +113,10 @@ class RrtConnect {
     return 1 - grew;
   }
 
-  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker, const Deadline& deadline,
-                        const Stopwatch& clock) {
+  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker,
+                        const Termination& termination, const Stopwatch& clock) {
     if (params_.simplify)
-      simplify_path(result.path, checker, params_.simplifier, deadline, scratch_);
+      simplify_path(result.path, checker, params_.simplifier, termination.deadline(), scratch_);
     record_improvement(result, clock);
     return result;
   }

@@ -19,6 +19,7 @@
 #include "replan/planners/cost_tree.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
+#include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
 
 namespace replan {
@@ -48,6 +49,7 @@ class RrtStar {
   PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
                       Rng& rng) {
     const Stopwatch clock;
+    const Termination termination = Termination::for_problem(problem, deadline, params_.max_iterations);
     PlanResult<D> result;
     if (answered_without_search(problem, checker, result, clock)) return result;
     tree_.clear();
@@ -59,8 +61,8 @@ class RrtStar {
     const double k_constant = params_.rewire_factor * rrt_star_k_constant(D);
 
     for (;;) {
-      if (deadline.expired()) break;
-      if (params_.max_iterations != 0 && result.iterations >= params_.max_iterations) {
+      if (termination.expired()) break;
+      if (termination.capped(result.iterations)) {
         if (goal_vertex == CostTree<D>::none) result.status = PlanStatus::iteration_cap;
         break;
       }
@@ -108,7 +110,7 @@ class RrtStar {
         best = tree_.cost(goal_vertex);
         tree_.path_to(goal_vertex, result.path);
         record_improvement(result, clock);
-        if (reaches_lower_bound(problem, best)) break;
+        if (termination.reached(best)) break;
       }
     }
     if (goal_vertex != CostTree<D>::none) {

@@ -59,6 +59,7 @@
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_star.hpp"  // rrt_star_k_constant
+#include "replan/planners/termination.hpp"
 
 namespace replan {
 
@@ -114,17 +115,18 @@ class RrtX {
       if (deadline.end() != Clock::time_point::max())
         budget = Deadline::in(seconds_between(Clock::now(), deadline.end()) + detect_seconds);
     }
+    const Termination termination = Termination::for_problem(problem, budget, params_.max_iterations);
     apply_changes();
     move_robot(problem.start, checker);
-    reduce_inconsistency(budget);
+    reduce_inconsistency(termination);
 
     double best = inf;
     note_solution(result, clock, best);
     const double k_constant = params_.rewire_factor * rrt_star_k_constant(D);
     for (;;) {
-      if (best < inf && (params_.stop_at_first_solution || reaches_lower_bound(problem, best))) break;
-      if (budget.expired()) break;
-      if (params_.max_iterations != 0 && result.iterations >= params_.max_iterations) break;
+      if (best < inf && (params_.stop_at_first_solution || termination.reached(best))) break;
+      if (termination.expired()) break;
+      if (termination.capped(result.iterations)) break;
       ++result.iterations;
       const auto n = static_cast<double>(size() + 1);
       k_ = static_cast<std::size_t>(std::ceil(k_constant * std::log(n)));
@@ -149,7 +151,7 @@ class RrtX {
       if (v == none) continue;
       rewire_neighbours(v);
       set_g(v, lmc_[v]);
-      reduce_inconsistency(budget);
+      reduce_inconsistency(termination);
       note_solution(result, clock, best);
     }
     if (best < inf) {
@@ -157,9 +159,8 @@ class RrtX {
       result.cost = path_length(result.path);                             // the last record
       result.status = PlanStatus::solved;
     } else {
-      result.status = params_.max_iterations != 0 && result.iterations >= params_.max_iterations
-                          ? PlanStatus::iteration_cap
-                          : PlanStatus::timeout;
+      result.status = termination.capped(result.iterations) ? PlanStatus::iteration_cap
+                                                            : PlanStatus::timeout;
     }
     return result;
   }
@@ -474,10 +475,11 @@ class RrtX {
     return !key_less(top.k1, top.k2, std::min(g_[r], lmc_[r]), g_[r]);
   }
 
-  void reduce_inconsistency(const Deadline& deadline) {
-    std::uint32_t pops = 0;
+  // Most pops cost little more than a clock read: the deadline is polled every 8 pops.
+  void reduce_inconsistency(const Termination& termination) {
+    std::uint64_t pops = 0;
     while (!heap_.empty() && !robot_settled()) {
-      if ((++pops & 7u) == 0 && deadline.expired()) return;  // the queue carries over
+      if (termination.expired_every(++pops, 8)) return;  // the queue carries over
       const std::uint32_t v = queue_pop();
       if (g_[v] - lmc_[v] > params_.epsilon) {
         update_lmc(v);
