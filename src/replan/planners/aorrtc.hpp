@@ -18,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "replan/planners/extend.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_connect.hpp"
@@ -74,13 +75,8 @@ class Aorrtc {
           const std::uint32_t w = connect(b, root_b, a.states[v], c_best - a.costs[v], checker,
                                           termination, rng);
           if (w != Side::none) {
-            const Side& from_start = grow == 0 ? a : b;
-            const Side& from_goal = grow == 0 ? b : a;
-            candidate_.clear();
-            from_start.append_to_root(grow == 0 ? v : w, candidate_);
-            std::reverse(candidate_.begin(), candidate_.end());
-            const std::uint32_t after = from_goal.parents[grow == 0 ? w : v];
-            from_goal.append_to_root(after, candidate_);
+            if (grow == 0) join_trees<D>(a, v, b, w, candidate_);
+            else join_trees<D>(b, w, a, v, candidate_);
             simplify_path(candidate_, checker, params_.simplifier, termination.deadline(), scratch_);
             if (path_length(candidate_) < c_best) {
               std::swap(result.path, candidate_);
@@ -89,7 +85,7 @@ class Aorrtc {
             }
           }
         }
-        grow = choose_next(grow);
+        grow = next_tree(trees_[0].states.size(), trees_[1].states.size(), params_.balance_ratio, grow);
       }
     }
     result.status = PlanStatus::solved;
@@ -126,7 +122,8 @@ class Aorrtc {
     std::uint32_t nearest_within(const Vec<D>& x, double c) const {
       return index.nearest_in_cone(augment(x, c));
     }
-    void append_to_root(std::uint32_t v, Path<D>& out) const {
+    std::uint32_t parent(std::uint32_t v) const { return parents[v]; }
+    void append_path_to_root(std::uint32_t v, Path<D>& out) const {
       for (; v != none; v = parents[v]) out.push_back(states[v]);
     }
     static Vec<D + 1> augment(const Vec<D>& x, double c) {
@@ -146,9 +143,9 @@ class Aorrtc {
     const std::uint32_t near = a.nearest_within(x, rng.uniform(lo, hi));
     if (near == Side::none) return Side::none;
     const Vec<D>& from = a.states[near];
-    const double d = distance(from, x);
-    if (d == 0.0) return Side::none;
-    const Vec<D> to = d <= params_.range ? x : lerp(from, x, params_.range / d);
+    const Steer<D> s = steer(from, x, params_.range);
+    if (s.distance == 0.0) return Side::none;
+    const Vec<D>& to = s.to;
     double cost = a.costs[near] + distance(from, to);
     if (cost + distance(to, root_b) >= c_best) return Side::none;
     if (!checker.motion_valid(from, to)) return Side::none;
@@ -182,24 +179,13 @@ class Aorrtc {
     if (lo >= budget) return Side::none;
     std::uint32_t at = b.nearest_within(q, rng.uniform(lo, budget));
     if (at == Side::none) return Side::none;
-    for (;;) {
-      const Vec<D> from = b.states[at];
-      const double d = distance(from, q);
-      const bool reaches = d <= params_.range;
-      const Vec<D> to = reaches ? q : lerp(from, q, params_.range / d);
-      if (!checker.motion_valid(from, to)) return Side::none;
-      at = b.add(to, b.costs[at] + distance(from, to), at);
-      if (reaches) return at;
-      if (termination.expired()) return Side::none;
-    }
-  }
-
-  int choose_next(int grew) const {
-    const double n0 = static_cast<double>(trees_[0].states.size());
-    const double n1 = static_cast<double>(trees_[1].states.size());
-    if (n0 > params_.balance_ratio * n1) return 1;
-    if (n1 > params_.balance_ratio * n0) return 0;
-    return 1 - grew;
+    const auto step = [&] {
+      const Vec<D> from = b.states[at];  // a copy: add() may move the states
+      return extend_step(from, q, params_.range, checker, [&](const Vec<D>& to) {
+        at = b.add(to, b.costs[at] + distance(from, to), at);
+      });
+    };
+    return connect_greedily(step, termination) ? at : Side::none;
   }
 
   AorrtcParams params_;

@@ -15,6 +15,7 @@
 
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
+#include "replan/planners/extend.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/simplifier.hpp"
 #include "replan/planners/termination.hpp"
@@ -62,55 +63,23 @@ class RrtConnect {
       std::uint32_t added = 0;
       if (extend(a, sample, checker, added) != Step::trapped) {
         std::uint32_t reached = 0;
-        if (connect(b, a.state(added), checker, termination, reached)) {
-          // Tree 0 is rooted at the start: build start -> ... -> goal.
-          const Tree<D>& from_start = grow == 0 ? a : b;
-          const Tree<D>& from_goal = grow == 0 ? b : a;
-          const std::uint32_t i_start = grow == 0 ? added : reached;
-          const std::uint32_t i_goal = grow == 0 ? reached : added;
-          from_start.append_path_to_root(i_start, result.path);
-          std::reverse(result.path.begin(), result.path.end());
-          // The meeting vertex is in both trees: skip its copy in the goal tree.
-          const std::uint32_t after = from_goal.parent(i_goal);
-          if (after != Tree<D>::no_parent) from_goal.append_path_to_root(after, result.path);
+        if (connect_greedily([&] { return extend(b, a.state(added), checker, reached); }, termination)) {
+          // Tree 0 is rooted at the start.
+          if (grow == 0) join_trees<D>(a, added, b, reached, result.path);
+          else join_trees<D>(b, reached, a, added, result.path);
           return finish(result, checker, termination, clock);
         }
       }
-      grow = choose_next(grow);
+      grow = next_tree(trees_[0].size(), trees_[1].size(), params_.balance_ratio, grow);
     }
   }
 
  private:
-  enum class Step { trapped, advanced, reached };
-
   // Moves from the nearest vertex of `tree` toward q by at most `range`.
   Step extend(Tree<D>& tree, const Vec<D>& q, const Checker& checker, std::uint32_t& added) {
     const std::uint32_t near = tree.nearest(q);
-    const Vec<D>& from = tree.state(near);
-    const double d = distance(from, q);
-    const bool reaches = d <= params_.range;
-    const Vec<D> to = reaches ? q : lerp(from, q, params_.range / d);
-    if (!checker.motion_valid(from, to)) return Step::trapped;
-    added = tree.add(to, near);
-    return reaches ? Step::reached : Step::advanced;
-  }
-
-  // Extends `tree` toward q repeatedly until it reaches q (true) or is blocked (false).
-  bool connect(Tree<D>& tree, const Vec<D>& q, const Checker& checker,
-               const Termination& termination, std::uint32_t& reached) {
-    for (;;) {
-      const Step s = extend(tree, q, checker, reached);
-      if (s == Step::reached) return true;
-      if (s == Step::trapped || termination.expired()) return false;
-    }
-  }
-
-  int choose_next(int grew) const {
-    const double n0 = static_cast<double>(trees_[0].size());
-    const double n1 = static_cast<double>(trees_[1].size());
-    if (n0 > params_.balance_ratio * n1) return 1;
-    if (n1 > params_.balance_ratio * n0) return 0;
-    return 1 - grew;
+    return extend_step(tree.state(near), q, params_.range, checker,
+                       [&](const Vec<D>& to) { added = tree.add(to, near); });
   }
 
   PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker,
