@@ -56,6 +56,7 @@
 #include "replan/core/random.hpp"
 #include "replan/planners/child_lists.hpp"
 #include "replan/planners/chunked_vector.hpp"
+#include "replan/planners/indexed_heap.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_star.hpp"  // rrt_star_k_constant
@@ -172,8 +173,8 @@ class RrtX {
   double g(std::uint32_t v) const { return g_[v]; }
   double lmc(std::uint32_t v) const { return lmc_[v]; }
   std::uint32_t parent(std::uint32_t v) const { return parent_[v]; }
-  bool queued(std::uint32_t v) const { return heap_pos_[v] != none; }
-  std::size_t queue_size() const { return heap_.size(); }
+  bool queued(std::uint32_t v) const { return queue_.contains(v); }
+  std::size_t queue_size() const { return queue_.size(); }
   std::uint32_t robot_vertex() const { return robot_; }
   static constexpr std::uint32_t goal_vertex() { return 0; }
   std::uint32_t edge_a(std::uint32_t e) const { return edges_[e].a; }
@@ -185,13 +186,15 @@ class RrtX {
   std::size_t last_rechecked_edges() const { return rechecked_; }
 
  private:
-  struct HeapEntry {
+  struct QueueKey {
     double k1, k2;  // (min(g, lmc), g)
-    std::uint32_t v;
   };
-  static bool key_less(double a1, double a2, double b1, double b2) {
-    return a1 < b1 || (a1 == b1 && a2 < b2);
-  }
+  struct KeyLess {
+    bool operator()(const QueueKey& a, const QueueKey& b) const {
+      return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
+    }
+  };
+  QueueKey key(std::uint32_t v) const { return {std::min(g_[v], lmc_[v]), g_[v]}; }
   // Edge e joins a = the vertex whose insertion made it (original for a) and an older b
   // (running for b). Blocked: it collides with the known obstacles (cost inf). Culled: b no
   // longer takes a as a parent candidate. stamp: last change detection that rechecked it.
@@ -226,13 +229,13 @@ class RrtX {
     for (int i = 0; i < D; ++i) space_measure_ *= bounds_.hi[i] - bounds_.lo[i];
     for (auto* a : {&g_, &lmc_, &orig_reach_}) a->clear();
     for (auto* a : {&parent_, &parent_edge_, &first_child_, &next_sibling_, &orig_begin_,
-                    &orig_end_, &run_head_, &run_tail_, &heap_pos_})
+                    &orig_end_, &run_head_, &run_tail_})
       a->clear();
     state_.clear();
     orphan_.clear();
     edges_.clear();
     pool_.clear();
-    heap_.clear();
+    queue_.clear();
     index_.clear();
     known_.clear();
     max_edge_ = 0.0;
@@ -255,7 +258,7 @@ class RrtX {
     orig_reach_.push_back(0.0);
     run_head_.push_back(none);
     run_tail_.push_back(none);
-    heap_pos_.push_back(none);
+    queue_.add_id();
     orphan_.push_back(0);
     index_.insert(x, v);
     return v;
@@ -318,72 +321,18 @@ class RrtX {
     parent_edge_[v] = none;
   }
 
-  // --- the queue: an indexed binary heap ----------------------------------------------------
+  // --- the queue: keys follow g and lmc -----------------------------------------------------
   void set_g(std::uint32_t v, double x) {
     g_[v] = x;
-    if (heap_pos_[v] != none) rekey(v);
+    if (queue_.contains(v)) queue_.update(v, key(v));
   }
   void set_lmc(std::uint32_t v, double x) {
     lmc_[v] = x;
-    if (heap_pos_[v] != none) rekey(v);
-  }
-  bool heap_less(std::size_t i, std::size_t j) const {
-    return key_less(heap_[i].k1, heap_[i].k2, heap_[j].k1, heap_[j].k2);
-  }
-  void heap_swap(std::size_t i, std::size_t j) {
-    std::swap(heap_[i], heap_[j]);
-    heap_pos_[heap_[i].v] = static_cast<std::uint32_t>(i);
-    heap_pos_[heap_[j].v] = static_cast<std::uint32_t>(j);
-  }
-  void sift_up(std::size_t i) {
-    while (i > 0 && heap_less(i, (i - 1) / 2)) {
-      heap_swap(i, (i - 1) / 2);
-      i = (i - 1) / 2;
-    }
-  }
-  void sift_down(std::size_t i) {
-    for (;;) {
-      std::size_t m = i;
-      const std::size_t l = 2 * i + 1, r = l + 1;
-      if (l < heap_.size() && heap_less(l, m)) m = l;
-      if (r < heap_.size() && heap_less(r, m)) m = r;
-      if (m == i) return;
-      heap_swap(i, m);
-      i = m;
-    }
-  }
-  void rekey(std::uint32_t v) {
-    const std::size_t i = heap_pos_[v];
-    heap_[i].k1 = std::min(g_[v], lmc_[v]);
-    heap_[i].k2 = g_[v];
-    sift_up(i);
-    sift_down(heap_pos_[v]);
+    if (queue_.contains(v)) queue_.update(v, key(v));
   }
   // verrifyQueue: insert v, or update its key.
-  void verify_queue(std::uint32_t v) {
-    if (heap_pos_[v] != none) return rekey(v);
-    heap_pos_[v] = static_cast<std::uint32_t>(heap_.size());
-    heap_.push_back({std::min(g_[v], lmc_[v]), g_[v], v});
-    sift_up(heap_.size() - 1);
-  }
-  void queue_remove(std::uint32_t v) {
-    const std::size_t i = heap_pos_[v];
-    if (i == none) return;
-    const std::size_t last = heap_.size() - 1;
-    if (i != last) heap_swap(i, last);
-    heap_.pop_back();
-    heap_pos_[v] = none;
-    if (i != last) {  // the entry moved into slot i may belong higher or lower
-      const std::uint32_t moved = heap_[i].v;
-      sift_up(i);
-      sift_down(heap_pos_[moved]);
-    }
-  }
-  std::uint32_t queue_pop() {
-    const std::uint32_t v = heap_.front().v;
-    queue_remove(v);
-    return v;
-  }
+  void verify_queue(std::uint32_t v) { queue_.push_or_update(v, key(v)); }
+  void queue_remove(std::uint32_t v) { queue_.remove(v); }
 
   // --- the RRT^X procedures -----------------------------------------------------------------
   // The k(n) nearest vertices within range of x, in near_.
@@ -470,17 +419,16 @@ class RrtX {
 
   bool robot_settled() const {
     const std::uint32_t r = robot_;
-    if (heap_pos_[r] != none || g_[r] == inf || lmc_[r] != g_[r]) return false;
-    const HeapEntry& top = heap_.front();
-    return !key_less(top.k1, top.k2, std::min(g_[r], lmc_[r]), g_[r]);
+    if (queue_.contains(r) || g_[r] == inf || lmc_[r] != g_[r]) return false;
+    return !KeyLess{}(queue_.top_key(), key(r));
   }
 
   // Most pops cost little more than a clock read: the deadline is polled every 8 pops.
   void reduce_inconsistency(const Termination& termination) {
     std::uint64_t pops = 0;
-    while (!heap_.empty() && !robot_settled()) {
+    while (!queue_.empty() && !robot_settled()) {
       if (termination.expired_every(++pops, 8)) return;  // the queue carries over
-      const std::uint32_t v = queue_pop();
+      const std::uint32_t v = queue_.pop();
       if (g_[v] - lmc_[v] > params_.epsilon) {
         update_lmc(v);
         rewire_neighbours(v);
@@ -668,7 +616,7 @@ class RrtX {
   std::vector<Vec<D>> state_;
   std::vector<double> g_, lmc_, orig_reach_;  // orig_reach_: longest original edge
   std::vector<std::uint32_t> parent_, parent_edge_, first_child_, next_sibling_;
-  std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_, heap_pos_;
+  std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_;
   std::vector<std::uint8_t> orphan_;
   KdTree<D> index_;
   // Edges and running neighbour blocks: millions at large budgets, so chunked (growth copies
@@ -676,8 +624,8 @@ class RrtX {
   ChunkedVector<Edge> edges_;
   ChunkedVector<RunBlock> pool_;
   double max_edge_ = 0.0;
-  // The queue.
-  std::vector<HeapEntry> heap_;
+  // The inconsistent vertices, by key.
+  IndexedHeap<QueueKey, KeyLess> queue_;
   // Change detection.
   std::vector<KnownPiece> known_, current_;
   std::vector<Box<D>> regions_;
