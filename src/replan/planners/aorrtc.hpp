@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "replan/planners/extend.hpp"
-#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/nearest_index.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_connect.hpp"
 #include "replan/planners/termination.hpp"
@@ -35,7 +35,9 @@ struct AorrtcParams {
   std::uint64_t max_iterations = 0; // 0 = only the deadline (counts both phases' samples)
 };
 
-template <int D, MotionValidator<D> Checker>
+// Index: the (state, cost) index of the cost-bounded phase; the first phase is RrtConnect's
+// default.
+template <int D, MotionValidator<D> Checker, template <int> class Index = NeighbourhoodIndex>
 class Aorrtc {
  public:
   explicit Aorrtc(AorrtcParams params = {})
@@ -96,11 +98,11 @@ class Aorrtc {
   // One tree of the cost-bounded search: states with their cost-to-come from the root, and
   // a (D+1)-d index over (state, cost).
   struct Side {
-    static constexpr std::uint32_t none = KdTree<D + 1>::none;
+    static constexpr std::uint32_t none = Index<D + 1>::none;
     std::vector<Vec<D>> states;
     std::vector<double> costs;
     std::vector<std::uint32_t> parents;
-    KdTree<D + 1> index;
+    Index<D + 1> index;
 
     void reset(const Vec<D>& root) {
       states.clear();

@@ -29,7 +29,7 @@
 
 #include "replan/planners/cost_tree.hpp"
 #include "replan/planners/edge_set.hpp"
-#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/nearest_index.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
@@ -48,7 +48,7 @@ struct EitStarParams {
 // The EIT*/BIT* k-nearest constant e + e/d (about 4.08 in 2D).
 constexpr double eit_star_k_constant(int d) { return std::numbers::e + std::numbers::e / d; }
 
-template <int D, MotionValidator<D> Checker>
+template <int D, MotionValidator<D> Checker, template <int> class Index = NeighbourhoodIndex>
 class EitStar {
  public:
   explicit EitStar(EitStarParams params = {}) : params_(params) {}
@@ -367,8 +367,8 @@ class EitStar {
   CostTree<D> tree_;
   std::vector<std::uint32_t> tree_state_;
   EdgeSet valid_, invalid_;  // edges fully checked valid / found invalid (by any check)
-  KdTree<D> index_;
-  std::vector<typename KdTree<D>::Neighbour> found_;
+  Index<D> index_;
+  std::vector<IndexNeighbour> found_;
   std::vector<ForwardEdge> forward_queue_;
   std::vector<ReverseEntry> reverse_queue_;
 };

@@ -20,17 +20,20 @@
 
 namespace replan {
 
+// A point found by a neighbour query: its squared distance to the query and its caller id.
+struct IndexNeighbour {
+  double squared_distance;
+  std::uint32_t id;
+  bool operator<(const IndexNeighbour& o) const { return squared_distance < o.squared_distance; }
+};
+
 template <int K>
 class KdTree {
  public:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   static constexpr int kBucket = 16;
 
-  struct Neighbour {
-    double squared_distance;
-    std::uint32_t id;
-    bool operator<(const Neighbour& o) const { return squared_distance < o.squared_distance; }
-  };
+  using Neighbour = IndexNeighbour;
 
   void clear() {
     nodes_.clear();

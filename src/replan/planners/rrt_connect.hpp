@@ -31,8 +31,10 @@ struct RrtConnectParams {
   std::uint64_t max_iterations = 0; // 0 = no limit; a limit makes runs exactly repeatable
 };
 
-template <int D, MotionValidator<D> Checker>
+template <int D, MotionValidator<D> Checker, template <int> class Index = NearestOnlyIndex>
 class RrtConnect {
+  using TreeD = Tree<D, Index<D>>;
+
  public:
   explicit RrtConnect(RrtConnectParams params = {}) : params_(params) {
     trees_[0].reserve(kInitialVertices);
@@ -48,8 +50,8 @@ class RrtConnect {
     if (answered_without_search(problem, checker, result, clock)) return result;
     trees_[0].clear();
     trees_[1].clear();
-    trees_[0].add(problem.start, Tree<D>::no_parent);
-    trees_[1].add(problem.goal, Tree<D>::no_parent);
+    trees_[0].add(problem.start, TreeD::no_parent);
+    trees_[1].add(problem.goal, TreeD::no_parent);
     int grow = 0;  // index of the tree extended toward the sample this iteration
     for (;;) {
       if (const auto stop = termination.stop(result.iterations); stop != Termination::Stop::none) {
@@ -57,8 +59,8 @@ class RrtConnect {
         return result;
       }
       ++result.iterations;
-      Tree<D>& a = trees_[grow];
-      Tree<D>& b = trees_[1 - grow];
+      TreeD& a = trees_[grow];
+      TreeD& b = trees_[1 - grow];
       const Vec<D> sample = problem.space.sample_uniform(rng);
       std::uint32_t added = 0;
       if (extend(a, sample, checker, added) != Step::trapped) {
@@ -76,7 +78,7 @@ class RrtConnect {
 
  private:
   // Moves from the nearest vertex of `tree` toward q by at most `range`.
-  Step extend(Tree<D>& tree, const Vec<D>& q, const Checker& checker, std::uint32_t& added) {
+  Step extend(TreeD& tree, const Vec<D>& q, const Checker& checker, std::uint32_t& added) {
     const std::uint32_t near = tree.nearest(q);
     return extend_step(tree.state(near), q, params_.range, checker,
                        [&](const Vec<D>& to) { added = tree.add(to, near); });
@@ -95,7 +97,7 @@ class RrtConnect {
   static constexpr std::size_t kInitialVertices = 64 * 1024 / sizeof(Vec<D>);
 
   RrtConnectParams params_;
-  Tree<D> trees_[2];
+  TreeD trees_[2];
   Path<D> scratch_;
 };
 

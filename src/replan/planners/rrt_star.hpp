@@ -17,7 +17,7 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
 #include "replan/planners/cost_tree.hpp"
-#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/nearest_index.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
@@ -37,7 +37,7 @@ constexpr double rrt_star_k_constant(int d) {
   return static_cast<double>(1 << (d + 1)) * std::numbers::e * (1.0 + 1.0 / d);
 }
 
-template <int D, MotionValidator<D> Checker>
+template <int D, MotionValidator<D> Checker, template <int> class Index = NeighbourhoodIndex>
 class RrtStar {
  public:
   explicit RrtStar(RrtStarParams params = {}) : params_(params) {
@@ -132,8 +132,8 @@ class RrtStar {
 
   RrtStarParams params_;
   CostTree<D> tree_;
-  KdTree<D> index_;
-  std::vector<typename KdTree<D>::Neighbour> neighbours_;
+  Index<D> index_;
+  std::vector<IndexNeighbour> neighbours_;
   std::vector<Candidate> candidates_;
 };
 

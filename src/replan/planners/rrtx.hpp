@@ -57,7 +57,7 @@
 #include "replan/planners/child_lists.hpp"
 #include "replan/planners/chunked_vector.hpp"
 #include "replan/planners/indexed_heap.hpp"
-#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/nearest_index.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_star.hpp"  // rrt_star_k_constant
 #include "replan/planners/termination.hpp"
@@ -84,7 +84,7 @@ concept PieceListView = requires(const C& c, std::size_t i) {
   { c.piece(i).whole } -> std::convertible_to<bool>;
 };
 
-template <int D, MotionValidator<D> Checker>
+template <int D, MotionValidator<D> Checker, template <int> class Index = NeighbourhoodIndex>
 class RrtX {
  public:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -618,7 +618,7 @@ class RrtX {
   std::vector<std::uint32_t> parent_, parent_edge_, first_child_, next_sibling_;
   std::vector<std::uint32_t> orig_begin_, orig_end_, run_head_, run_tail_;
   std::vector<std::uint8_t> orphan_;
-  KdTree<D> index_;
+  Index<D> index_;
   // Edges and running neighbour blocks: millions at large budgets, so chunked (growth copies
   // nothing).
   ChunkedVector<Edge> edges_;
@@ -634,7 +634,7 @@ class RrtX {
   std::size_t rechecked_ = 0;
   double last_change_detection_seconds_ = 0.0;
   // Scratch.
-  std::vector<typename KdTree<D>::Neighbour> near_, candidates_;
+  std::vector<IndexNeighbour> near_, candidates_;
   std::vector<std::uint8_t> valid_;
   Path<D> final_path_;
 };
