@@ -1,6 +1,7 @@
 #include "replan/arm/arm_planners.hpp"
 
 #include "replan/core/error.hpp"
+#include "replan/planners/planner_adapter.hpp"
 #include "replan/planners/planner_params.hpp"
 
 namespace replan {
@@ -11,20 +12,6 @@ namespace {
 // ASAO planners' first-solution phase uses the same range.
 constexpr double kArmRange = 1.0;
 constexpr double kArmRewireFactor = 0.01;  // RRT*: k = ceil(7.95 ln n) neighbours in 7-D
-
-template <class Planner>
-class Wrapped final : public ArmPlanner {
- public:
-  template <class Params>
-  explicit Wrapped(const Params& p) : planner_(p) {}
-  PlanResult<kArmDof> solve(const Problem<kArmDof>& problem, const ArmChecker7& checker,
-                            const Deadline& deadline, Rng& rng) override {
-    return planner_.solve(problem, checker, deadline, rng);
-  }
-
- private:
-  Planner planner_;
-};
 
 // The 2D tables with the arm's defaults.
 const ParamTable<RrtConnectParams>& arm_rrt_connect() {
@@ -59,20 +46,11 @@ const ParamTable<AorrtcParams>& arm_aorrtc() {
   return t;
 }
 
-using ArmFactory = std::unique_ptr<ArmPlanner> (*)(const ParamValues& resolved);
-struct ArmEntry {
-  PlannerSpec spec;
-  ArmFactory make;
-};
-
-template <class Planner, auto Table>
-std::unique_ptr<ArmPlanner> make_wrapped(const ParamValues& v) {
-  return std::make_unique<Wrapped<Planner>>(Table().make(v));
-}
+using ArmEntry = CatalogEntry<ArmPlanner>;
 
 template <class Planner, auto Table>
 ArmEntry arm_entry(const char* name, const char* display_name, const char* summary) {
-  return {{name, display_name, summary, Table().specs()}, make_wrapped<Planner, Table>};
+  return adapter_entry<ArmPlanner, Planner, Table>(name, display_name, summary);
 }
 
 const std::vector<ArmEntry>& arm_entries() {
@@ -88,22 +66,13 @@ const std::vector<ArmEntry>& arm_entries() {
 }
 
 const ArmEntry& find_arm_entry(const std::string& name) {
-  std::string known;
-  for (const ArmEntry& e : arm_entries()) {
-    if (e.spec.name == name) return e;
-    known += (known.empty() ? "" : ", ") + e.spec.name;
-  }
-  throw Error("unknown arm planner '" + name + "' (known: " + known + ")");
+  return find_by_name(arm_entries(), name, "arm planner", ", ");
 }
 
 }  // namespace
 
 const std::vector<PlannerSpec>& arm_planner_catalog() {
-  static const std::vector<PlannerSpec> catalog = [] {
-    std::vector<PlannerSpec> specs;
-    for (const ArmEntry& e : arm_entries()) specs.push_back(e.spec);
-    return specs;
-  }();
+  static const std::vector<PlannerSpec> catalog = specs_of(arm_entries());
   return catalog;
 }
 

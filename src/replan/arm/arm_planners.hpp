@@ -33,6 +33,8 @@ inline ArmCheckerParams arm_planning_checker_params() {
 class ArmPlanner {
  public:
   virtual ~ArmPlanner() = default;
+  // Before the first query of a run; the arm's planners keep nothing between queries.
+  virtual void begin_run() {}
   virtual PlanResult<kArmDof> solve(const Problem<kArmDof>& problem, const ArmChecker7& checker,
                                     const Deadline& deadline, Rng& rng) = 0;
 };

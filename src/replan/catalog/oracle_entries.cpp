@@ -3,16 +3,17 @@
 // budget (it is a yardstick, not a real-time planner): its queries record their true time.
 #include "replan/oracle/oracle.hpp"
 #include "replan/catalog/planner_catalog.hpp"
+#include "replan/catalog/table_entry.hpp"
 
 namespace replan {
 
 namespace {
 
-class OraclePlanner2D final : public QueryPlanner2D {
+// The oracle as a planner: the query's exact optimum, whatever the deadline.
+class OraclePlanner {
  public:
-  explicit OraclePlanner2D(const OracleOptions& options) : oracle_(options) {}
-  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline&,
-                      Rng&) override {
+  explicit OraclePlanner(const OracleOptions& options) : oracle_(options) {}
+  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline&, Rng&) {
     OracleResult r = oracle_.solve(view, problem.start, problem.goal);
     PlanResult<2> out;
     out.iterations = r.vertices;
@@ -35,10 +36,6 @@ class OraclePlanner2D final : public QueryPlanner2D {
   Oracle oracle_;
 };
 
-}  // namespace
-
-namespace {
-
 const ParamTable<OracleOptions>& oracle_table() {
   static const ParamTable<OracleOptions> t =
       ParamTable<OracleOptions>()
@@ -56,13 +53,10 @@ const ParamTable<OracleOptions>& oracle_table() {
 
 std::vector<PlannerEntry> oracle_entries() {
   return {
-      {{"oracle", "Oracle (exact optimum)",
-        "shortest path of each query by visibility graph, arcs bounded by inscribed and "
-        "circumscribed polygons; ignores the budget",
-        oracle_table().specs()},
-       [](const ParamValues& v) -> std::unique_ptr<QueryPlanner2D> {
-         return std::make_unique<OraclePlanner2D>(oracle_table().make(v));
-       }},
+      table_entry<OraclePlanner, oracle_table>(
+          "oracle", "Oracle (exact optimum)",
+          "shortest path of each query by visibility graph, arcs bounded by inscribed and "
+          "circumscribed polygons; ignores the budget"),
   };
 }
 

@@ -24,17 +24,12 @@ const std::vector<PlannerEntry>& planner_entries() {
 }
 
 const std::vector<PlannerSpec>& planner_catalog() {
-  static const std::vector<PlannerSpec> catalog = [] {
-    std::vector<PlannerSpec> specs;
-    for (const auto& e : planner_entries()) specs.push_back(e.spec);
-    return specs;
-  }();
+  static const std::vector<PlannerSpec> catalog = specs_of(planner_entries());
   return catalog;
 }
 
 const PlannerSpec& find_planner(const std::string& name) {
-  for (const auto& s : planner_catalog())
-    if (s.name == name) return s;
+  if (const PlannerSpec* s = find_named(planner_catalog(), name)) return *s;
   if (name.rfind("ompl:", 0) == 0) {
 #ifdef REPLAN_WITH_OMPL
     std::ostringstream ompl;
@@ -46,17 +41,13 @@ const PlannerSpec& find_planner(const std::string& name) {
                 "e.g. bash scripts/install-deps.sh, and configure with -DREPLAN_WITH_OMPL=AUTO or ON)");
 #endif
   }
-  std::ostringstream known;
-  for (const auto& s : planner_catalog()) known << " " << s.name;
-  throw Error("unknown planner '" + name + "' (known:" + known.str() + ")");
+  return find_by_name(planner_catalog(), name, "planner", " ");
 }
 
 std::unique_ptr<QueryPlanner2D> make_planner(const std::string& name, const ParamValues& overrides) {
-  const PlannerSpec& spec = find_planner(name);
-  const ParamValues v = resolve_params(spec, overrides);
-  for (const auto& e : planner_entries())
-    if (e.spec.name == name) return e.make(v);
-  throw Error("planner '" + name + "' is in the catalog but has no factory");
+  find_planner(name);  // throws the errors for unknown names
+  const PlannerEntry& e = *find_named(planner_entries(), name);
+  return e.make(resolve_params(e.spec, overrides));
 }
 
 }  // namespace replan

@@ -23,12 +23,7 @@ class QueryPlanner2D {
                               const Deadline& deadline, Rng& rng) = 0;
 };
 
-// A catalog entry: the planner's specification and how to make one from resolved values
-// (every parameter of the spec present).
-using PlannerFactory = std::unique_ptr<QueryPlanner2D> (*)(const ParamValues& resolved);
-struct PlannerEntry {
-  PlannerSpec spec;
-  PlannerFactory make;
-};
+// An entry of the 2D catalog.
+using PlannerEntry = CatalogEntry<QueryPlanner2D>;
 
 }  // namespace replan

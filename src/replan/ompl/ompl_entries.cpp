@@ -37,6 +37,7 @@
 #include "replan/core/error.hpp"
 #include "replan/ompl/internal/ompl_validity.hpp"
 #include "replan/ompl/ompl_entries.hpp"
+#include "replan/planners/planner_adapter.hpp"
 
 namespace replan {
 
@@ -181,9 +182,10 @@ std::string param_text(const ParamSpec& spec, double v) {
   return buf;
 }
 
-class OmplPlanner2D final : public QueryPlanner2D {
+// One OMPL planner kind with its parameter values, set up afresh for every query.
+class OmplPlanner {
  public:
-  OmplPlanner2D(const OmplKind& kind, ParamValues values) : kind_(kind), values_(std::move(values)) {
+  OmplPlanner(const OmplKind& kind, ParamValues values) : kind_(kind), values_(std::move(values)) {
     // OMPL's console logging off: it would print per solve (and warn at every reseed).
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     for (const ParamSpec& p : kind_.params()) ompl_params_.emplace_back(p.name, param_text(p, values_.at(p.name)));
@@ -194,7 +196,7 @@ class OmplPlanner2D final : public QueryPlanner2D {
   }
 
   PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline,
-                      Rng& rng) override {
+                      Rng& rng) {
     const Stopwatch watch;
     PlanResult<2> r;
     if (!view.state_valid(problem.start)) {
@@ -320,7 +322,7 @@ class OmplPlanner2D final : public QueryPlanner2D {
 
 template <std::size_t K>
 std::unique_ptr<QueryPlanner2D> make_entry(const ParamValues& v) {
-  return std::make_unique<OmplPlanner2D>(kinds()[K], v);
+  return std::make_unique<PlannerAdapter<QueryPlanner2D, OmplPlanner>>(kinds()[K], v);
 }
 
 template <std::size_t K>
