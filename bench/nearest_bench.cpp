@@ -2,6 +2,8 @@
 // k-d tree, in 2D and in the arm's 7-D.
 // - NearestGrow: RRT-Connect's access pattern, one insertion and one nearest query per vertex
 //   while a tree grows from empty to n vertices (time per vertex);
+// - TreeGrow: the same through Tree<2> (states, parents and the index), against a tree that
+//   scans its own states (no separate index): what the index policy costs RRT-Connect in 2D;
 // - RrtConnect2D: whole RRT-Connect queries on fully known 2D worlds with either policy;
 // - RrtConnectArm: whole RRT-Connect queries on a MotionBenchMaker Panda problem (skipped when
 //   the shared Panda files are absent, as in arm_bench.cpp).
@@ -9,6 +11,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/linear_index.hpp"
 #include "replan/planners/rrt_connect.hpp"
+#include "replan/planners/tree.hpp"
 
 namespace replan {
 namespace {
@@ -55,6 +59,57 @@ BENCHMARK_TEMPLATE(BM_NearestGrow, LinearIndex<2>, 2)->REPLAN_GROW_ARGS;
 BENCHMARK_TEMPLATE(BM_NearestGrow, KdTree<2>, 2)->REPLAN_GROW_ARGS;
 BENCHMARK_TEMPLATE(BM_NearestGrow, LinearIndex<7>, 7)->REPLAN_GROW_ARGS;
 BENCHMARK_TEMPLATE(BM_NearestGrow, KdTree<7>, 7)->REPLAN_GROW_ARGS;
+
+// A tree that scans its own states, without an index object.
+struct ScanningTree {
+  std::vector<Vec<2>> states;
+  std::vector<std::uint32_t> parents;
+  void clear() {
+    states.clear();
+    parents.clear();
+  }
+  void reserve(std::size_t n) {
+    states.reserve(n);
+    parents.reserve(n);
+  }
+  std::uint32_t add(const Vec<2>& s, std::uint32_t parent) {
+    states.push_back(s);
+    parents.push_back(parent);
+    return static_cast<std::uint32_t>(states.size() - 1);
+  }
+  std::uint32_t nearest(const Vec<2>& q) const {
+    std::uint32_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const double d = squared_distance(states[i], q);
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<std::uint32_t>(i);
+      }
+    }
+    return best;
+  }
+};
+
+template <class T>
+void BM_TreeGrow(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Rng rng(1);
+  std::vector<Vec<2>> pts(n), queries(n);
+  for (auto& p : pts) p = uniform_point<2>(rng);
+  for (auto& q : queries) q = uniform_point<2>(rng);
+  T tree;
+  tree.reserve(n);
+  for (auto _ : state) {
+    tree.clear();
+    tree.add(pts[0], 0);
+    for (std::size_t i = 1; i < n; ++i) tree.add(pts[i], tree.nearest(queries[i]));
+    benchmark::DoNotOptimize(tree.nearest(queries[0]));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK_TEMPLATE(BM_TreeGrow, ScanningTree)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_TreeGrow, Tree<2>)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 
 template <template <int> class Index>
 void BM_RrtConnect2D(benchmark::State& state) {

@@ -10,8 +10,9 @@
 //     tree connects greedily under the same bound. Only connections that beat c_best are
 //     accepted; each is simplified and tightens c_best, and the search restarts.
 //  3. It stops at the deadline, or when c_best is the straight-line cost.
-// Nearest neighbours in (state, cost) space use a (D+1)-d k-d tree with the cost bound as a
-// predicate, so the search is sublinear (VAMP's linear scan takes 85% of its time).
+// Nearest neighbours in (state, cost) space use a (D+1)-d index (by default the k-d tree) with
+// the cost bound as a predicate, so the search is sublinear (VAMP's linear scan takes 85% of
+// its time).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

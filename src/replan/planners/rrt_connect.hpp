@@ -6,8 +6,9 @@
 // by more than `balance_ratio`). With `simplify`, the path is shortcut (and optionally
 // corner-smoothed) before it is returned: "RRT-Connect (smoothed)" of Sabbadini et al..
 //
-// One template for every dimension and checker. The planner object owns its trees and reuses
-// their memory from query to query; each solve() starts from empty trees (no plan reuse).
+// One template for every dimension and checker; Index is the trees' nearest-neighbour policy
+// (nearest_index.hpp). The planner object owns its trees and reuses their memory from query
+// to query; each solve() starts from empty trees (no plan reuse).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
