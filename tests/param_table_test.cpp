@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "replan/arm/arm_planners.hpp"
 #include "replan/core/error.hpp"
 #include "replan/catalog/planner_catalog.hpp"
@@ -201,6 +203,40 @@ TEST(PlannerCatalog, UnknownParameterOfTheArmListsTheKnownOnes) {
     EXPECT_THAT(e.what(), HasSubstr("planner 'rrt-connect': unknown parameter 'smoothing_passes' (known: range "
                                     "balance_ratio max_iterations)"));
   }
+}
+
+// Values remember their type: resolve_params gives each the spec's type, whatever number a
+// front end wrote; integers reach integer members without passing through a double.
+TEST(ParamValue, TypedByTheSpec) {
+  const ParamValues v = resolve_params(find_planner("rrt-star"), {{"max_iterations", 250.0}, {"informed", 1.0}});
+  EXPECT_EQ(v.at("max_iterations").type(), ParamType::integer);
+  EXPECT_EQ(v.at("max_iterations").integer(), 250);
+  EXPECT_EQ(v.at("informed").type(), ParamType::boolean);
+  EXPECT_TRUE(v.at("informed").boolean());
+  EXPECT_EQ(v.at("range").type(), ParamType::real);
+  EXPECT_EQ(v.at("range").real(), 0.3);
+  const RrtStarParams p = rrt_star_table().make(v);
+  EXPECT_EQ(p.max_iterations, 250u);
+  EXPECT_TRUE(p.informed);
+  // A table's values carry the members' types.
+  const ParamValues d = rrt_star_table().values(RrtStarParams{});
+  EXPECT_EQ(d.at("max_iterations").type(), ParamType::integer);
+  EXPECT_EQ(d.at("informed").type(), ParamType::boolean);
+  EXPECT_EQ(d.at("goal_bias").type(), ParamType::real);
+}
+
+TEST(ParamValue, ReadsAsANumberAndRecordsAsBefore) {
+  const ParamValue i(std::uint64_t{1} << 52), b(true), r(0.25);
+  EXPECT_EQ(static_cast<double>(i), 4503599627370496.0);
+  EXPECT_EQ(b + 0.0, 1.0);
+  EXPECT_EQ(r * 2, 0.5);
+  std::ostringstream os;
+  os << i << " " << b << " " << r;
+  EXPECT_EQ(os.str(), "4503599627370496 1 0.25");
+  // JSON numbers are doubles, as recorded configurations have always held them.
+  const nlohmann::json j = ParamValues{{"n", ParamValue(3)}, {"x", ParamValue(0.5)}};
+  EXPECT_EQ(j.dump(), R"({"n":3.0,"x":0.5})");
+  EXPECT_EQ(j.get<ParamValues>().at("n").real(), 3.0);
 }
 
 }  // namespace

@@ -200,7 +200,7 @@ void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
     planner.bind(1, static_cast<std::int64_t>(i)).bind(2, p.name)
         .bind(3, find_planner(p.name).display_name).bind(4, p.label).run();
     for (const auto& [name, value] : p.params)
-      param.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value).run();
+      param.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value.real()).run();
   }
   auto world = db_->prepare("INSERT INTO worlds VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, NULL)");
   for (std::size_t i = 0; i < c.worlds.size(); ++i) {

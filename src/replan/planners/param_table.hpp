@@ -6,8 +6,10 @@
 // check and apply parameters through it.
 #include <cmath>
 #include <concepts>
+#include <cstdint>
 #include <limits>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,9 +32,70 @@ struct ParamSpec {
   std::string doc;
 };
 
-// Values by parameter name. Every value a spec accepts is exact in a double: integer ranges
-// are checked to lie within +-2^53 when a table is built.
-using ParamValues = std::map<std::string, double>;
+// One parameter value that remembers its type: integers and booleans are held as such, so
+// a table sets an integer member from the integer itself. Made from any number (the type
+// follows the C++ type: a front end's parsed double is real until resolve_params gives it
+// the spec's type); reads as a double wherever a number is wanted (checks, printing, JSON,
+// the database), which every value a spec accepts is exactly: integer ranges are checked to
+// lie within +-2^53 when a table is built.
+class ParamValue {
+ public:
+  constexpr ParamValue() = default;
+  template <class T>
+    requires std::is_arithmetic_v<T>
+  constexpr ParamValue(T v) {  // implicit: any number is a value
+    if constexpr (std::same_as<T, bool>) {
+      type_ = ParamType::boolean;
+      integer_ = v ? 1 : 0;
+    } else if constexpr (std::integral<T>) {
+      type_ = ParamType::integer;
+      integer_ = static_cast<std::int64_t>(v);
+    } else {
+      real_ = static_cast<double>(v);
+    }
+  }
+  // `value` (checked by check_param_value for `type`) as a value of that type.
+  static ParamValue of_type(ParamType type, double value) {
+    switch (type) {
+      case ParamType::boolean: return ParamValue(value != 0.0);
+      case ParamType::integer: return ParamValue(static_cast<std::int64_t>(value));
+      case ParamType::real: break;
+    }
+    return ParamValue(value);
+  }
+
+  ParamType type() const { return type_; }
+  double real() const { return type_ == ParamType::real ? real_ : static_cast<double>(integer_); }
+  std::int64_t integer() const {
+    return type_ == ParamType::real ? static_cast<std::int64_t>(real_) : integer_;
+  }
+  bool boolean() const { return type_ == ParamType::real ? real_ != 0.0 : integer_ != 0; }
+  operator double() const { return real(); }  // implicit: a value reads as a number
+
+ private:
+  ParamType type_ = ParamType::real;
+  double real_ = 0.0;
+  std::int64_t integer_ = 0;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const ParamValue& v) {
+  if (v.type() == ParamType::real) return os << v.real();
+  return os << v.integer();
+}
+
+// JSON (nlohmann, found by argument-dependent lookup): a number, as a double, so recorded
+// configurations read and hash as they always did.
+template <class Json>
+void to_json(Json& j, const ParamValue& v) {
+  j = v.real();
+}
+template <class Json>
+void from_json(const Json& j, ParamValue& v) {
+  v = ParamValue(j.template get<double>());
+}
+
+// Values by parameter name.
+using ParamValues = std::map<std::string, ParamValue>;
 
 // Throws replan::Error "planner 'P': parameter 'N' = V is out of range: ..." unless `value`
 // is finite, in the spec's range and, for integer and boolean parameters, a whole number.
@@ -73,8 +136,12 @@ class ParamTable {
         throw std::logic_error(std::string("parameter '") + name + "': range does not fit its integer type");
     }
     fields_.push_back({{name, 0.0, lo, hi, type, doc},
-                       [](P& p, double v) { (p .* ... .* Path) = static_cast<T>(v); },
-                       [](const P& p) { return static_cast<double>((p .* ... .* Path)); }});
+                       [](P& p, const ParamValue& v) {
+                         if constexpr (std::same_as<T, bool>) (p .* ... .* Path) = v.boolean();
+                         else if constexpr (std::integral<T>) (p .* ... .* Path) = static_cast<T>(v.integer());
+                         else (p .* ... .* Path) = static_cast<T>(v.real());
+                       },
+                       [](const P& p) { return ParamValue((p .* ... .* Path)); }});
     return *this;
   }
 
@@ -118,7 +185,7 @@ class ParamTable {
     std::vector<ParamSpec> out;
     for (const Field& f : fields_) {
       out.push_back(f.spec);
-      out.back().default_value = f.get(defaults_);
+      out.back().default_value = f.get(defaults_).real();
     }
     return out;
   }
@@ -130,7 +197,7 @@ class ParamTable {
     return p;
   }
   // Sets parameter `name` of p to `value` (checked by the caller); false if there is none.
-  bool set(P& p, const std::string& name, double value) const {
+  bool set(P& p, const std::string& name, const ParamValue& value) const {
     for (const Field& f : fields_)
       if (f.spec.name == name) {
         f.set(p, value);
@@ -149,8 +216,8 @@ class ParamTable {
  private:
   struct Field {
     ParamSpec spec;
-    void (*set)(P&, double);
-    double (*get)(const P&);
+    void (*set)(P&, const ParamValue&);
+    ParamValue (*get)(const P&);
   };
   Field& field(const std::string& name) {
     for (Field& f : fields_)

@@ -69,7 +69,7 @@ const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& 
 // value outside its range.
 inline ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& overrides) {
   ParamValues values;
-  for (const auto& p : spec.params) values[p.name] = p.default_value;
+  for (const auto& p : spec.params) values[p.name] = ParamValue::of_type(p.type, p.default_value);
   for (const auto& [name, value] : overrides) {
     const ParamSpec* found = nullptr;
     for (const auto& p : spec.params)
@@ -80,8 +80,8 @@ inline ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& ov
       throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" +
                   known.str() + ")");
     }
-    check_param_value(spec.name, *found, value);
-    values[name] = value;
+    check_param_value(spec.name, *found, value.real());
+    values[name] = ParamValue::of_type(found->type, value.real());
   }
   return values;
 }
