@@ -10,17 +10,20 @@
 //     tree connects greedily under the same bound. Only connections that beat c_best are
 //     accepted; each is simplified and tightens c_best, and the search restarts.
 //  3. It stops at the deadline, or when c_best is the straight-line cost.
-// Nearest neighbours in (state, cost) space use a (D+1)-d k-d tree with the cost bound as a
-// predicate, so the search is sublinear (VAMP's linear scan takes 85% of its time).
+// Nearest neighbours in (state, cost) space use a (D+1)-d index (by default the k-d tree) with
+// the cost bound as a predicate, so the search is sublinear (VAMP's linear scan takes 85% of
+// its time).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
-#include "replan/planners/kd_tree.hpp"
+#include "replan/planners/extend.hpp"
+#include "replan/planners/nearest_index.hpp"
 #include "replan/planners/query_checks.hpp"
 #include "replan/planners/rrt_connect.hpp"
+#include "replan/planners/termination.hpp"
 #include "replan/spaces/informed_sampler.hpp"
 
 namespace replan {
@@ -33,7 +36,9 @@ struct AorrtcParams {
   std::uint64_t max_iterations = 0; // 0 = only the deadline (counts both phases' samples)
 };
 
-template <int D, MotionValidator<D> Checker>
+// Index: the (state, cost) index of the cost-bounded phase; the first phase is RrtConnect's
+// default.
+template <int D, MotionValidator<D> Checker, template <int> class Index = NeighbourhoodIndex>
 class Aorrtc {
  public:
   explicit Aorrtc(AorrtcParams params = {})
@@ -49,35 +54,33 @@ class Aorrtc {
     const Stopwatch clock;
     PlanResult<D> result = connect_.solve(problem, checker, deadline, rng);
     if (!result.solved()) return result;
+    // The first phase's samples count toward the same cap.
+    const Termination termination = Termination::for_problem(problem, deadline, params_.max_iterations);
     const InformedSampler<D> sampler(problem.space, problem.start, problem.goal);
     const Vec<D>* roots[2] = {&problem.start, &problem.goal};
 
-    while (!reaches_lower_bound(problem, result.cost) && !deadline.expired() && !capped(result)) {
+    while (!termination.reached(result.cost) && !termination.expired() &&
+           !termination.capped(result.iterations)) {
       const double c_best = result.cost;
       trees_[0].reset(problem.start);
       trees_[1].reset(problem.goal);
       int grow = 0;
       bool improved = false;
-      while (!improved && !deadline.expired() && !capped(result)) {
+      while (!improved && !termination.expired() && !termination.capped(result.iterations)) {
         ++result.iterations;
         Side& a = trees_[grow];
         Side& b = trees_[1 - grow];
         const Vec<D>& root_a = *roots[grow];
         const Vec<D>& root_b = *roots[1 - grow];
         const Vec<D> x = sampler.sample(rng, c_best);
-        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, deadline, rng);
+        const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, termination, rng);
         if (v != Side::none) {
           const std::uint32_t w = connect(b, root_b, a.states[v], c_best - a.costs[v], checker,
-                                          deadline, rng);
+                                          termination, rng);
           if (w != Side::none) {
-            const Side& from_start = grow == 0 ? a : b;
-            const Side& from_goal = grow == 0 ? b : a;
-            candidate_.clear();
-            from_start.append_to_root(grow == 0 ? v : w, candidate_);
-            std::reverse(candidate_.begin(), candidate_.end());
-            const std::uint32_t after = from_goal.parents[grow == 0 ? w : v];
-            from_goal.append_to_root(after, candidate_);
-            simplify_path(candidate_, checker, params_.simplifier, deadline, scratch_);
+            if (grow == 0) join_trees<D>(a, v, b, w, candidate_);
+            else join_trees<D>(b, w, a, v, candidate_);
+            simplify_path(candidate_, checker, params_.simplifier, termination.deadline(), scratch_);
             if (path_length(candidate_) < c_best) {
               std::swap(result.path, candidate_);
               record_improvement(result, clock);
@@ -85,7 +88,7 @@ class Aorrtc {
             }
           }
         }
-        grow = choose_next(grow);
+        grow = next_tree(trees_[0].states.size(), trees_[1].states.size(), params_.balance_ratio, grow);
       }
     }
     result.status = PlanStatus::solved;
@@ -96,11 +99,11 @@ class Aorrtc {
   // One tree of the cost-bounded search: states with their cost-to-come from the root, and
   // a (D+1)-d index over (state, cost).
   struct Side {
-    static constexpr std::uint32_t none = KdTree<D + 1>::none;
+    static constexpr std::uint32_t none = Index<D + 1>::none;
     std::vector<Vec<D>> states;
     std::vector<double> costs;
     std::vector<std::uint32_t> parents;
-    KdTree<D + 1> index;
+    Index<D + 1> index;
 
     void reset(const Vec<D>& root) {
       states.clear();
@@ -122,7 +125,8 @@ class Aorrtc {
     std::uint32_t nearest_within(const Vec<D>& x, double c) const {
       return index.nearest_in_cone(augment(x, c));
     }
-    void append_to_root(std::uint32_t v, Path<D>& out) const {
+    std::uint32_t parent(std::uint32_t v) const { return parents[v]; }
+    void append_path_to_root(std::uint32_t v, Path<D>& out) const {
       for (; v != none; v = parents[v]) out.push_back(states[v]);
     }
     static Vec<D + 1> augment(const Vec<D>& x, double c) {
@@ -133,27 +137,23 @@ class Aorrtc {
     }
   };
 
-  bool capped(const PlanResult<D>& r) const {
-    return params_.max_iterations != 0 && r.iterations >= params_.max_iterations;
-  }
-
   // Extends `a` toward x under a sampled cost; returns the new vertex or none.
   std::uint32_t extend(Side& a, const Vec<D>& root_a, const Vec<D>& root_b, const Vec<D>& x,
-                       double c_best, const Checker& checker, const Deadline& deadline, Rng& rng) {
+                       double c_best, const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(x, root_a);
     const double hi = c_best - distance(x, root_b);
     if (lo >= hi) return Side::none;
     const std::uint32_t near = a.nearest_within(x, rng.uniform(lo, hi));
     if (near == Side::none) return Side::none;
     const Vec<D>& from = a.states[near];
-    const double d = distance(from, x);
-    if (d == 0.0) return Side::none;
-    const Vec<D> to = d <= params_.range ? x : lerp(from, x, params_.range / d);
+    const Steer<D> s = steer(from, x, params_.range);
+    if (s.distance == 0.0) return Side::none;
+    const Vec<D>& to = s.to;
     double cost = a.costs[near] + distance(from, to);
     if (cost + distance(to, root_b) >= c_best) return Side::none;
     if (!checker.motion_valid(from, to)) return Side::none;
     std::uint32_t parent = near;
-    cost_resample(a, root_a, to, parent, cost, checker, deadline, rng);
+    cost_resample(a, root_a, to, parent, cost, checker, termination, rng);
     return a.add(to, cost, parent);
   }
 
@@ -161,9 +161,9 @@ class Aorrtc {
   // the cheaper edge collides. Polls the deadline: with costly motion checks (the arm's) a
   // thousand retries would overrun a millisecond budget.
   void cost_resample(const Side& a, const Vec<D>& root_a, const Vec<D>& x, std::uint32_t& parent,
-                     double& cost, const Checker& checker, const Deadline& deadline, Rng& rng) {
+                     double& cost, const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(x, root_a);
-    for (int i = 0; i < params_.cost_resamples && cost > lo && !deadline.expired(); ++i) {
+    for (int i = 0; i < params_.cost_resamples && cost > lo && !termination.expired(); ++i) {
       const double target = rng.uniform(lo, cost);
       const std::uint32_t u = a.nearest_within(x, target);
       if (u == Side::none || u == parent) break;
@@ -177,29 +177,18 @@ class Aorrtc {
   // Greedily extends `b` toward q while the total cost stays below the bound; `budget` is
   // what b's side of a solution through q may cost. Returns the vertex at q or none.
   std::uint32_t connect(Side& b, const Vec<D>& root_b, const Vec<D>& q, double budget,
-                        const Checker& checker, const Deadline& deadline, Rng& rng) {
+                        const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(q, root_b);
     if (lo >= budget) return Side::none;
     std::uint32_t at = b.nearest_within(q, rng.uniform(lo, budget));
     if (at == Side::none) return Side::none;
-    for (;;) {
-      const Vec<D> from = b.states[at];
-      const double d = distance(from, q);
-      const bool reaches = d <= params_.range;
-      const Vec<D> to = reaches ? q : lerp(from, q, params_.range / d);
-      if (!checker.motion_valid(from, to)) return Side::none;
-      at = b.add(to, b.costs[at] + distance(from, to), at);
-      if (reaches) return at;
-      if (deadline.expired()) return Side::none;
-    }
-  }
-
-  int choose_next(int grew) const {
-    const double n0 = static_cast<double>(trees_[0].states.size());
-    const double n1 = static_cast<double>(trees_[1].states.size());
-    if (n0 > params_.balance_ratio * n1) return 1;
-    if (n1 > params_.balance_ratio * n0) return 0;
-    return 1 - grew;
+    const auto step = [&] {
+      const Vec<D> from = b.states[at];  // a copy: add() may move the states
+      return extend_step(from, q, params_.range, checker, [&](const Vec<D>& to) {
+        at = b.add(to, b.costs[at] + distance(from, to), at);
+      });
+    };
+    return connect_greedily(step, termination) ? at : Side::none;
   }
 
   AorrtcParams params_;
