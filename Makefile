@@ -1,7 +1,7 @@
 # The two commands of the README, and a few helpers. Each installs what it needs first.
 JOBS ?= $(shell nproc)
 
-.PHONY: run test test-asan test-isa bench deps build clean
+.PHONY: run test format test-asan test-isa bench deps build clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -27,6 +27,10 @@ test-asan: deps
 # The collision tests built for x86-64-v3 and as a portable build (every SIMD kernel).
 test-isa: deps
 	bash scripts/test-isa-levels.sh $(JOBS)
+
+# Formats the C++ sources with .clang-format (the test lint.clang_format checks it).
+format: deps
+	bash scripts/format.sh
 
 bench: build
 	build/release/bench/replan_bench

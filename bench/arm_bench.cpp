@@ -19,9 +19,12 @@ namespace {
 std::string shared(const std::string& rel) {
   namespace fs = std::filesystem;
   std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR")) dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared")) dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else dir = "/work/shared";
+  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
+    dir = e;
+  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
+    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
+  else
+    dir = "/work/shared";
   const std::string p = dir + "/" + rel;
   return fs::exists(p) ? p : "";
 }
@@ -49,7 +52,9 @@ const PandaScene& panda_scene() {
 
 Vec<7> random_q(const RobotModel& m, Rng& rng) {
   Vec<7> q;
-  for (int j = 0; j < 7; ++j) q[j] = rng.uniform(m.joints[static_cast<std::size_t>(j)].lower, m.joints[static_cast<std::size_t>(j)].upper);
+  for (int j = 0; j < 7; ++j)
+    q[j] =
+        rng.uniform(m.joints[static_cast<std::size_t>(j)].lower, m.joints[static_cast<std::size_t>(j)].upper);
   return q;
 }
 
@@ -83,14 +88,17 @@ void BM_ArmBlock(benchmark::State& state) {
   }
   state.counters["lanes"] = W;
   // Seconds per 8 configurations (the peers' block size), whatever the lane count.
-  state.counters["per_8_configs"] = benchmark::Counter(static_cast<double>(state.iterations()) * W / 8.0,
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["colliding_fraction"] = static_cast<double>(colliding) / static_cast<double>(state.iterations());
+  state.counters["per_8_configs"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * W / 8.0,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["colliding_fraction"] =
+      static_cast<double>(colliding) / static_cast<double>(state.iterations());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * W);
 }
 // Args: free_only (0 random, 1 free configurations), parts (0 scene and self collision,
 // 1 scene only, 2 self collision only).
-#define REPLAN_ARM_BLOCK_ARGS ArgNames({"free_only", "parts"})->Args({0, 0})->Args({1, 0})->Args({1, 1})->Args({1, 2})
+#define REPLAN_ARM_BLOCK_ARGS \
+  ArgNames({"free_only", "parts"})->Args({0, 0})->Args({1, 0})->Args({1, 1})->Args({1, 2})
 BENCHMARK_TEMPLATE(BM_ArmBlock, 1)->REPLAN_ARM_BLOCK_ARGS;
 BENCHMARK_TEMPLATE(BM_ArmBlock, 4)->REPLAN_ARM_BLOCK_ARGS;
 BENCHMARK_TEMPLATE(BM_ArmBlock, 8)->REPLAN_ARM_BLOCK_ARGS;
@@ -201,7 +209,8 @@ void BM_CaptQuery(benchmark::State& state) {
   Rng rng(4);
   std::vector<std::array<float, 4>> q(4096);
   for (auto& s : q)
-    s = {static_cast<float>(rng.uniform(lo[0] - 0.1, hi[0] + 0.1)), static_cast<float>(rng.uniform(lo[1] - 0.1, hi[1] + 0.1)),
+    s = {static_cast<float>(rng.uniform(lo[0] - 0.1, hi[0] + 0.1)),
+         static_cast<float>(rng.uniform(lo[1] - 0.1, hi[1] + 0.1)),
          static_cast<float>(rng.uniform(lo[2] - 0.1, hi[2] + 0.1)),
          static_cast<float>(rng.uniform(robot.min_radius, robot.max_radius))};
   std::size_t i = 0, hits = 0;

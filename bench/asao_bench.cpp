@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "replan/environments/builtin_worlds.hpp"
 #include "replan/catalog/planner_catalog.hpp"
+#include "replan/environments/builtin_worlds.hpp"
 #include "replan/planners/kd_tree.hpp"
 
 namespace replan {
@@ -100,19 +100,18 @@ const char* const kPlanners[] = {"rrt-connect", "rrt-star", "eit-star", "aorrtc"
 int register_all() {
   for (const char* p : kPlanners) {
     const std::string name(p);
-    for (const auto& [label, world] :
-         {std::pair<std::string, World>{"random1", random_rectangles(1)},
-          {"random2", random_rectangles(2)},
-          {"wall-gap", wall_gap()},
-          {"double-enclosure", double_enclosure()}})
+    for (const auto& [label, world] : {std::pair<std::string, World>{"random1", random_rectangles(1)},
+                                       {"random2", random_rectangles(2)},
+                                       {"wall-gap", wall_gap()},
+                                       {"double-enclosure", double_enclosure()}})
       benchmark::RegisterBenchmark(("FirstSolution/" + name + "/" + label).c_str(),
                                    [name, world](benchmark::State& s) { first_solution(s, name, world); })
           ->UseManualTime()
           ->Iterations(kQueries)
           ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("SetUp/" + name).c_str(),
-                                 [name](benchmark::State& s) { set_up(s, name); })
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("SetUp/" + name).c_str(), [name](benchmark::State& s) {
+      set_up(s, name);
+    })->Unit(benchmark::kMicrosecond);
   }
   return 0;
 }

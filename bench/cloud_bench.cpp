@@ -15,25 +15,32 @@
 namespace replan {
 namespace {
 
-const char* const kFamilies[] = {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box",
-                                 "cage",            "table_pick",     "table_under_pick"};
+const char* const kFamilies[] = {"bookshelf_small", "bookshelf_tall",  "bookshelf_thin", "box", "cage",
+                                 "table_pick",      "table_under_pick"};
 
 std::string mbm_scene(int family) {
   namespace fs = std::filesystem;
   std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR")) dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared")) dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else dir = "/work/shared";
+  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
+    dir = e;
+  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
+    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
+  else
+    dir = "/work/shared";
   const std::string p = dir + "/mbm/panda/" + kFamilies[family] + "/scene0001.yaml";
   return fs::exists(p) ? p : "";
 }
 
 CloudSceneParams config(int k) {
   switch (k) {
-    case 0: return {.spacing = 0.02};
-    case 1: return {.points_per_object = 10000};
-    case 2: return {.points_per_object = 10000, .filter_spacing = 0.01};
-    default: return {.spacing = 0.02, .fill_radius = 0.012};
+    case 0:
+      return {.spacing = 0.02};
+    case 1:
+      return {.points_per_object = 10000};
+    case 2:
+      return {.points_per_object = 10000, .filter_spacing = 0.01};
+    default:
+      return {.spacing = 0.02, .fill_radius = 0.012};
   }
 }
 

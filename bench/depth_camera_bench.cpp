@@ -33,7 +33,8 @@ const Setup& setup() {
     BoxObstacle table{Vec3{{0.5, 0.0, -0.02}}, Mat3{}, Vec3{{0.6, 0.8, 0.02}}};
     r.table.boxes.push_back(table);
     r.scene.boxes.push_back(table);
-    r.scene.boxes.push_back({Vec3{{0.55, 0.25, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.5), Vec3{{0.08, 0.1, 0.06}}});
+    r.scene.boxes.push_back(
+        {Vec3{{0.55, 0.25, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.5), Vec3{{0.08, 0.1, 0.06}}});
     r.scene.spheres.push_back({Vec3{{0.45, -0.3, 0.4}}, 0.08});
     r.scene.cylinders.push_back({Vec3{{0.7, -0.05, 0.15}}, Vec3{{0, 0, 1}}, 0.15, 0.05});
     r.scene.capsules.push_back({Vec3{{0.3, 0.4, 0.5}}, Vec3{{0.5, 0.4, 0.6}}, 0.04});

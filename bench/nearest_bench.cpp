@@ -54,7 +54,8 @@ void BM_NearestGrow(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
-#define REPLAN_GROW_ARGS Arg(30)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMicrosecond)
+#define REPLAN_GROW_ARGS \
+  Arg(30)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMicrosecond)
 BENCHMARK_TEMPLATE(BM_NearestGrow, LinearIndex<2>, 2)->REPLAN_GROW_ARGS;
 BENCHMARK_TEMPLATE(BM_NearestGrow, KdTree<2>, 2)->REPLAN_GROW_ARGS;
 BENCHMARK_TEMPLATE(BM_NearestGrow, LinearIndex<7>, 7)->REPLAN_GROW_ARGS;
@@ -127,17 +128,26 @@ void BM_RrtConnect2D(benchmark::State& state) {
     vertices += r.iterations;
     benchmark::DoNotOptimize(r.cost);
   }
-  state.counters["iterations"] = benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] =
+      benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK_TEMPLATE(BM_RrtConnect2D, LinearIndex)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_RrtConnect2D, LinearIndex)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_RrtConnect2D, KdTree)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 std::string shared(const std::string& rel) {
   namespace fs = std::filesystem;
   std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR")) dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared")) dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else dir = "/work/shared";
+  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
+    dir = e;
+  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
+    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
+  else
+    dir = "/work/shared";
   const std::string p = dir + "/" + rel;
   return fs::exists(p) ? p : "";
 }
@@ -166,7 +176,8 @@ void BM_RrtConnectArm(benchmark::State& state) {
     vertices += r.iterations;
     benchmark::DoNotOptimize(r.cost);
   }
-  state.counters["iterations"] = benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] =
+      benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK_TEMPLATE(BM_RrtConnectArm, LinearIndex)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_RrtConnectArm, KdTree)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

@@ -73,13 +73,11 @@ void BM_OracleSensedQuery(benchmark::State& state) {
   }
   report(state, r, q.view.piece_count());
 }
-BENCHMARK(BM_OracleSensedQuery)
-    ->ArgsProduct({{1, 2, 3, 4}, {100, 250}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OracleSensedQuery)->ArgsProduct({{1, 2, 3, 4}, {100, 250}})->Unit(benchmark::kMillisecond);
 
 // state.range(0): 0 = Random Rectangles world 1, 1 = Double Enclosure, 2 = Wall Gap.
 void BM_OracleFullKnowledge(benchmark::State& state) {
-  const World w = state.range(0) == 0 ? random_rectangles(1)
+  const World w = state.range(0) == 0   ? random_rectangles(1)
                   : state.range(0) == 1 ? double_enclosure()
                                         : wall_gap();
   const SensedView view = full_knowledge_view(w);

@@ -47,8 +47,7 @@ Scenario sensed_random_world() {
   const World w = random_rectangles(1);
   Scenario s{SensedView(w.bounds), {EuclideanSpace<2>(w.bounds), w.start, w.goal}};
   const auto boxes = w.boxes_at(0);
-  for (const auto& b : boxes)
-    s.view.sense(boxes, {b.center(), 0.5 * norm(b.size()) * (1 + 1e-9)});
+  for (const auto& b : boxes) s.view.sense(boxes, {b.center(), 0.5 * norm(b.size()) * (1 + 1e-9)});
   for (const auto& b : boxes)
     if (s.view.state_valid(b.center()) || s.view.state_valid(b.lo) || s.view.state_valid(b.hi))
       abort_setup("random world: a rectangle is not fully sensed");
@@ -59,7 +58,9 @@ Scenario sensed_random_world() {
 Scenario sealed_goal() {
   const Box2 bounds{{-1, -1}, {1, 1}};
   Scenario s{SensedView(bounds), {EuclideanSpace<2>(bounds), {-0.5, 0.0}, {0.5, 0.0}}};
-  s.view.sense({{{0.3, -0.2}, {0.7, -0.15}}, {{0.3, 0.15}, {0.7, 0.2}}, {{0.3, -0.2}, {0.35, 0.2}},
+  s.view.sense({{{0.3, -0.2}, {0.7, -0.15}},
+                {{0.3, 0.15}, {0.7, 0.2}},
+                {{0.3, -0.2}, {0.35, 0.2}},
                 {{0.65, -0.2}, {0.7, 0.2}}},
                {{0, 0}, 3.0});
   return s;
@@ -107,7 +108,8 @@ void run_queries(benchmark::State& state, const Scenario& s) {
     cost += r.cost;
     benchmark::DoNotOptimize(r.path.data());
   }
-  state.counters["iterations"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["path_cost"] = benchmark::Counter(cost, benchmark::Counter::kAvgIterations);
   state.SetLabel(state.range(0) ? "smoothed" : "plain");
 }
@@ -138,8 +140,7 @@ void BM_MotionValid(benchmark::State& state) {
   SensedView view(w.bounds);
   Rng rng(11);
   const double radius = static_cast<double>(state.range(0)) * 1e-3;
-  for (int k = 0; k < 100; ++k)
-    view.sense(w.boxes_at(0), {{rng.uniform(-1, 1), rng.uniform(-1, 1)}, radius});
+  for (int k = 0; k < 100; ++k) view.sense(w.boxes_at(0), {{rng.uniform(-1, 1), rng.uniform(-1, 1)}, radius});
   std::vector<std::pair<Vec2, Vec2>> segments(4096);
   for (auto& [a, b] : segments) {
     a = {rng.uniform(-1, 1), rng.uniform(-1, 1)};

@@ -74,5 +74,10 @@ void query_after_update(benchmark::State& state) {
 }  // namespace
 }  // namespace replan
 
-BENCHMARK(replan::query_after_update)->Arg(500)->Arg(2000)->Arg(8000)->UseManualTime()
-    ->Unit(benchmark::kMicrosecond)->Iterations(30);
+BENCHMARK(replan::query_after_update)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(30);

@@ -24,7 +24,8 @@ int main() {
   ArmCheckerKernel<7, 8>::Block block;
   for (int lane = 0; lane < 8; ++lane) {
     Vec<7> q;
-    for (int j = 0; j < 7; ++j) q[j] = qs[7 * lane + j] = rng.uniform(robot.joints[j].lower, robot.joints[j].upper);
+    for (int j = 0; j < 7; ++j)
+      q[j] = qs[7 * lane + j] = rng.uniform(robot.joints[j].lower, robot.joints[j].upper);
     ArmCheckerKernel<7, 8>::set_lane(block, lane, q);
   }
   bool free[8];
@@ -35,12 +36,14 @@ int main() {
   std::printf("block of 8: %d free, %d disagreements\n", 8 - __builtin_popcount(hits), disagree);
 
   // One query around the box: RRT-Connect, then every edge re-checked.
-  const std::vector<double> start{-1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8}, goal{1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8};
+  const std::vector<double> start{-1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8},
+      goal{1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8};
   auto planner = make_arm_planner("rrt-connect", {{"max_iterations", 200000}});
   const PlanResult<7> r = planner->solve(arm_problem(checker, start, goal), checker, Deadline::in(5.0), rng);
   bool valid = r.solved();
-  for (std::size_t i = 1; valid && i < r.path.size(); ++i) valid = checker.motion_valid(r.path[i - 1], r.path[i]);
-  std::printf("query: %s, %zu waypoints, cost %.3f rad, path valid: %s\n", std::string(to_string(r.status)).c_str(),
-              r.path.size(), r.cost, valid ? "yes" : "no");
+  for (std::size_t i = 1; valid && i < r.path.size(); ++i)
+    valid = checker.motion_valid(r.path[i - 1], r.path[i]);
+  std::printf("query: %s, %zu waypoints, cost %.3f rad, path valid: %s\n",
+              std::string(to_string(r.status)).c_str(), r.path.size(), r.cost, valid ? "yes" : "no");
   return disagree == 0 && valid ? 0 : 1;
 }

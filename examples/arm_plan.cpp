@@ -21,13 +21,14 @@ int main(int argc, char** argv) try {
 
   auto planner = make_arm_planner("rrt-connect", {{"max_iterations", 100000}});
   Rng rng(1);
-  PlanResult<7> r = planner->solve(arm_problem(checker, request.start, request.goal), checker, Deadline::in(5.0), rng);
+  PlanResult<7> r =
+      planner->solve(arm_problem(checker, request.start, request.goal), checker, Deadline::in(5.0), rng);
   if (!r.solved()) return std::printf("%s\n", std::string(to_string(r.status)).c_str()), 1;
   Path<7> scratch;
   simplify_path(r.path, checker, SimplifierParams{}, Deadline::in(1.0), scratch);
 
-  std::printf("%s: %zu waypoints, cost %.3f rad before simplifying, %.3f after\n", robot.name.c_str(), r.path.size(),
-              r.cost, path_length(r.path));
+  std::printf("%s: %zu waypoints, cost %.3f rad before simplifying, %.3f after\n", robot.name.c_str(),
+              r.path.size(), r.cost, path_length(r.path));
   for (const Vec<7>& q : r.path) {
     for (int j = 0; j < 7; ++j) std::printf("%s%7.3f", j ? " " : "  ", q[j]);
     std::printf("\n");

@@ -35,7 +35,7 @@ int main() {
   std::vector<RunRecord> runs;
   for (int k = 0; k < 20; ++k) runs.push_back(simulate_run(world, *smoothed, options, derive_seed(1, k)));
   const Summary s = summarize(runs);
-  std::printf("runs: %d, success %.0f%%, median global path length %.3f\n", s.runs,
-              100 * s.success_rate, s.median_path_length);
+  std::printf("runs: %d, success %.0f%%, median global path length %.3f\n", s.runs, 100 * s.success_rate,
+              s.median_path_length);
   return result.solved() && s.successes == s.runs ? 0 : 1;
 }

@@ -19,6 +19,7 @@ packages=(
   libyaml-cpp-dev        # MoveIt planning scenes (YAML)
   libeigen3-dev          # independent forward-kinematics reference in the arm tests
   libompl-dev            # optional OMPL bridge: OMPL 1.5.2's planners as ompl:<Name> (REPLAN_WITH_OMPL)
+  clang-format           # the source format check (clang-format 14, .clang-format)
   chromium               # the arm-trace viewer's headless browser test (tests/viewer/viewer_headless_chromium.py)
 )
 # The arm-trace viewer (REPLAN_WITH_VIEWER) is bundled with npm at build time. A nodejs package

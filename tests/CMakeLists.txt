@@ -94,16 +94,25 @@ elseif(REPLAN_VIEWER_ENABLED)
   message(STATUS "chromium not found: the viewer's headless browser test is not registered")
 endif()
 
+# The sources follow .clang-format (clang-format 14, which scripts/install-deps.sh installs);
+# only in a git checkout, since the check lists the files git tracks.
+find_program(REPLAN_CLANG_FORMAT NAMES clang-format-14)
+if(REPLAN_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME lint.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+endif()
+
 # Labels: unit (the GoogleTest suites: ctest -L unit, well under a minute), unit-collision
 # (the part the other x86-64 levels build; one label, since gtest_discover_tests cannot set
 # two, that -L unit and -L collision both select), cli (the command end to end), slow (builds of their
-# own), browser (headless Chromium).
+# own), browser (headless Chromium), lint (the source format).
 get_property(REPLAN_SCRIPT_TESTS DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS REPLAN_SCRIPT_TESTS)
   if(t MATCHES "^(cli|cli_error|experiment_cli)\\.")
     set_property(TEST ${t} APPEND PROPERTY LABELS cli)
   elseif(t MATCHES "^(install|build)\\.")
     set_property(TEST ${t} APPEND PROPERTY LABELS slow)
+  elseif(t MATCHES "^lint\\.")
+    set_property(TEST ${t} APPEND PROPERTY LABELS lint)
   elseif(t MATCHES "^viewer\\.")
     set_property(TEST ${t} APPEND PROPERTY LABELS browser)
   endif()

@@ -3,14 +3,14 @@
 // MotionBenchMaker request loader's errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "arm_reference.hpp"
 #include "replan/arm/arm_planners.hpp"
-#include "replan/benchmarks/motion_request.hpp"
 #include "replan/benchmarks/mbm.hpp"
+#include "replan/benchmarks/motion_request.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/error.hpp"
 #include "replan/spaces/informed_sampler.hpp"
@@ -48,7 +48,8 @@ std::string reference_check(const ReferenceRobot& ref, const RobotModel& model, 
         for (int m = -7; m <= 7; ++m) {
           const double u = std::clamp(t + m / (8.0 * n), 0.0, 1.0);
           const double cu = ref.clearance(joint_map(model, lerp(path[i - 1], path[i], u)), scene, true);
-          if (cu <= 0) return "edge " + std::to_string(i) + " collides near contact at t = " + std::to_string(u);
+          if (cu <= 0)
+            return "edge " + std::to_string(i) + " collides near contact at t = " + std::to_string(u);
         }
       }
     }
@@ -99,7 +100,8 @@ TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
   const Fr3Fixture f;
   const ArmCheckerParams cp = arm_planning_checker_params();
   const ArmChecker7 checker(f.model, f.scene, cp);
-  const Problem<7> problem = arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
+  const Problem<7> problem =
+      arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
   ASSERT_TRUE(checker.state_valid(f.start));
   ASSERT_TRUE(checker.state_valid(f.goal));
   ASSERT_FALSE(checker.motion_valid(f.start, f.goal)) << "the post must block the straight swing";
@@ -113,7 +115,8 @@ TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
       EXPECT_EQ(r.path.front(), f.start);
       EXPECT_EQ(r.path.back(), f.goal);
       EXPECT_GT(r.cost, distance(f.start, f.goal)) << name;
-      EXPECT_EQ(reference_check(ref, f.model, f.scene, r.path, 8 * cp.resolution), "") << name << " seed " << seed;
+      EXPECT_EQ(reference_check(ref, f.model, f.scene, r.path, 8 * cp.resolution), "")
+          << name << " seed " << seed;
     }
   }
 }
@@ -121,7 +124,8 @@ TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
 TEST(ArmPlanning, SameSeedSamePath) {
   const Fr3Fixture f;
   const ArmChecker7 checker(f.model, f.scene, arm_planning_checker_params());
-  const Problem<7> problem = arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
+  const Problem<7> problem =
+      arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
   for (const char* name : kArmPlanners) {
     auto planner = make_arm_planner(name, capped(name));
     Path<7> first;
@@ -129,8 +133,10 @@ TEST(ArmPlanning, SameSeedSamePath) {
       Rng rng(42);
       const PlanResult<7> r = planner->solve(problem, checker, Deadline::never(), rng);
       ASSERT_TRUE(r.solved()) << name;
-      if (rep == 0) first = r.path;
-      else EXPECT_EQ(r.path, first) << name << ": same seed, different path";
+      if (rep == 0)
+        first = r.path;
+      else
+        EXPECT_EQ(r.path, first) << name << ": same seed, different path";
     }
     Rng other(43);
     const PlanResult<7> r = planner->solve(problem, checker, Deadline::never(), other);
@@ -161,7 +167,8 @@ TEST(ArmPlanning, PaddingShrinksTheFreeSpace) {
     }
   }
   EXPECT_GT(found, 0);
-  EXPECT_THROW(ArmChecker7(f.model, f.scene, {.resolution = 32, .self_collision = true, .padding = -1}), Error);
+  EXPECT_THROW(ArmChecker7(f.model, f.scene, {.resolution = 32, .self_collision = true, .padding = -1}),
+               Error);
 }
 
 // MotionBenchMaker: the first problem of every family, re-checked. RRT* is left out: in 7-D
@@ -242,7 +249,8 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 
 TEST(MotionRequest, BadFilesNameTheFieldAndTheProblem) {
   expect_request_error("start_state: [unclosed", "not valid YAML");
-  expect_request_error(replaced(kRequest, "{joint_name: fr3_joint3, position: 0.2}", "{joint_name: fr3_joint3, position: abc}"),
+  expect_request_error(replaced(kRequest, "{joint_name: fr3_joint3, position: 0.2}",
+                                "{joint_name: fr3_joint3, position: abc}"),
                        "field 'goal_constraints[0].joint_constraints[2].position': 'abc' is not a number");
   expect_request_error(replaced(kRequest, "      - {joint_name: fr3_joint7, position: 0.4}\n", ""),
                        "field 'goal_constraints[0].joint_constraints': missing joint 'fr3_joint7'");
@@ -250,8 +258,10 @@ TEST(MotionRequest, BadFilesNameTheFieldAndTheProblem) {
                        "field 'start_state.joint_state.position': expected 8 values (one per name), got 7");
   expect_request_error(replaced(kRequest, "{joint_name: fr3_joint1,", "{joint_name: elbow,"),
                        "field 'goal_constraints[0].joint_constraints': unknown joint 'elbow'");
-  expect_request_error(replaced(kRequest, "goal_constraints:", "goals:"), "field 'goal_constraints': missing");
-  expect_request_error(replaced(kRequest, "{joint_name: fr3_joint2, position: 0.1}", "{joint_name: fr3_joint1, position: 0.1}"),
+  expect_request_error(replaced(kRequest, "goal_constraints:", "goals:"),
+                       "field 'goal_constraints': missing");
+  expect_request_error(replaced(kRequest, "{joint_name: fr3_joint2, position: 0.1}",
+                                "{joint_name: fr3_joint1, position: 0.1}"),
                        "joint 'fr3_joint1' given twice");
   const RobotModel model = load_robot(test::fr3_urdf(), test::fr3_srdf());
   EXPECT_THROW(load_motion_request("/nonexistent/request.yaml", model), Error);

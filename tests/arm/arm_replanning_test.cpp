@@ -79,7 +79,8 @@ TEST(ArmReplanning, ReachesTheGoalWithoutTouchingTheTrueObstacles) {
 TEST(ArmReplanning, TheSameSeedGivesTheSameRun) {
   const RobotModel m = builtin_fr3();
   const ArmScenario s = vary_scenario(builtin_scenario("swinging-sphere"), 5);
-  const ArmRunResult a = run_arm_replanning(m, s, repeatable(), 5), b = run_arm_replanning(m, s, repeatable(), 5);
+  const ArmRunResult a = run_arm_replanning(m, s, repeatable(), 5),
+                     b = run_arm_replanning(m, s, repeatable(), 5);
   ASSERT_EQ(a.executed.size(), b.executed.size());
   for (std::size_t i = 0; i < a.executed.size(); ++i) {
     EXPECT_EQ(a.executed[i].t, b.executed[i].t);
@@ -96,7 +97,8 @@ TEST(ArmReplanning, TheSameSeedGivesTheSameRun) {
   EXPECT_TRUE(a.cycle_log.front().holding) << "the first period is spent planning";
   const ArmRunResult c = run_arm_replanning(m, s, repeatable(), 6);
   bool differs = c.executed.size() != a.executed.size();
-  for (std::size_t i = 0; !differs && i < a.executed.size(); ++i) differs = a.executed[i].q != c.executed[i].q;
+  for (std::size_t i = 0; !differs && i < a.executed.size(); ++i)
+    differs = a.executed[i].q != c.executed[i].q;
   EXPECT_TRUE(differs) << "another seed should plan other paths";
 }
 
@@ -205,7 +207,7 @@ ArmRunRecord hand_record() {
   ArmRunRecord r;
   r.control_period = 0.02;
   r.duration = 1.0;
-  r.cycle_log = {cycle(0.00, true, true, true, 0.004, 0.002, 0.004, 100),  // holding, but the first period
+  r.cycle_log = {cycle(0.00, true, true, true, 0.004, 0.002, 0.004, 100),    // holding, but the first period
                  cycle(0.02, false, true, false, 0.020, 0.005, 0.005, 200),  // failed; 30 ms > T
                  cycle(0.04, true, true, true, 0.002, 0.002, 0.002, 300),    // evades (below)
                  cycle(0.06, true, true, false, 0.001, 0.001, 0.002, 50),    // failed, holding
@@ -265,12 +267,11 @@ TEST(ArmReplanningCloudFilter, DropsTheRobotAndTheTableThinsAndAddsShadows) {
   const Vec3 eye{{0.0, 0.0, 2.0}};
   ArmReplanningParams p;
   p.shadow_depth = 0.0;
-  const std::vector<Vec3> seen = {
-      Vec3{{0.5, 0.0, 0.61}},    // on the robot (within radius + 2 cm)
-      Vec3{{-0.5, 0.5, 0.01}},   // on the table (within 1.5 cm)
-      Vec3{{-0.5, -0.5, 0.5}},   // kept
-      Vec3{{-0.5, -0.49, 0.5}},  // 1 cm from the previous one: thinned away
-      Vec3{{0.3, 0.5, 0.5}}};    // kept
+  const std::vector<Vec3> seen = {Vec3{{0.5, 0.0, 0.61}},    // on the robot (within radius + 2 cm)
+                                  Vec3{{-0.5, 0.5, 0.01}},   // on the table (within 1.5 cm)
+                                  Vec3{{-0.5, -0.5, 0.5}},   // kept
+                                  Vec3{{-0.5, -0.49, 0.5}},  // 1 cm from the previous one: thinned away
+                                  Vec3{{0.3, 0.5, 0.5}}};    // kept
   std::vector<Vec3> raw = seen, out;
   CloudFilter(p, table, eye).apply(raw, robot, out);
   ASSERT_EQ(out.size(), 2u);

@@ -70,7 +70,8 @@ TEST(ArmScenario, BuiltInObstaclesBlockTheDirectMotion) {
   for (const std::string& name : builtin_scenario_names()) {
     const ArmScenario s = vary_scenario(builtin_scenario(name), 0);
     double duration = 0.0;
-    for (std::size_t j = 0; j < 7; ++j) duration = std::max(duration, std::abs(s.goal[j] - s.start[j]) / m.joints[j].velocity);
+    for (std::size_t j = 0; j < 7; ++j)
+      duration = std::max(duration, std::abs(s.goal[j] - s.start[j]) / m.joints[j].velocity);
     // Leaving after the first control period, as the replanning loop does.
     const MotionAudit a = audit_motion(m, s, {{0.0, s.start}, {0.02, s.start}, {0.02 + duration, s.goal}});
     EXPECT_GT(a.collisions, 0) << name;
@@ -152,7 +153,8 @@ TEST(ArmScenario, YamlErrorsNameTheFileAndTheField) {
       {base + "obstacles:\n  - {shape: cone}\n", "obstacles[0].shape"},
       {base + "obstacles:\n  - {shape: sphere, radius: x}\n", "obstacles[0].radius"},
       {base + "obstacles:\n  - {shape: box, half_extents: [0.1, 0.1]}\n", "obstacles[0].half_extents"},
-      {base + "obstacles:\n  - {shape: box, half_extents: [0.1, 0.1, 0.1], waypoints: [[1, 0, 0, 0], [0, 1, 0, 0]]}\n",
+      {base + "obstacles:\n  - {shape: box, half_extents: [0.1, 0.1, 0.1], waypoints: [[1, 0, 0, 0], [0, 1, "
+              "0, 0]]}\n",
        "obstacles[0].waypoints[1]"},
       {base + "obstacles:\n  - {shape: box, half_extents: [0.1, 0.1, 0.1]}\n", "obstacles[0]"},
       {base + "camera: {fov_y: 4}\n", "fov_y"},
@@ -217,7 +219,8 @@ TEST(ArmAudit, AgreesWithTheReferenceRobot) {
   s.obstacles[0].waypoints.centres = {hand + Vec3{{0.5, -0.8, 0.0}}, hand + Vec3{{0.5, 0.8, 0.0}}};
   const MotionAudit b = audit_motion(m, s, knots, 0.001);
   ref_min = 1e300;
-  for (double t = 0.0; t <= 2.0; t += 0.0005) ref_min = std::min(ref_min, ref.clearance(by_name(m, s.start), s.scene_at(t), false));
+  for (double t = 0.0; t <= 2.0; t += 0.0005)
+    ref_min = std::min(ref_min, ref.clearance(by_name(m, s.start), s.scene_at(t), false));
   ASSERT_GT(ref_min, 0.0);
   EXPECT_EQ(b.collisions, 0);
   EXPECT_NEAR(b.min_clearance, ref_min, 0.002);
@@ -229,7 +232,8 @@ TEST(ArmAudit, SeesContactsBetweenKnots) {
   const RobotModel m = builtin_fr3();
   const test::ReferenceRobot ref(test::fr3_urdf(), test::fr3_srdf());
   ArmScenario s;
-  const std::vector<double> a = {0.9, 0.35, 0.0, -1.9, 0.0, 2.25, 0.785}, b = {-0.9, 0.35, 0.0, -1.9, 0.0, 2.25, 0.785};
+  const std::vector<double> a = {0.9, 0.35, 0.0, -1.9, 0.0, 2.25, 0.785},
+                            b = {-0.9, 0.35, 0.0, -1.9, 0.0, 2.25, 0.785};
   s.start = a;
   s.goal = b;
   // A small box where the hand passes at the middle of the sweep.

@@ -39,7 +39,8 @@ struct Robot {
   std::vector<double> radii;
 };
 
-std::vector<Vec3> capture(const DepthCamera& cam, const Scene& scene, const Robot& robot = {}, std::uint64_t seed = 1) {
+std::vector<Vec3> capture(const DepthCamera& cam, const Scene& scene, const Robot& robot = {},
+                          std::uint64_t seed = 1) {
   Rng rng(seed);
   std::vector<Vec3> pts;
   cam.capture(scene, robot.centres.data(), robot.radii.data(), robot.centres.size(), rng, pts);
@@ -67,13 +68,16 @@ double min_distance(const Vec3& p, const std::vector<std::function<double(const 
 }
 
 // p is on a surface, and just before it along the ray from o nothing is solid: a first hit.
-void expect_first_surface_hit(const Vec3& o, const Vec3& p, const std::vector<std::function<double(const Vec3&)>>& f) {
+void expect_first_surface_hit(const Vec3& o, const Vec3& p,
+                              const std::vector<std::function<double(const Vec3&)>>& f) {
   EXPECT_LT(min_distance(p, f), 1e-9) << "point off every surface";
   const Vec3 d = (p - o) * (1.0 / distance(p, o));
   EXPECT_GT(min_distance(p - 1e-6 * d, f), 0.0) << "point inside a solid (not the first hit)";
 }
 
-Vec3 random_in(Rng& rng, double lo, double hi) { return Vec3{{rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)}}; }
+Vec3 random_in(Rng& rng, double lo, double hi) {
+  return Vec3{{rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)}};
+}
 Vec3 random_unit(Rng& rng) {
   for (;;) {
     const Vec3 v = random_in(rng, -1, 1);
@@ -88,7 +92,8 @@ void random_scene(Rng& rng, Scene& s, Robot& robot) {
     s.spheres.push_back({random_in(rng, -0.8, 0.8), rng.uniform(0.05, 0.3)});
     const Vec3 a = random_in(rng, -0.8, 0.8);
     s.capsules.push_back({a, a + rng.uniform(0.05, 0.5) * random_unit(rng), rng.uniform(0.03, 0.15)});
-    s.cylinders.push_back({random_in(rng, -0.8, 0.8), random_unit(rng), rng.uniform(0.05, 0.3), rng.uniform(0.03, 0.2)});
+    s.cylinders.push_back(
+        {random_in(rng, -0.8, 0.8), random_unit(rng), rng.uniform(0.05, 0.3), rng.uniform(0.03, 0.2)});
     s.boxes.push_back({random_in(rng, -0.8, 0.8),
                        rotation_from_rpy(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)),
                        Vec3{{rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3)}}});
@@ -145,7 +150,8 @@ TEST(DepthCamera, WallOfBoxesSeenHeadOnGivesTheProjectedPixelCount) {
       const double u = (col + 0.5 - 0.5 * W) / f, v = (row + 0.5 - 0.5 * H) / f;
       const auto inside = [&](double x) {
         for (const BoxObstacle& b : scene.boxes)
-          if (std::abs(-x * u - b.centre[1]) <= b.half_extents[1] && std::abs(-x * v - b.centre[2]) <= b.half_extents[2])
+          if (std::abs(-x * u - b.centre[1]) <= b.half_extents[1] &&
+              std::abs(-x * v - b.centre[2]) <= b.half_extents[2])
             return true;
         return false;
       };
@@ -196,8 +202,10 @@ TEST(DepthCamera, RobotSpheresOccludeAndTheSelfFilterRemovesThem) {
   std::size_t on_robot = 0, on_obstacle = 0;
   for (const Vec3& q : pts) {
     expect_first_surface_hit(kOrigin, q, f);
-    if (std::sqrt(squared_distance(q, obstacle)) < 1e-9) ++on_obstacle;
-    else ++on_robot;
+    if (std::sqrt(squared_distance(q, obstacle)) < 1e-9)
+      ++on_obstacle;
+    else
+      ++on_robot;
   }
   EXPECT_GT(on_robot, 50u) << "the camera sees the robot";
   EXPECT_LT(on_obstacle + 50, alone.size()) << "the robot hides part of the obstacle";
@@ -205,7 +213,8 @@ TEST(DepthCamera, RobotSpheresOccludeAndTheSelfFilterRemovesThem) {
 
   std::vector<Vec3> filtered = pts;
   const double margin = 0.01;
-  remove_points_near_spheres(filtered, robot.centres.data(), robot.radii.data(), robot.centres.size(), margin);
+  remove_points_near_spheres(filtered, robot.centres.data(), robot.radii.data(), robot.centres.size(),
+                             margin);
   EXPECT_EQ(filtered.size(), on_obstacle);
   for (const Vec3& q : filtered)
     for (std::size_t i = 0; i < robot.centres.size(); ++i)
@@ -397,9 +406,12 @@ TEST(DepthCamera, CylinderFromTheSideAndThroughTheCap) {
   const auto f = solids(scene, {});
   for (const Vec3& q : capture(DepthCamera(oblique), scene)) {
     expect_first_surface_hit(oblique.position, q, f);
-    if (std::abs(q[2] - cyl.half_height) < 1e-9) ++on_cap;
-    else if (std::abs(rho(q) - cyl.radius) < 1e-9) ++on_side;
-    else ADD_FAILURE() << "point neither on the cap nor on the side";
+    if (std::abs(q[2] - cyl.half_height) < 1e-9)
+      ++on_cap;
+    else if (std::abs(rho(q) - cyl.radius) < 1e-9)
+      ++on_side;
+    else
+      ADD_FAILURE() << "point neither on the cap nor on the side";
   }
   EXPECT_GT(on_cap, 50u);
   EXPECT_GT(on_side, 50u);
@@ -408,8 +420,8 @@ TEST(DepthCamera, CylinderFromTheSideAndThroughTheCap) {
 // First hit along o + t d by stepping: sphere tracing with the exact distances of
 // primitives.hpp, but never a step shorter than `step`; returns the first t found inside a
 // solid (so the true first hit lies in [t - step, t]) or -1.
-double march(const Vec3& o, const Vec3& d, const std::vector<std::function<double(const Vec3&)>>& f, double step,
-             double t_max) {
+double march(const Vec3& o, const Vec3& d, const std::vector<std::function<double(const Vec3&)>>& f,
+             double step, double t_max) {
   for (double t = 0; t <= t_max;) {
     const double dist = min_distance(o + t * d, f);
     if (dist == 0.0) return t;
@@ -509,7 +521,8 @@ TEST(DepthCamera, FiltersKeepExactlyThePointsOutsideTheMargin) {
   std::vector<Vec3> self = cloud, expect_self;
   for (const Vec3& q : cloud) {
     bool near = false;
-    for (std::size_t i = 0; i < robot.centres.size(); ++i) near |= distance(q, robot.centres[i]) <= robot.radii[i] + margin;
+    for (std::size_t i = 0; i < robot.centres.size(); ++i)
+      near |= distance(q, robot.centres[i]) <= robot.radii[i] + margin;
     if (!near) expect_self.push_back(q);
   }
   remove_points_near_spheres(self, robot.centres.data(), robot.radii.data(), robot.centres.size(), margin);
@@ -526,7 +539,8 @@ TEST(DepthCamera, FiltersKeepExactlyThePointsOutsideTheMargin) {
   EXPECT_GT(expect_known.size(), 0u);
 
   EXPECT_THROW(remove_points_near_scene(known, scene, -1), Error);
-  EXPECT_THROW(remove_points_near_spheres(self, robot.centres.data(), robot.radii.data(), 1, std::nan("")), Error);
+  EXPECT_THROW(remove_points_near_spheres(self, robot.centres.data(), robot.radii.data(), 1, std::nan("")),
+               Error);
 }
 
 }  // namespace

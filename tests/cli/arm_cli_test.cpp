@@ -25,9 +25,9 @@ TEST(ArmCli, DemoWritesTheSummaryAndTheTrace) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("0 collisions"), std::string::npos) << r.out;
   const auto s = read_json(summary);
-  for (const char* key : {"reached_goal", "collisions", "time_to_goal", "stopped_time", "cycle_time_p99",
-                          "cycle_time_p50", "planning_time_p50", "planning_time_p99", "path_length", "seed",
-                          "replan_version", "params"})
+  for (const char* key :
+       {"reached_goal", "collisions", "time_to_goal", "stopped_time", "cycle_time_p99", "cycle_time_p50",
+        "planning_time_p50", "planning_time_p99", "path_length", "seed", "replan_version", "params"})
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_EQ(s["reached_goal"], true);
   EXPECT_EQ(s["collisions"], 0);
@@ -72,11 +72,14 @@ TEST(ArmCli, ExperimentResumesAndReportsThePlannersSideBySide) {
   EXPECT_NE(first.out.find("3 runs now, 0 already"), std::string::npos) << first.out;
   auto second = run_cli(args);
   ASSERT_EQ(second.status, 0) << second.out;
-  EXPECT_NE(second.out.find("5 runs now, 3 already in the database, 0 left, of 8"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("5 runs now, 3 already in the database, 0 left, of 8"), std::string::npos)
+      << second.out;
   {
-    replan::experiments::Connection db((dir / "e.db").string(), replan::experiments::Connection::Mode::read_only);
-    replan::experiments::Statement q(db, "SELECT COUNT(*), SUM(collisions), COUNT(DISTINCT scenario), "
-                                         "COUNT(DISTINCT label), COUNT(DISTINCT seed) FROM arm_runs");
+    replan::experiments::Connection db((dir / "e.db").string(),
+                                       replan::experiments::Connection::Mode::read_only);
+    replan::experiments::Statement q(db,
+                                     "SELECT COUNT(*), SUM(collisions), COUNT(DISTINCT scenario), "
+                                     "COUNT(DISTINCT label), COUNT(DISTINCT seed) FROM arm_runs");
     ASSERT_TRUE(q.step());
     EXPECT_EQ(q.integer(0), 8);
     EXPECT_EQ(q.integer(1), 0);
@@ -91,7 +94,8 @@ TEST(ArmCli, ExperimentResumesAndReportsThePlannersSideBySide) {
   const std::string md((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(md.find("| | AORRTC | rrt-connect-smoothed |"), std::string::npos) << md;
   EXPECT_NE(md.find("## box-crossing"), std::string::npos);
-  EXPECT_NE(md.find("## arm_scenario_tiny"), std::string::npos) << "a scenario file's section is named after it";
+  EXPECT_NE(md.find("## arm_scenario_tiny"), std::string::npos)
+      << "a scenario file's section is named after it";
   EXPECT_NE(md.find("| reached the goal (95% CI) |"), std::string::npos);
   EXPECT_NE(md.find("| stopped time, s (mean) |"), std::string::npos);
   // The report is rebuilt from the database alone.
@@ -99,7 +103,8 @@ TEST(ArmCli, ExperimentResumesAndReportsThePlannersSideBySide) {
   ASSERT_EQ(again.status, 0);
   EXPECT_EQ(again.out, md);
   // Another experiment cannot write into this database.
-  std::ofstream(dir / "other.toml") << "scenarios = [\"box-crossing\"]\nseeds = { count = 1 }\n[[planners]]\nname = \"aorrtc\"\n";
+  std::ofstream(dir / "other.toml")
+      << "scenarios = [\"box-crossing\"]\nseeds = { count = 1 }\n[[planners]]\nname = \"aorrtc\"\n";
   const auto other = run_cli("arm experiment '" + (dir / "other.toml").string() + "' --max-runs 0 --db '" +
                              (dir / "e.db").string() + "' --report '" + (dir / "o.md").string() + "'");
   EXPECT_EQ(other.status, 2);
@@ -124,9 +129,10 @@ TEST(ArmCli, ExperimentPlannerParametersAreCheckedWhereWritten) {
   const auto r = run_cli_stderr("arm experiment '" + (dir / "p.toml").string() + "' --max-runs 0 --db '" +
                                 (dir / "p.db").string() + "'");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("line 5: key 'planners[0].params.batch_size': planner 'eit-star': parameter 'batch_size' = "
-                       "2.5 is out of range: must be an integer"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("line 5: key 'planners[0].params.batch_size': planner 'eit-star': parameter 'batch_size' = "
+                 "2.5 is out of range: must be an integer"),
+      std::string::npos)
       << r.out;
 }
 

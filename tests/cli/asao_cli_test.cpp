@@ -11,10 +11,9 @@ using testing_cli::run_cli;
 using testing_cli::scratch_dir;
 
 TEST(AsaoCli, RunsEachPlannerWithItsParameters) {
-  for (const std::string args :
-       {"--planner rrt-star --param informed=1 --param rewire_factor=1.5",
-        "--planner eit-star --param batch_size=50 --param repair_factor=1.5",
-        "--planner aorrtc --param cost_resamples=10"}) {
+  for (const std::string args : {"--planner rrt-star --param informed=1 --param rewire_factor=1.5",
+                                 "--planner eit-star --param batch_size=50 --param repair_factor=1.5",
+                                 "--planner aorrtc --param cost_resamples=10"}) {
     const auto dir = scratch_dir();
     const auto summary = dir / "s.json";
     const auto r = run_cli("run --world random-rectangles --budget 0.0005 --runs 3 --quiet " + args +
@@ -39,7 +38,8 @@ TEST(AsaoCli, BenchConvergenceWritesTableAndJson) {
   const auto md = dir / "c.md";
   const auto r = run_cli(
       "bench convergence --planners rrt-connect,aorrtc --seeds 2 --random-worlds 1 --sensed 1 "
-      "--budget 0.001 --quiet --json '" + json.string() + "' --markdown '" + md.string() + "'");
+      "--budget 0.001 --quiet --json '" +
+      json.string() + "' --markdown '" + md.string() + "'");
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("| AORRTC |"), std::string::npos);
   const auto j = read_json(json);

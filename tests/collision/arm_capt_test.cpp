@@ -74,23 +74,27 @@ TEST(ArmCapt, MatchesBruteForceWithNoFalseNegatives) {
   // of two; radius ranges like a robot's.
   for (int n : {1, 2, 3, 17, 300, 1000, 3600}) {
     std::vector<Vec3> pts;
-    for (int i = 0; i < n; ++i) pts.push_back(Vec3{{rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0, 1)}});
+    for (int i = 0; i < n; ++i)
+      pts.push_back(Vec3{{rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0, 1)}});
     run(pts, 0.01, 0.08, 0.0, rng, k);
   }
   std::vector<Vec3> cluster;
-  for (int i = 0; i < 2000; ++i) cluster.push_back(Vec3{{0.3, 0.1, 0.5}} + unit(rng) * rng.uniform(0.0, 0.05));
+  for (int i = 0; i < 2000; ++i)
+    cluster.push_back(Vec3{{0.3, 0.1, 0.5}} + unit(rng) * rng.uniform(0.0, 0.05));
   run(cluster, 0.012, 0.08, 0.002, rng, k);
   Scene s;
-  s.boxes.push_back(BoxObstacle{Vec3{{0.5, 0.0, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.7), Vec3{{0.2, 0.3, 0.01}}});
+  s.boxes.push_back(
+      BoxObstacle{Vec3{{0.5, 0.0, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.7), Vec3{{0.2, 0.3, 0.01}}});
   s.cylinders.push_back(CylinderObstacle{Vec3{{0.2, 0.3, 0.4}}, Vec3{{0, 0, 1}}, 0.15, 0.04});
-  const auto surface = filter_point_cloud(sample_scene_surface(s, 0.005, rng), PointCloudFilter{0.02, {}, 0.0, 1e300});
+  const auto surface =
+      filter_point_cloud(sample_scene_surface(s, 0.005, rng), PointCloudFilter{0.02, {}, 0.0, 1e300});
   run(surface, 0.012, 0.08, 0.0, rng, k);
   EXPECT_EQ(k.false_negative, 0) << "of " << k.colliding << " colliding queries";
   EXPECT_GT(k.colliding, k.queries / 10);
   const double fp_rate = static_cast<double>(k.false_positive) / static_cast<double>(k.queries - k.colliding);
   ::testing::Test::RecordProperty("false_positive_rate", std::to_string(fp_rate));
-  std::printf("CAPT: %ld queries, %ld colliding, %ld false negatives, %ld false positives (rate %.2e)\n", k.queries,
-              k.colliding, k.false_negative, k.false_positive, fp_rate);
+  std::printf("CAPT: %ld queries, %ld colliding, %ld false negatives, %ld false positives (rate %.2e)\n",
+              k.queries, k.colliding, k.false_negative, k.false_positive, fp_rate);
   // Exact up to float rounding: false positives only for queries within ~1e-6 of contact.
   EXPECT_LT(fp_rate, 1e-3);
 }
@@ -106,7 +110,8 @@ TEST(ArmCapt, EmptyCloudAndBadParameters) {
 TEST(ArmPointCloudFilter, SpacingCoverageAndRange) {
   Rng rng(22);
   std::vector<Vec3> pts;
-  for (int i = 0; i < 3000; ++i) pts.push_back(Vec3{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}});
+  for (int i = 0; i < 3000; ++i)
+    pts.push_back(Vec3{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}});
   PointCloudFilter f;
   f.min_spacing = 0.1;
   f.min_range = 0.2;

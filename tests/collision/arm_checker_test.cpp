@@ -34,7 +34,9 @@ std::map<std::string, double> by_name(const RobotModel& m, const Vec<7>& q) {
 
 Vec<7> random_q(const RobotModel& m, Rng& rng) {
   Vec<7> q;
-  for (int j = 0; j < 7; ++j) q[j] = rng.uniform(m.joints[static_cast<std::size_t>(j)].lower, m.joints[static_cast<std::size_t>(j)].upper);
+  for (int j = 0; j < 7; ++j)
+    q[j] =
+        rng.uniform(m.joints[static_cast<std::size_t>(j)].lower, m.joints[static_cast<std::size_t>(j)].upper);
   return q;
 }
 
@@ -44,13 +46,14 @@ struct Stats {
 
 // Every configuration's SIMD verdict (block mask of width W) against the reference.
 template <int W>
-void compare(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& scene, const std::vector<Vec<7>>& qs,
-             Stats& st, bool self = true) {
+void compare(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& scene,
+             const std::vector<Vec<7>>& qs, Stats& st, bool self = true) {
   const ArmChecker<7> checker(m, scene, ArmCheckerParams{32.0, self});
   const ArmCheckerKernel<7, W> kernel(checker.data());
   for (std::size_t start = 0; start < qs.size(); start += W) {
     typename ArmCheckerKernel<7, W>::Block b;
-    for (int lane = 0; lane < W; ++lane) ArmCheckerKernel<7, W>::set_lane(b, lane, qs[std::min(start + lane, qs.size() - 1)]);
+    for (int lane = 0; lane < W; ++lane)
+      ArmCheckerKernel<7, W>::set_lane(b, lane, qs[std::min(start + lane, qs.size() - 1)]);
     const std::uint32_t mask = kernel.block_collision_mask(b);
     EXPECT_EQ(kernel.block_collides(b), mask != 0);
     for (int lane = 0; lane < W && start + lane < qs.size(); ++lane) {
@@ -76,8 +79,8 @@ void compare(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& 
 }
 
 // Configurations within 1e-4 m of contact: bisect between a free and a colliding one.
-std::vector<Vec<7>> near_contact(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& scene, Rng& rng,
-                                 int count) {
+std::vector<Vec<7>> near_contact(const RobotModel& m, const test::ReferenceRobot& ref, const Scene& scene,
+                                 Rng& rng, int count) {
   std::vector<Vec<7>> out;
   for (int tries = 0; tries < 10 * count && static_cast<int>(out.size()) < 2 * count; ++tries) {
     Vec<7> a = random_q(m, rng), b = random_q(m, rng);
@@ -109,8 +112,8 @@ TEST(ArmChecker, PandaOnMbmScenesMatchesBruteForce) {
   const test::ReferenceRobot ref(urdf, srdf);
   Rng rng(11);
   Stats random_stats, near_stats;
-  for (const char* family : {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage", "table_pick",
-                             "table_under_pick"}) {
+  for (const char* family : {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage",
+                             "table_pick", "table_under_pick"}) {
     const Scene scene = mbm_scene(family, 1);
     ASSERT_GT(scene.primitive_count(), 0u) << family;
     std::vector<Vec<7>> qs;
@@ -126,9 +129,11 @@ TEST(ArmChecker, PandaOnMbmScenesMatchesBruteForce) {
   EXPECT_GT(random_stats.colliding, random_stats.checked / 10);
   EXPECT_GT(near_stats.checked, 40);
   ::testing::Test::RecordProperty("near_contact_false_positives", near_stats.false_positive);
-  std::printf("random: %d checked, %d colliding, %d false positives; near contact: %d checked, %d colliding, %d false positives\n",
-              random_stats.checked, random_stats.colliding, random_stats.false_positive, near_stats.checked,
-              near_stats.colliding, near_stats.false_positive);
+  std::printf(
+      "random: %d checked, %d colliding, %d false positives; near contact: %d checked, %d colliding, %d "
+      "false positives\n",
+      random_stats.checked, random_stats.colliding, random_stats.false_positive, near_stats.checked,
+      near_stats.colliding, near_stats.false_positive);
 }
 
 TEST(ArmChecker, Fr3SelfCollisionMatchesBruteForce) {
@@ -150,14 +155,18 @@ TEST(ArmChecker, Fr3SelfCollisionMatchesBruteForce) {
 // Every primitive kind, and a point cloud, around the FR3 (no shared data needed).
 Scene fr3_scene(Rng& rng) {
   Scene s;
-  s.boxes.push_back(BoxObstacle{Vec3{{0.45, 0.0, 0.2}}, rotation_from_rpy(0.1, 0.2, 0.3), Vec3{{0.1, 0.2, 0.05}}});
-  s.boxes.push_back(BoxObstacle{Vec3{{0.0, 0.0, -0.1}}, Mat3{}, Vec3{{1.0, 1.0, 0.04}}});  // a floor below the base
+  s.boxes.push_back(
+      BoxObstacle{Vec3{{0.45, 0.0, 0.2}}, rotation_from_rpy(0.1, 0.2, 0.3), Vec3{{0.1, 0.2, 0.05}}});
+  s.boxes.push_back(
+      BoxObstacle{Vec3{{0.0, 0.0, -0.1}}, Mat3{}, Vec3{{1.0, 1.0, 0.04}}});  // a floor below the base
   s.cylinders.push_back(CylinderObstacle{Vec3{{-0.3, 0.35, 0.4}}, Vec3{{0.0, 0.6, 0.8}}, 0.2, 0.05});
   s.spheres.push_back(SphereObstacle{Vec3{{0.1, -0.45, 0.6}}, 0.12});
   s.capsules.push_back(CapsuleObstacle{Vec3{{0.3, 0.3, 0.8}}, Vec3{{0.5, -0.2, 0.9}}, 0.04});
   Scene cloud_src;
-  cloud_src.boxes.push_back(BoxObstacle{Vec3{{-0.4, -0.3, 0.3}}, rotation_from_rpy(0, 0, 0.5), Vec3{{0.08, 0.15, 0.2}}});
-  s.points = filter_point_cloud(sample_scene_surface(cloud_src, 0.01, rng), PointCloudFilter{0.02, {}, 0.0, 1e300});
+  cloud_src.boxes.push_back(
+      BoxObstacle{Vec3{{-0.4, -0.3, 0.3}}, rotation_from_rpy(0, 0, 0.5), Vec3{{0.08, 0.15, 0.2}}});
+  s.points =
+      filter_point_cloud(sample_scene_surface(cloud_src, 0.01, rng), PointCloudFilter{0.02, {}, 0.0, 1e300});
   s.point_radius = 0.005;
   return s;
 }
@@ -205,7 +214,8 @@ TEST(ArmChecker, RakeMatchesDenseReferenceOnEveryKernel) {
         // The rake's points, as the checker computes them in float.
         Vec<7> q;
         for (int j = 0; j < 7; ++j)
-          q[j] = static_cast<float>(a[j]) + static_cast<float>(k) * (1.0f / static_cast<float>(n)) * static_cast<float>(b[j] - a[j]);
+          q[j] = static_cast<float>(a[j]) +
+                 static_cast<float>(k) * (1.0f / static_cast<float>(n)) * static_cast<float>(b[j] - a[j]);
         worst = std::min(worst, ref.clearance(by_name(m, q), scene, true));
       }
       const bool ok = checker.motion_valid(a, b);
@@ -290,7 +300,8 @@ TEST(ArmChecker, LimitsAndParameters) {
   const RobotModel m = load_robot(test::fr3_urdf(), test::fr3_srdf());
   ArmChecker<7> checker(m, Scene{});
   Vec<7> q;
-  for (int j = 0; j < 7; ++j) q[j] = 0.5 * (m.joints[static_cast<std::size_t>(j)].lower + m.joints[static_cast<std::size_t>(j)].upper);
+  for (int j = 0; j < 7; ++j)
+    q[j] = 0.5 * (m.joints[static_cast<std::size_t>(j)].lower + m.joints[static_cast<std::size_t>(j)].upper);
   Vec<7> out = q;
   out[0] = m.joints[0].upper + 0.01;
   EXPECT_FALSE(checker.state_valid(out));

@@ -44,8 +44,10 @@ Exact exact(const Vec3& p, const CylinderObstacle& c) {
   const double t = v.dot(a);
   const Vector3d radial = v - t * a;
   const double rho = radial.norm();
-  if (std::abs(t) <= c.half_height && rho <= c.radius) return {0.0, std::min(c.half_height - std::abs(t), c.radius - rho)};
-  const Vector3d q = std::clamp(t, -c.half_height, c.half_height) * a + (rho > c.radius ? (c.radius / rho) * radial : radial);
+  if (std::abs(t) <= c.half_height && rho <= c.radius)
+    return {0.0, std::min(c.half_height - std::abs(t), c.radius - rho)};
+  const Vector3d q = std::clamp(t, -c.half_height, c.half_height) * a +
+                     (rho > c.radius ? (c.radius / rho) * radial : radial);
   return {(v - q).norm(), 0.0};
 }
 Exact exact(const Vec3& p, const SphereObstacle& s) {
@@ -108,14 +110,15 @@ struct Tally {
 };
 
 // One sphere against a cloud scene: brute force (when `brute`) and CAPT with r + padding.
-void judge(const Scene& truth_scene, const CloudScene& cloud, const Capt& capt, const Vec3& c, double r, bool brute,
-           bool fill, Tally& k) {
+void judge(const Scene& truth_scene, const CloudScene& cloud, const Capt& capt, const Vec3& c, double r,
+           bool brute, bool fill, Tally& k) {
   const Truth t = truth(truth_scene, c, r);
   ++k.queries;
   k.surface_touching += t.surface;
   k.solid_touching += t.solid;
   const float pr = static_cast<float>(r + cloud.padding);
-  const bool capt_hit = capt.collides(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), pr);
+  const bool capt_hit =
+      capt.collides(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), pr);
   const bool must = fill ? t.solid : t.surface;
   if (must && !capt_hit) ++k.capt_missed;
   if (!brute) return;
@@ -159,7 +162,9 @@ Scene random_primitive(int kind, Rng& rng) {
   const Vec3 centre{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0, 1)}};
   switch (kind) {
     case 0: {  // boxes, one in three a thin shelf (1-2 cm thick)
-      BoxObstacle b{centre, random_rotation(rng), {{rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15)}}};
+      BoxObstacle b{centre,
+                    random_rotation(rng),
+                    {{rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15)}}};
       if (rng.next() % 3 == 0) b.half_extents[static_cast<int>(rng.next() % 3)] = rng.uniform(0.005, 0.01);
       s.boxes.push_back(b);
       break;
@@ -205,8 +210,10 @@ TEST(CloudScene, FreeAgainstTheCloudIsFreeAgainstEveryPrimitiveKind) {
     // come near the padding: it is not much larger than needed.
     EXPECT_GT(plain.missed_unpadded, 0) << names[kind];
     EXPECT_GT(plain.worst_slack, 0.75) << names[kind];
-    std::printf("%s: %ld queries, %ld touch a surface, %ld of them missed without padding; worst slack %.2f padding\n",
-                names[kind], plain.queries, plain.surface_touching, plain.missed_unpadded, plain.worst_slack);
+    std::printf(
+        "%s: %ld queries, %ld touch a surface, %ld of them missed without padding; worst slack %.2f "
+        "padding\n",
+        names[kind], plain.queries, plain.surface_touching, plain.missed_unpadded, plain.worst_slack);
   }
 }
 
@@ -225,7 +232,7 @@ TEST(CloudScene, DeepInsideNeedsTheFill) {
   EXPECT_GT(filled.interior_points, 0u);
   EXPECT_EQ(filled.raw_points, surface.raw_points + filled.interior_points);
   EXPECT_NEAR(filled.padding, surface.padding, 1e-6);  // the fill adds points, not padding
-  {  // the shelf alone gets no interior points
+  {                                                    // the shelf alone gets no interior points
     Scene shelf;
     shelf.boxes.push_back(s.boxes.back());
     EXPECT_EQ(make_cloud_scene(shelf, {.spacing = 0.02, .fill_radius = kRMin}).interior_points, 0u);
@@ -253,8 +260,8 @@ TEST(CloudScene, DeepInsideNeedsTheFill) {
 
 TEST(CloudScene, MotionBenchMakerScenes) {
   REPLAN_REQUIRE_SHARED(probe_file, "mbm/panda/box/scene0001.yaml");
-  const char* families[] = {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box",
-                            "cage",            "table_pick",     "table_under_pick"};
+  const char* families[] = {"bookshelf_small", "bookshelf_tall",  "bookshelf_thin", "box", "cage",
+                            "table_pick",      "table_under_pick"};
   Rng rng(2024);
   for (const char* f : families) {
     const std::string path = test::shared_file(std::string("mbm/panda/") + f + "/scene0001.yaml");
@@ -306,7 +313,8 @@ TEST(CloudScene, PointsPerObjectFilterAndDeterminism) {
   // Same input, same cloud.
   const CloudScene again = make_cloud_scene(s, {.points_per_object = n});
   ASSERT_EQ(again.scene.points.size(), all.scene.points.size());
-  for (std::size_t i = 0; i < all.scene.points.size(); ++i) ASSERT_EQ(again.scene.points[i], all.scene.points[i]);
+  for (std::size_t i = 0; i < all.scene.points.size(); ++i)
+    ASSERT_EQ(again.scene.points[i], all.scene.points[i]);
   EXPECT_EQ(again.padding, all.padding);
 
   // The filter: kept points at least filter_spacing apart, every raw point within it of one.

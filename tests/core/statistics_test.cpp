@@ -57,7 +57,7 @@ TEST(Statistics, QuantileWithInfinitiesAndEdges) {
   EXPECT_EQ(quantile({1, kInf}, 0.0), 1.0);  // exactly on a finite value, not 0 * inf
   EXPECT_EQ(quantile({1, kInf}, 0.5), kInf);
   EXPECT_EQ(quantile({kInf, kInf, 1}, 0.75), kInf);  // between two infinities, not inf - inf
-  EXPECT_EQ(quantile({1, 2, 3}, -0.5), 1.0);  // p clamped to [0, 1]
+  EXPECT_EQ(quantile({1, 2, 3}, -0.5), 1.0);         // p clamped to [0, 1]
   EXPECT_EQ(quantile({1, 2, 3}, 1.5), 3.0);
 }
 

@@ -93,14 +93,16 @@ TEST(PathExists, FreePointsOnGridLines) {
   // them must be a free one.
   const std::vector<Box2> box{{{0.0, 0.0}, {0.5, 0.5}}};
   const Vec2 far{-0.9, 0.9};
-  for (const Vec2& p : {Vec2{0.5, 0.75}, Vec2{0.75, 0.5}, Vec2{0.0, -0.5}, Vec2{-0.5, 0.0},
-                        Vec2{0.5, -0.25}, Vec2{1.0, 0.5}, Vec2{0.5, 1.0}, Vec2{1.0, 1.0}}) {
+  for (const Vec2& p : {Vec2{0.5, 0.75}, Vec2{0.75, 0.5}, Vec2{0.0, -0.5}, Vec2{-0.5, 0.0}, Vec2{0.5, -0.25},
+                        Vec2{1.0, 0.5}, Vec2{0.5, 1.0}, Vec2{1.0, 1.0}}) {
     EXPECT_TRUE(path_exists(kBounds, box, p, far)) << p[0] << "," << p[1];
     EXPECT_TRUE(path_exists(kBounds, box, far, p)) << p[0] << "," << p[1];
   }
   // Inside a closed ring, on grid lines of a small box outside it: still cut off.
-  const std::vector<Box2> ring{{{-0.5, -0.5}, {0.5, -0.25}}, {{-0.5, 0.25}, {0.5, 0.5}},
-                               {{-0.5, -0.25}, {-0.25, 0.25}}, {{0.25, -0.25}, {0.5, 0.25}},
+  const std::vector<Box2> ring{{{-0.5, -0.5}, {0.5, -0.25}},
+                               {{-0.5, 0.25}, {0.5, 0.5}},
+                               {{-0.5, -0.25}, {-0.25, 0.25}},
+                               {{0.25, -0.25}, {0.5, 0.25}},
                                {{0.75, 0.0}, {0.875, 0.125}}};
   EXPECT_FALSE(path_exists(kBounds, ring, {0.0, 0.125}, far));
   EXPECT_FALSE(path_exists(kBounds, ring, {-0.125, 0.0}, far));
@@ -197,8 +199,7 @@ TEST(PathExists, AgreesWithFineGridFloodFillOnLatticeWorlds) {
     reachable += expected;
     blocked_free_ends += !expected && !point_in_boxes(start, boxes) && !point_in_boxes(goal, boxes);
     ASSERT_EQ(path_exists(kBounds, boxes, start, goal), expected)
-        << "world " << w << " start " << start[0] << "," << start[1] << " goal " << goal[0]
-        << "," << goal[1];
+        << "world " << w << " start " << start[0] << "," << start[1] << " goal " << goal[0] << "," << goal[1];
   }
   // Both answers, and disconnection between free ends, must be well represented.
   EXPECT_GT(reachable, kWorlds / 10);

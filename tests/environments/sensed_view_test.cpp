@@ -87,9 +87,12 @@ std::pair<Vec2, Vec2> random_segment(Rng& rng) {
   const Vec2 a = random_point(rng);
   Vec2 b = random_point(rng);
   const double kind = rng.uniform01();
-  if (kind < 0.05) b[0] = a[0];
-  else if (kind < 0.10) b[1] = a[1];
-  else if (kind < 0.12) b = a;
+  if (kind < 0.05)
+    b[0] = a[0];
+  else if (kind < 0.10)
+    b[1] = a[1];
+  else if (kind < 0.12)
+    b = a;
   return {a, b};
 }
 
@@ -106,9 +109,9 @@ TEST(SensedView, SinglePieceAgreesWithReferenceOnRandomSegments) {
     const bool hit = ref_meets(a, b, rect, disc);
     collisions += hit;
     ASSERT_EQ(view.motion_valid(a, b), !hit)
-        << "case " << k << " rect [" << rect.lo[0] << "," << rect.hi[0] << "]x[" << rect.lo[1]
-        << "," << rect.hi[1] << "] disc (" << disc.center[0] << "," << disc.center[1] << ") r "
-        << disc.radius << " seg (" << a[0] << "," << a[1] << ")-(" << b[0] << "," << b[1] << ")";
+        << "case " << k << " rect [" << rect.lo[0] << "," << rect.hi[0] << "]x[" << rect.lo[1] << ","
+        << rect.hi[1] << "] disc (" << disc.center[0] << "," << disc.center[1] << ") r " << disc.radius
+        << " seg (" << a[0] << "," << a[1] << ")-(" << b[0] << "," << b[1] << ")";
   }
   // The generator must exercise both outcomes, or the agreement says little.
   EXPECT_GT(collisions, kCases / 10);
@@ -147,8 +150,7 @@ TEST(SensedView, NearRectangleCorner) {
     const double sx = rng.uniform01() < 0.5 ? -1.0 : 1.0, sy = rng.uniform01() < 0.5 ? -1.0 : 1.0;
     const Vec2 corner{sx > 0 ? rect.hi[0] : rect.lo[0], sy > 0 ? rect.hi[1] : rect.lo[1]};
     // Alternate a partial disc around the corner and one covering the whole rectangle.
-    const Disc disc = k % 2 == 0 ? Disc{corner, rng.uniform(0.05, 0.3)}
-                                 : Disc{c, norm(half) + 0.01};
+    const Disc disc = k % 2 == 0 ? Disc{corner, rng.uniform(0.05, 0.3)} : Disc{c, norm(half) + 0.01};
     SensedView view({{-2.0, -2.0}, {2.0, 2.0}});
     view.add(rect, disc);
     // Outward normal of a supporting line through the corner, never axis-parallel.
@@ -188,10 +190,25 @@ TEST(SensedView, ExactBoundaryContacts) {
       {"ending on the arc", all, unit_half, {0.0, 0.75}, {0.0, 0.5}, true},
       {"parallel to the tangent, just outside", all, unit_half, {-0.25, 0.5078125}, {0.25, 0.5078125}, false},
       // Touches the arc at (0, 0.5), left of the rectangle; crosses the rectangle outside the disc.
-      {"touching the arc outside the rectangle", {{0.25, 0.0}, {1.0, 1.0}}, unit_half, {-0.5, 0.5}, {0.5, 0.5}, false},
-      {"through the rectangle corner inside the disc", quarter, {{0.5, 0.5}, 0.25}, {0.25, 0.75}, {0.75, 0.25}, true},
+      {"touching the arc outside the rectangle",
+       {{0.25, 0.0}, {1.0, 1.0}},
+       unit_half,
+       {-0.5, 0.5},
+       {0.5, 0.5},
+       false},
+      {"through the rectangle corner inside the disc",
+       quarter,
+       {{0.5, 0.5}, 0.25},
+       {0.25, 0.75},
+       {0.75, 0.25},
+       true},
       {"touching the corner with an endpoint", quarter, {{0.5, 0.5}, 0.25}, {0.5, 0.5}, {0.75, 0.75}, true},
-      {"missing the corner by a dyadic step", quarter, {{0.5, 0.5}, 0.25}, {0.25, 0.765625}, {0.765625, 0.25}, false},
+      {"missing the corner by a dyadic step",
+       quarter,
+       {{0.5, 0.5}, 0.25},
+       {0.25, 0.765625},
+       {0.765625, 0.25},
+       false},
   };
   for (const ExactCase& c : cases) {
     SensedView view;
@@ -211,8 +228,9 @@ TEST(SensedView, StateValidAgreesWithPointInPiece) {
     SensedView view;
     view.add(rect, disc);
     // Half the points inside the rectangle, so that both answers are common.
-    const Vec2 p = k % 2 == 0 ? random_point(rng)
-                              : Vec2{rng.uniform(rect.lo[0], rect.hi[0]), rng.uniform(rect.lo[1], rect.hi[1])};
+    const Vec2 p = k % 2 == 0
+                       ? random_point(rng)
+                       : Vec2{rng.uniform(rect.lo[0], rect.hi[0]), rng.uniform(rect.lo[1], rect.hi[1])};
     const bool in = ref_contains(p, rect, disc);
     inside += in;
     ASSERT_EQ(view.state_valid(p), !in) << "case " << k;
@@ -231,7 +249,7 @@ TEST(SensedView, StateValidAgreesWithPointInPiece) {
 }
 
 TEST(SensedView, OutOfBoundsIsInvalid) {
-  const SensedView empty;  // [-1, 1]^2, no pieces
+  const SensedView empty;                       // [-1, 1]^2, no pieces
   EXPECT_TRUE(empty.state_valid({1.0, -1.0}));  // the bounds are closed
   EXPECT_FALSE(empty.state_valid({1.0000001, 0.0}));
   EXPECT_FALSE(empty.state_valid({0.0, -1.5}));

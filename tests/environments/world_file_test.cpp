@@ -77,11 +77,9 @@ TEST(WorldFile, LoadFromDiskNamesThePath) {
   write_file_atomically(path, world_to_toml(double_enclosure()));
   expect_same_world(load_world_file(path), double_enclosure());
   write_file_atomically(path, "start = [0.0]\n");
-  EXPECT_THAT([&] { load_world_file(path); },
-              testing::ThrowsMessage<Error>(HasSubstr("'" + path + "'")));
+  EXPECT_THAT([&] { load_world_file(path); }, testing::ThrowsMessage<Error>(HasSubstr("'" + path + "'")));
   std::filesystem::remove(path);
-  EXPECT_THAT([&] { load_world_file(path); },
-              testing::ThrowsMessage<Error>(HasSubstr(path)));
+  EXPECT_THAT([&] { load_world_file(path); }, testing::ThrowsMessage<Error>(HasSubstr(path)));
 }
 
 // A valid world (a wall from y = -0.5 to the top, passable below it), edited one line at a
@@ -121,8 +119,7 @@ TEST(WorldFile, ValidBaseParses) {
   ASSERT_EQ(w.obstacles.size(), 1u);
   EXPECT_TRUE(w.obstacles[0].is_static());
   // Integers are accepted where numbers are expected.
-  EXPECT_EQ(parse_world_toml(edit("sensor_range = 0.1", "sensor_range = 1"), "int.toml").sensor_range,
-            1.0);
+  EXPECT_EQ(parse_world_toml(edit("sensor_range = 0.1", "sensor_range = 1"), "int.toml").sensor_range, 1.0);
   // Without a name, the world is named after its file (the stem).
   EXPECT_EQ(parse_world_toml(edit("name = \"t\"\n", ""), "anon.toml").name, "anon");
 }
@@ -130,7 +127,7 @@ TEST(WorldFile, ValidBaseParses) {
 struct BadCase {
   const char* file;
   std::string text;
-  const char* field;  // must appear in the message, quoted
+  const char* field;    // must appear in the message, quoted
   const char* problem;  // and so must this
 };
 
@@ -143,23 +140,29 @@ TEST(WorldFile, ErrorsNameFileAndField) {
       {"string-coord.toml", edit("goal = [0.5, 0.0]", "goal = [0.5, \"0\"]"), "goal[1]", "number"},
       {"bool-coord.toml", edit("lo = [-0.1, -0.5]", "lo = [true, -0.5]"), "rectangles[0].lo[0]", "number"},
       {"flat.toml", edit("hi = [0.1, 1.0]", "hi = [0.1, -0.5]"), "rectangles[0]", "'hi' must exceed 'lo'"},
-      {"inverted.toml", edit("hi = [0.1, 1.0]", "hi = [-0.2, 1.0]"), "rectangles[0]", "'hi' must exceed 'lo'"},
+      {"inverted.toml", edit("hi = [0.1, 1.0]", "hi = [-0.2, 1.0]"), "rectangles[0]",
+       "'hi' must exceed 'lo'"},
       {"bad-bounds.toml", edit("hi = [1.0, 1.0]", "hi = [-1.0, 1.0]"), "bounds", "'hi' must exceed 'lo'"},
       {"typo.toml", edit("sensor_range", "sensor_rnage"), "sensor_rnage", "unknown key"},
-      {"typo-obstacle.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\ncolour = 1\n"), "rectangles[0].colour", "unknown key"},
-      {"bad-velocity.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\nvelocity = [1.0]\n"), "rectangles[0].velocity", "two numbers"},
+      {"typo-obstacle.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\ncolour = 1\n"),
+       "rectangles[0].colour", "unknown key"},
+      {"bad-velocity.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\nvelocity = [1.0]\n"),
+       "rectangles[0].velocity", "two numbers"},
       {"name-number.toml", edit("name = \"t\"", "name = 3"), "name", "string"},
       {"obstacles-table.toml", edit("[[rectangles]]", "[rectangles]"), "rectangles", "array"},
       {"start-inside.toml", edit("start = [-0.5, 0.0]", "start = [0.0, 0.0]"), "start", "inside rectangles["},
-      {"start-on-edge.toml", edit("start = [-0.5, 0.0]", "start = [-0.1, 0.0]"), "start", "inside rectangles["},
+      {"start-on-edge.toml", edit("start = [-0.5, 0.0]", "start = [-0.1, 0.0]"), "start",
+       "inside rectangles["},
       {"goal-inside.toml", edit("goal = [0.5, 0.0]", "goal = [0.1, -0.5]"), "goal", "inside rectangles["},
       {"goal-outside.toml", edit("goal = [0.5, 0.0]", "goal = [1.5, 0.0]"), "goal", "outside the bounds"},
-      {"start-outside.toml", edit("start = [-0.5, 0.0]", "start = [-0.5, -1.0625]"), "start", "outside the bounds"},
+      {"start-outside.toml", edit("start = [-0.5, 0.0]", "start = [-0.5, -1.0625]"), "start",
+       "outside the bounds"},
       {"unreachable.toml", edit("lo = [-0.1, -0.5]", "lo = [-0.1, -1.0]"), "goal", "unreachable"},
       {"zero-range.toml", edit("sensor_range = 0.1", "sensor_range = 0.0"), "sensor_range", "positive"},
       {"negative-range.toml", edit("sensor_range = 0.1", "sensor_range = -0.1"), "sensor_range", "positive"},
       {"inf-range.toml", edit("sensor_range = 0.1", "sensor_range = inf"), "sensor_range", "finite"},
-      {"bounds-velocity.toml", edit("hi = [1.0, 1.0] }", "hi = [1.0, 1.0], velocity = [1.0, 0.0] }"), "bounds.velocity", "unknown key"},
+      {"bounds-velocity.toml", edit("hi = [1.0, 1.0] }", "hi = [1.0, 1.0], velocity = [1.0, 0.0] }"),
+       "bounds.velocity", "unknown key"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.file);

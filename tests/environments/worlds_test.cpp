@@ -137,8 +137,7 @@ TEST(BuiltinWorlds, ByName) {
     EXPECT_EQ(w.name, name);
     EXPECT_NO_THROW(validate_world(w, name));
   }
-  EXPECT_EQ(make_builtin_world("random-rectangles", 5).boxes_at(0.0),
-            random_rectangles(5).boxes_at(0.0));
+  EXPECT_EQ(make_builtin_world("random-rectangles", 5).boxes_at(0.0), random_rectangles(5).boxes_at(0.0));
   EXPECT_FALSE(is_builtin_world("wall_gap"));
   EXPECT_THROW(make_builtin_world("no-such-world", 1), Error);
 }

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/config.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan::experiments {
 namespace {
@@ -112,16 +112,21 @@ TEST(ExperimentConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(std::string("\nbudgets = [0.1, -1]\n") + kMinimal),
             "experiment file 'exp.toml': line 2: key 'budgets[1]': must be a positive number");
   EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"moon\"\n"),
-              MatchesRegex("experiment file 'exp.toml': line 4: key 'worlds\\[0\\]\\.world': unknown world 'moon'.*"));
-  EXPECT_THAT(error_of("[[planners]]\nname = \"warp-drive\"\n[[worlds]]\nworld = \"wall-gap\"\n"),
-              MatchesRegex("experiment file 'exp.toml': line 2: key 'planners\\[0\\]\\.name': unknown planner "
-                           "'warp-drive' \\(available: RRT-Connect \\(rrt-connect\\), .*"));
-  EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\nparams = { speed = 1 }\n[[worlds]]\nworld = \"wall-gap\"\n"),
-              HasSubstr("line 3: key 'planners[0].params.speed': planner 'rrt-connect': unknown parameter 'speed'"));
+              MatchesRegex(
+                  "experiment file 'exp.toml': line 4: key 'worlds\\[0\\]\\.world': unknown world 'moon'.*"));
+  EXPECT_THAT(
+      error_of("[[planners]]\nname = \"warp-drive\"\n[[worlds]]\nworld = \"wall-gap\"\n"),
+      MatchesRegex("experiment file 'exp.toml': line 2: key 'planners\\[0\\]\\.name': unknown planner "
+                   "'warp-drive' \\(available: RRT-Connect \\(rrt-connect\\), .*"));
+  EXPECT_THAT(
+      error_of(
+          "[[planners]]\nname = \"rrt-connect\"\nparams = { speed = 1 }\n[[worlds]]\nworld = \"wall-gap\"\n"),
+      HasSubstr("line 3: key 'planners[0].params.speed': planner 'rrt-connect': unknown parameter 'speed'"));
   EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"wall-gap\"\nsets = 1\n"),
               HasSubstr("line 5: key 'worlds[0].sets': unknown key"));
-  EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"wall-gap\"\nseeds = [1, 2]\n"),
-              HasSubstr("line 5: key 'worlds[0].seeds': only a random-rectangles world takes seeds"));
+  EXPECT_THAT(
+      error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"wall-gap\"\nseeds = [1, 2]\n"),
+      HasSubstr("line 5: key 'worlds[0].seeds': only a random-rectangles world takes seeds"));
   EXPECT_THAT(error_of("runs = 3\n"), HasSubstr("key 'planners': missing"));
   EXPECT_THAT(error_of("runs = [\n"), MatchesRegex("experiment file 'exp.toml': line [0-9]+: .*"));
 }
@@ -129,7 +134,8 @@ TEST(ExperimentConfig, ErrorsNameFileLineAndKey) {
 TEST(ExperimentConfig, PaperPlannersNotInThisBuildAreRejectedClearly) {
   for (const std::string name : {"EIT*", "RRT*", "AORRTC", "RRT^X", "RRT^X (initial)", "oracle"}) {
     bool in_catalog = false;
-    for (const auto& p : planner_catalog()) in_catalog = in_catalog || p.display_name == name || p.name == name;
+    for (const auto& p : planner_catalog())
+      in_catalog = in_catalog || p.display_name == name || p.name == name;
     if (in_catalog) {
       EXPECT_NO_THROW(find_planner_by_any_name(name)) << name;
       continue;
@@ -138,7 +144,8 @@ TEST(ExperimentConfig, PaperPlannersNotInThisBuildAreRejectedClearly) {
       find_planner_by_any_name(name);
       ADD_FAILURE() << name << " was accepted";
     } catch (const Error& e) {
-      EXPECT_THAT(e.what(), HasSubstr("planner '" + name + "' is not available in this build yet (available: "))
+      EXPECT_THAT(e.what(),
+                  HasSubstr("planner '" + name + "' is not available in this build yet (available: "))
           << name;
       EXPECT_THAT(e.what(), HasSubstr("RRT-Connect (rrt-connect)")) << name;
     }

@@ -36,7 +36,8 @@ using ::testing::HasSubstr;
 
 // A fresh directory per test.
 std::string scratch(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("replan_experiment_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::path(::testing::TempDir()) / ("replan_experiment_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
@@ -68,15 +69,21 @@ std::string content(const std::string& db_path) {
     while (s.step()) {
       for (int i = 0; i < s.column_count(); ++i) {
         switch (s.column_type(i)) {
-          case Statement::Type::null: o << "NULL"; break;
-          case Statement::Type::integer: o << s.integer(i); break;
+          case Statement::Type::null:
+            o << "NULL";
+            break;
+          case Statement::Type::integer:
+            o << s.integer(i);
+            break;
           case Statement::Type::real: {
             char buf[40];
             std::snprintf(buf, sizeof buf, "%.17g", s.real(i));
             o << buf;
             break;
           }
-          case Statement::Type::text: o << s.text(i); break;
+          case Statement::Type::text:
+            o << s.text(i);
+            break;
           case Statement::Type::blob:
             for (const double v : s.blob(i)) o << v << ' ';
             break;
@@ -91,11 +98,14 @@ std::string content(const std::string& db_path) {
   dump("SELECT * FROM planner_params ORDER BY planner_id, name");
   dump("SELECT * FROM worlds ORDER BY id");
   dump("SELECT * FROM budgets ORDER BY id");
-  dump("SELECT id, planner_id, world_id, budget_id, run_index, seed, outcome, success, path_length, "
-       "queries, sensor_range, global_path, jobs, optimal_cost_lower, optimal_cost_upper FROM runs ORDER BY id");
-  dump("SELECT run_id, idx, start_x, start_y, robot_time, first_sensed_query, sensed_pieces, status, "
-       "iterations, planned_path, followed_path, planned_cost, followed_length, optimal_cost_lower, "
-       "optimal_cost_upper FROM queries ORDER BY run_id, idx");
+  dump(
+      "SELECT id, planner_id, world_id, budget_id, run_index, seed, outcome, success, path_length, "
+      "queries, sensor_range, global_path, jobs, optimal_cost_lower, optimal_cost_upper FROM runs ORDER BY "
+      "id");
+  dump(
+      "SELECT run_id, idx, start_x, start_y, robot_time, first_sensed_query, sensed_pieces, status, "
+      "iterations, planned_path, followed_path, planned_cost, followed_length, optimal_cost_lower, "
+      "optimal_cost_upper FROM queries ORDER BY run_id, idx");
   return o.str();
 }
 
@@ -115,11 +125,13 @@ TEST(ExperimentRunner, StoresEveryRunWithItsQueriesAndResumes) {
   EXPECT_EQ(first.ran, first.runs_total);
   EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), first.runs_total);
   // Every run's queries are all there, and their followed lengths add up to its path length.
-  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs r WHERE r.queries != (SELECT COUNT(*) FROM queries q "
-                      "WHERE q.run_id = r.id)"),
+  EXPECT_EQ(count(db,
+                  "SELECT COUNT(*) FROM runs r WHERE r.queries != (SELECT COUNT(*) FROM queries q "
+                  "WHERE q.run_id = r.id)"),
             0);
-  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs r WHERE abs(r.path_length - (SELECT SUM(followed_length) "
-                      "FROM queries q WHERE q.run_id = r.id)) > 1e-9"),
+  EXPECT_EQ(count(db,
+                  "SELECT COUNT(*) FROM runs r WHERE abs(r.path_length - (SELECT SUM(followed_length) "
+                  "FROM queries q WHERE q.run_id = r.id)) > 1e-9"),
             0);
   EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs WHERE success = 1"), first.runs_total);
   const std::string before = content(db);
@@ -169,7 +181,8 @@ TEST(ExperimentRunner, ShardsMergedEqualOneRun) {
   EXPECT_EQ(in_shards, 36);
   ResultsDatabase merged = ResultsDatabase::create(dir + "/merged.sqlite");
   std::int64_t skipped = 0, added = 0;
-  for (int k = 3; k >= 1; --k) added += merged.merge_from(dir + "/shard" + std::to_string(k) + ".sqlite", skipped);
+  for (int k = 3; k >= 1; --k)
+    added += merged.merge_from(dir + "/shard" + std::to_string(k) + ".sqlite", skipped);
   EXPECT_EQ(added, 36);
   EXPECT_EQ(skipped, 0);
   // Merging a shard again adds nothing.
@@ -232,8 +245,9 @@ TEST(ExperimentRunner, SigkillMidRunLosesNoFinishedRunAndLeavesNoPartialOne) {
   ASSERT_GE(survived, 5);
   ASSERT_LT(survived, 150) << "the kill came after the last run";
   // Whole runs only: every stored run has all its queries, no query lacks its run.
-  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs r WHERE r.queries != (SELECT COUNT(*) FROM queries q "
-                      "WHERE q.run_id = r.id)"),
+  EXPECT_EQ(count(db,
+                  "SELECT COUNT(*) FROM runs r WHERE r.queries != (SELECT COUNT(*) FROM queries q "
+                  "WHERE q.run_id = r.id)"),
             0);
   EXPECT_EQ(count(db, "SELECT COUNT(*) FROM queries WHERE run_id NOT IN (SELECT id FROM runs)"), 0);
   std::string before;
@@ -255,7 +269,8 @@ TEST(ExperimentRunner, SigkillMidRunLosesNoFinishedRunAndLeavesNoPartialOne) {
   {
     ResultsDatabase d = ResultsDatabase::open_existing(db);
     std::int64_t n = 0;
-    auto ids = d.connection().prepare("SELECT id, finished_utc, session_id FROM runs WHERE session_id = 1 ORDER BY id");
+    auto ids = d.connection().prepare(
+        "SELECT id, finished_utc, session_id FROM runs WHERE session_id = 1 ORDER BY id");
     while (ids.step()) {
       after += std::to_string(ids.integer(0)) + ids.text(1) + std::to_string(ids.integer(2)) + ";";
       ++n;
@@ -278,7 +293,8 @@ TEST(ExperimentRunner, CsvExportWritesEveryTable) {
   std::ifstream runs(dir + "/csv/runs.csv");
   std::string header, line;
   std::getline(runs, header);
-  EXPECT_THAT(header, HasSubstr("id,planner_id,world_id,budget_id,run_index,seed,outcome,success,path_length"));
+  EXPECT_THAT(header,
+              HasSubstr("id,planner_id,world_id,budget_id,run_index,seed,outcome,success,path_length"));
   EXPECT_THAT(header, HasSubstr(",planner,world,budget"));
   int rows = 0;
   while (std::getline(runs, line)) ++rows;
@@ -368,9 +384,12 @@ TEST(ExperimentRunner, ReportLinksTheFiguresItsDrawerDrew) {
   EXPECT_THAT(report, ::testing::Not(HasSubstr("figures/" + second + ".png")));  // not drawn: not shown
 
   // The drawer's problem reaches report.md; no drawer at all is a problem too.
-  req.draw_figures = [](const std::string&, const std::string&) { return std::string("matplotlib is missing"); };
+  req.draw_figures = [](const std::string&, const std::string&) {
+    return std::string("matplotlib is missing");
+  };
   req.out_dir = dir + "/failed";
-  EXPECT_THAT(read_file(write_report(r, req).report_md), HasSubstr("**Figures are missing**: matplotlib is missing"));
+  EXPECT_THAT(read_file(write_report(r, req).report_md),
+              HasSubstr("**Figures are missing**: matplotlib is missing"));
   req.draw_figures = nullptr;
   req.out_dir = dir + "/none";
   const ReportOutput none = write_report(r, req);
@@ -413,7 +432,9 @@ TEST(ExperimentRunner, OptimalCostHookFillsSuboptimality) {
   EXPECT_EQ(count(dir + "/r.sqlite", "SELECT COUNT(*) FROM runs WHERE optimal_cost_lower IS NULL"), 0);
   EXPECT_EQ(count(dir + "/r.sqlite", "SELECT COUNT(*) FROM worlds WHERE optimal_cost_lower IS NULL"), 0);
   // No planned path is shorter than the straight line.
-  EXPECT_EQ(count(dir + "/r.sqlite", "SELECT COUNT(*) FROM queries WHERE planned_cost < optimal_cost_lower - 1e-12"), 0);
+  EXPECT_EQ(count(dir + "/r.sqlite",
+                  "SELECT COUNT(*) FROM queries WHERE planned_cost < optimal_cost_lower - 1e-12"),
+            0);
   const Results r = load_results(dir + "/r.sqlite");
   const CellStats s = cell_stats(r, 0, 0, 0);
   ASSERT_TRUE(s.suboptimality.has_value());

@@ -1,5 +1,5 @@
-// The statistics of the experiment report against the intervals printed in Sabbadini et al.'s Table I and against
-// Boost.Math (an independent implementation of the beta and binomial distributions).
+// The statistics of the experiment report against the intervals printed in Sabbadini et al.'s Table I and
+// against Boost.Math (an independent implementation of the beta and binomial distributions).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,8 +24,8 @@ TEST(ExperimentStatistics, ClopperPearsonMatchesThePublishedIntervals) {
     long k, n;
     double lo, hi;  // percent, one decimal as printed in Sabbadini et al.
   };
-  for (const V v : {V{91, 100, 83.6, 95.8}, V{79, 100, 69.7, 86.5}, V{100, 100, 96.4, 100.0},
-                    V{1, 100, 0.0, 5.4}}) {
+  for (const V v :
+       {V{91, 100, 83.6, 95.8}, V{79, 100, 69.7, 86.5}, V{100, 100, 96.4, 100.0}, V{1, 100, 0.0, 5.4}}) {
     const Interval ci = clopper_pearson(v.k, v.n);
     EXPECT_NEAR(100.0 * ci.lo, v.lo, 0.05) << v.k << "/" << v.n;
     EXPECT_NEAR(100.0 * ci.hi, v.hi, 0.05) << v.k << "/" << v.n;
@@ -94,14 +94,16 @@ TEST(ExperimentStatistics, ClopperPearsonAgreesWithBoostBetaQuantiles) {
   for (const long n : {1L, 2L, 7L, 10L, 40L, 100L, 333L, 1000L}) {
     for (long k = 0; k <= n; k += std::max(1L, n / 23)) {
       const Interval ci = clopper_pearson(k, n);
-      const double lo = k == 0 ? 0.0
-                               : boost::math::quantile(boost::math::beta_distribution<double>(
-                                                           static_cast<double>(k), static_cast<double>(n - k + 1)),
-                                                       0.025);
-      const double hi = k == n ? 1.0
-                               : boost::math::quantile(boost::math::beta_distribution<double>(
-                                                           static_cast<double>(k + 1), static_cast<double>(n - k)),
-                                                       0.975);
+      const double lo =
+          k == 0 ? 0.0
+                 : boost::math::quantile(boost::math::beta_distribution<double>(
+                                             static_cast<double>(k), static_cast<double>(n - k + 1)),
+                                         0.025);
+      const double hi =
+          k == n ? 1.0
+                 : boost::math::quantile(boost::math::beta_distribution<double>(static_cast<double>(k + 1),
+                                                                                static_cast<double>(n - k)),
+                                         0.975);
       EXPECT_NEAR(ci.lo, lo, 1e-9) << k << "/" << n;
       EXPECT_NEAR(ci.hi, hi, 1e-9) << k << "/" << n;
     }
@@ -121,7 +123,8 @@ TEST(ExperimentStatistics, BinomialCdfAndMedianCoverageAgreeWithBoost) {
     const MedianRanks r = median_ci_ranks(n);
     const boost::math::binomial_distribution<double> b(static_cast<double>(n), 0.5);
     auto coverage = [&](std::size_t l) {
-      return boost::math::cdf(b, static_cast<double>(n - l)) - boost::math::cdf(b, static_cast<double>(l) - 1.0);
+      return boost::math::cdf(b, static_cast<double>(n - l)) -
+             boost::math::cdf(b, static_cast<double>(l) - 1.0);
     };
     EXPECT_NEAR(r.coverage, coverage(r.lower), 1e-10) << n;
     EXPECT_GE(r.coverage, 0.95) << n;

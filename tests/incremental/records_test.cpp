@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "replan/core/atomic_file.hpp"
 #include "replan/catalog/planner_catalog.hpp"
+#include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/records_json.hpp"

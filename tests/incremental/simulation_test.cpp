@@ -49,8 +49,8 @@ bool in_bounds(const Path<2>& path, const Box2& b) {
 // `followed` is planned[0..k-1] followed by a point on the segment planned[k-1]planned[k].
 ::testing::AssertionResult is_prefix_part(const Path<2>& followed, const Path<2>& planned) {
   if (followed.size() < 2 || followed.size() > planned.size())
-    return ::testing::AssertionFailure() << "followed has " << followed.size()
-                                         << " points, planned " << planned.size();
+    return ::testing::AssertionFailure()
+           << "followed has " << followed.size() << " points, planned " << planned.size();
   const std::size_t k = followed.size() - 1;
   for (std::size_t i = 0; i < k; ++i)
     if (!(followed[i] == planned[i]))
@@ -67,12 +67,12 @@ bool in_bounds(const Path<2>& path, const Box2& b) {
 
 TEST(ExactChecker, RectangleContacts) {
   const Box2 r{{0, 0}, {1, 1}};
-  EXPECT_TRUE(exact::path_hits_boxes({{-1, 0.5}, {2, 0.5}}, {r}));    // crossing
-  EXPECT_TRUE(exact::path_hits_boxes({{-1, -1}, {0, 0}}, {r}));       // ends at a corner
-  EXPECT_TRUE(exact::path_hits_boxes({{-1, 1}, {2, 1}}, {r}));        // along the top edge
-  EXPECT_TRUE(exact::path_hits_boxes({{-1, 2}, {1, 0}}, {r}));        // through the corner (0, 1)
-  EXPECT_TRUE(exact::path_hits_boxes({{0.2, 0.2}, {0.3, 0.3}}, {r}));  // wholly inside
-  EXPECT_TRUE(exact::path_hits_boxes({{0.5, 0.5}}, {r}));             // a one-point path
+  EXPECT_TRUE(exact::path_hits_boxes({{-1, 0.5}, {2, 0.5}}, {r}));         // crossing
+  EXPECT_TRUE(exact::path_hits_boxes({{-1, -1}, {0, 0}}, {r}));            // ends at a corner
+  EXPECT_TRUE(exact::path_hits_boxes({{-1, 1}, {2, 1}}, {r}));             // along the top edge
+  EXPECT_TRUE(exact::path_hits_boxes({{-1, 2}, {1, 0}}, {r}));             // through the corner (0, 1)
+  EXPECT_TRUE(exact::path_hits_boxes({{0.2, 0.2}, {0.3, 0.3}}, {r}));      // wholly inside
+  EXPECT_TRUE(exact::path_hits_boxes({{0.5, 0.5}}, {r}));                  // a one-point path
   EXPECT_FALSE(exact::path_hits_boxes({{-1, 0.0001}, {1, 2.0001}}, {r}));  // passes the corner
   EXPECT_FALSE(exact::path_hits_boxes({{-1, 1.0000001}, {2, 1.0000001}}, {r}));
   EXPECT_FALSE(exact::path_hits_boxes({{-1, -1}, {-1, 2}, {2, 2}}, {r}));
@@ -84,7 +84,7 @@ TEST(ExactChecker, SensedPiecesAreRectanglesIntersectDiscs) {
   // Meets the rectangle and the disc, but not their intersection.
   EXPECT_FALSE(exact::path_hits_sensed({{-0.4, -0.1}, {-0.4, 0.9}, {0.9, 0.9}}, {r}, {d}));
   EXPECT_TRUE(exact::path_hits_sensed({{0.1, -1}, {0.1, 2}}, {r}, {d}));
-  EXPECT_TRUE(exact::path_hits_sensed({{-1, 0.5}, {1, 0.5}}, {r}, {d}));  // touches at (0, 0.5)
+  EXPECT_TRUE(exact::path_hits_sensed({{-1, 0.5}, {1, 0.5}}, {r}, {d}));      // touches at (0, 0.5)
   EXPECT_FALSE(exact::path_hits_sensed({{0.5, 0.5}, {0.9, 0.9}}, {r}, {d}));  // unsensed part
   // Rectangle 0 with disc 1: any pair counts.
   EXPECT_TRUE(exact::path_hits_sensed({{0.9, 0.9}, {0.95, 0.95}}, {r, {{5, 5}, {6, 6}}},
@@ -210,7 +210,8 @@ TEST_P(Safety, LengthsAndQueryCountsAddUp) {
       time += q.planning_time;
       overrun = std::max(overrun, q.overrun);
       EXPECT_NEAR(q.followed_length, path_length(q.followed), 1e-12);
-      if (!q.followed.empty()) concatenated.insert(concatenated.end(), q.followed.begin() + 1, q.followed.end());
+      if (!q.followed.empty())
+        concatenated.insert(concatenated.end(), q.followed.begin() + 1, q.followed.end());
     }
     EXPECT_DOUBLE_EQ(run.path_length, length);
     EXPECT_NEAR(path_length(run.global_path), run.path_length, 1e-9);
@@ -254,13 +255,12 @@ std::vector<SafetyCase> safety_cases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, Safety, ::testing::ValuesIn(safety_cases()),
-                         [](const auto& info) {
-                           std::string name = info.param.label + "_" + info.param.planner;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Worlds, Safety, ::testing::ValuesIn(safety_cases()), [](const auto& info) {
+  std::string name = info.param.label + "_" + info.param.planner;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+});
 
 // ---------------------------------------------------------------------------------------------
 // (d) Determinism with an iteration cap, (e) the query cap, (f) a planning failure.
@@ -343,12 +343,11 @@ TEST(Simulation, UnsolvableQueryFailsTheRunAfterTheBudget) {
 TEST(Simulation, RejectsBadOptions) {
   const World w = wall_gap();
   auto planner = make_planner("rrt-connect", {});
-  for (auto bad : {+[](SimulationOptions& o) { o.budget = -1; },
-                   +[](SimulationOptions& o) { o.budget = kInf; },
-                   +[](SimulationOptions& o) { o.max_queries = 0; },
-                   +[](SimulationOptions& o) { o.tau = 0; },
-                   +[](SimulationOptions& o) { o.robot_speed = 0; },
-                   +[](SimulationOptions& o) { o.sensor_range = -0.1; }}) {
+  for (auto bad :
+       {+[](SimulationOptions& o) { o.budget = -1; }, +[](SimulationOptions& o) { o.budget = kInf; },
+        +[](SimulationOptions& o) { o.max_queries = 0; }, +[](SimulationOptions& o) { o.tau = 0; },
+        +[](SimulationOptions& o) { o.robot_speed = 0; },
+        +[](SimulationOptions& o) { o.sensor_range = -0.1; }}) {
     SimulationOptions o;
     bad(o);
     EXPECT_THROW(simulate_run(w, *planner, o, 1), Error);
@@ -377,7 +376,8 @@ bool run_touches_moving(const World& w, const RunRecord& run, double speed) {
     for (std::size_t k = 1; k < q.followed.size(); ++k) {
       const double t1 = t + distance(q.followed[k - 1], q.followed[k]) / speed;
       for (const auto& o : w.obstacles)
-        if (exact::path_hits_boxes({q.followed[k - 1] - o.velocity * t, q.followed[k] - o.velocity * t1}, {o.box}))
+        if (exact::path_hits_boxes({q.followed[k - 1] - o.velocity * t, q.followed[k] - o.velocity * t1},
+                                   {o.box}))
           return true;
       t = t1;
     }
@@ -501,8 +501,8 @@ RunRecord fake_run(bool success, double length, double time, int queries,
 }
 
 TEST(Summary, FailedRunsCountAsInfinite) {
-  const Summary s = summarize({fake_run(true, 2.0, 0.1, 4), fake_run(false, 0.5, 0.01, 1),
-                               fake_run(false, 0.7, 0.02, 2)});
+  const Summary s =
+      summarize({fake_run(true, 2.0, 0.1, 4), fake_run(false, 0.5, 0.01, 1), fake_run(false, 0.7, 0.02, 2)});
   EXPECT_EQ(s.runs, 3);
   EXPECT_EQ(s.successes, 1);
   EXPECT_DOUBLE_EQ(s.success_rate, 1.0 / 3.0);
@@ -513,8 +513,8 @@ TEST(Summary, FailedRunsCountAsInfinite) {
 }
 
 TEST(Summary, MedianOfSuccessesAndOneFailure) {
-  const Summary odd = summarize({fake_run(true, 3.0, 0.3, 9), fake_run(false, 0.1, 0.1, 1),
-                                 fake_run(true, 1.0, 0.2, 5)});
+  const Summary odd =
+      summarize({fake_run(true, 3.0, 0.3, 9), fake_run(false, 0.1, 0.1, 1), fake_run(true, 1.0, 0.2, 5)});
   EXPECT_EQ(odd.median_path_length, 3.0);  // sorted: 1, 3, inf
   EXPECT_EQ(odd.median_solution_time, 0.3);
   EXPECT_EQ(odd.median_queries, 9.0);
@@ -526,8 +526,8 @@ TEST(Summary, MedianOfSuccessesAndOneFailure) {
 }
 
 TEST(Summary, QueryTimesAndOverruns) {
-  const Summary s = summarize({fake_run(true, 1.0, 0.0, 2, {0.0005, 0.0012}),
-                               fake_run(false, 0.0, 0.0, 1, {0.0011})});
+  const Summary s =
+      summarize({fake_run(true, 1.0, 0.0, 2, {0.0005, 0.0012}), fake_run(false, 0.0, 0.0, 1, {0.0011})});
   EXPECT_DOUBLE_EQ(s.median_query_time, 0.0011);
   EXPECT_NEAR(s.max_overrun, 0.0002, 1e-15);
   // Overruns 0, 0.0001, 0.0002: the 0.99 quantile interpolates 98% of the way to the largest.
@@ -638,12 +638,14 @@ using testing_cli::scratch_dir;
 TEST(Cli, RunWritesSummary) {
   const auto dir = scratch_dir();
   const auto summary = dir / "summary.json";
-  const CliResult r = run_cli("run --world wall-gap --planner rrt-connect --budget 0.001 --runs 5 --seed 1 --summary '" +
-                              summary.string() + "'");
+  const CliResult r =
+      run_cli("run --world wall-gap --planner rrt-connect --budget 0.001 --runs 5 --seed 1 --summary '" +
+              summary.string() + "'");
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("wall-gap"), std::string::npos);
   const auto j = read_json(summary);
-  for (const char* key : {"runs", "success_rate", "median_path_length", "median_solution_time", "median_queries"})
+  for (const char* key :
+       {"runs", "success_rate", "median_path_length", "median_solution_time", "median_queries"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j.at("runs"), 5);
   const double rate = j.at("success_rate");
@@ -666,8 +668,8 @@ TEST(Cli, HelpListsPlannersAndWorlds) {
     SCOPED_TRACE(args);
     const CliResult r = run_cli(args);
     EXPECT_EQ(r.status, 0);
-    for (const char* name : {"rrt-connect ", "rrt-connect-smoothed", "wall-gap", "double-enclosure",
-                             "random-rectangles"})
+    for (const char* name :
+         {"rrt-connect ", "rrt-connect-smoothed", "wall-gap", "double-enclosure", "random-rectangles"})
       EXPECT_NE(r.out.find(name), std::string::npos) << name;
   }
 }
@@ -684,9 +686,9 @@ TEST(Cli, ExportedWorldRunsAndRoundTrips) {
   EXPECT_EQ(loaded.start, original.start);
   EXPECT_EQ(loaded.goal, original.goal);
   EXPECT_EQ(loaded.sensor_range, original.sensor_range);
-  const CliResult r = run_cli("run --world '" + file.string() +
-                              "' --planner rrt-connect-smoothed --budget 0.01 --runs 2 --summary '" +
-                              summary.string() + "'");
+  const CliResult r =
+      run_cli("run --world '" + file.string() +
+              "' --planner rrt-connect-smoothed --budget 0.01 --runs 2 --summary '" + summary.string() + "'");
   ASSERT_EQ(r.status, 0);
   const auto j = read_json(summary);
   EXPECT_EQ(j.at("runs"), 2);

@@ -8,6 +8,7 @@
 
 #include "cli_run.hpp"
 #include "exact_checker.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
@@ -15,7 +16,6 @@
 #include "replan/experiments/database.hpp"
 #include "replan/experiments/runner.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 namespace {
@@ -40,8 +40,8 @@ TEST(OmplBridge, BuiltWithoutOmplSaysHowToEnableIt) {
 
 #else
 
-const std::vector<std::string> kOmpl{"ompl:RRTConnect", "ompl:RRTstar",  "ompl:InformedRRTstar",
-                                     "ompl:RRTXstatic", "ompl:BITstar",  "ompl:ABITstar",
+const std::vector<std::string> kOmpl{"ompl:RRTConnect", "ompl:RRTstar", "ompl:InformedRRTstar",
+                                     "ompl:RRTXstatic", "ompl:BITstar", "ompl:ABITstar",
                                      "ompl:AITstar"};
 
 SensedView full_view(const World& w) {
@@ -65,8 +65,7 @@ TEST(OmplBridge, CatalogListsEveryPlannerAndRejectsUnknownNames) {
 // planned path avoids the obstacles sensed for its query, the followed path avoids every
 // obstacle, and set-up time is recorded as a part of the planning time.
 TEST(OmplBridge, EveryPathOfEveryQueryPassesTheExactChecker) {
-  std::vector<World> worlds{wall_gap(), double_enclosure(), random_rectangles(1),
-                            random_rectangles(7)};
+  std::vector<World> worlds{wall_gap(), double_enclosure(), random_rectangles(1), random_rectangles(7)};
   // Runs may fail (a timeout when the process is preempted; OMPL's RRT-Connect wanders, so
   // its runs need many queries): only paths are asserted, and that most planners succeed.
   SimulationOptions options;
@@ -214,7 +213,8 @@ TEST(OmplBridge, ExperimentRecordsParametersAndSetUpTimes) {
   EXPECT_GT(one("SELECT COUNT(*) FROM queries"), 3);
   EXPECT_EQ(one("SELECT COUNT(*) FROM queries"), one("SELECT COUNT(*) FROM query_setup"));
   EXPECT_EQ(one("SELECT COUNT(*) FROM query_setup s JOIN queries q USING (run_id, idx) "
-                "WHERE s.setup_time <= 0 OR s.setup_time >= q.planning_time"), 0);
+                "WHERE s.setup_time <= 0 OR s.setup_time >= q.planning_time"),
+            0);
 }
 
 // The shipped OMPL experiment (experiments/ompl/, apart from the files every build must load).
@@ -231,8 +231,8 @@ TEST(OmplBridge, BenchVsOmplWritesTableAndJson) {
   const auto dir = testing_cli::scratch_dir();
   const auto json = dir / "v.json", md = dir / "v.md";
   const auto r = testing_cli::run_cli(
-      "bench vs-ompl --seeds 1 --random-worlds 1 --sensed 1 --budget 0.002 --quiet --json '" +
-      json.string() + "' --markdown '" + md.string() + "'");
+      "bench vs-ompl --seeds 1 --random-worlds 1 --sensed 1 --budget 0.002 --quiet --json '" + json.string() +
+      "' --markdown '" + md.string() + "'");
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("| aorrtc | ompl:ABITstar |"), std::string::npos) << r.out;
   const auto j = testing_cli::read_json(json);

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "exact_checker.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/free_space.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 #include "replan/oracle/obstacle_set.hpp"
 #include "replan/oracle/piece_polygons.hpp"
 #include "replan/planners/rrt_connect.hpp"
@@ -131,8 +131,8 @@ TEST(Oracle, BoxTouchingTheBoundsLeavesNoPassage) {
 
 TEST(Oracle, TouchingRectanglesShareAnEdgeWithNoPassage) {
   // Two boxes stacked with a common edge on the start-goal line: no path along the seam.
-  const Sensed s = whole_boxes({{{-0.3, 0.0}, {0.3, 0.1}}, {{-0.3, -0.1}, {0.3, 0.0}}},
-                               {-0.5, 0.0}, {0.5, 0.0});
+  const Sensed s =
+      whole_boxes({{{-0.3, 0.0}, {0.3, 0.1}}, {{-0.3, -0.1}, {0.3, 0.0}}}, {-0.5, 0.0}, {0.5, 0.0});
   const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
   expect_sound(r, s);
   const double exact = 2.0 * std::hypot(0.2, 0.1) + 0.6;
@@ -143,8 +143,8 @@ TEST(Oracle, TouchingRectanglesShareAnEdgeWithNoPassage) {
 TEST(Oracle, RectanglesTouchingAtACornerLeaveNoPassage) {
   // The straight line passes through the single common corner (0, 0): blocked, because the
   // obstacles are closed.
-  const Sensed s = whole_boxes({{{-0.2, 0.0}, {0.0, 0.2}}, {{0.0, -0.2}, {0.2, 0.0}}},
-                               {-0.1, -0.1}, {0.1, 0.1});
+  const Sensed s =
+      whole_boxes({{{-0.2, 0.0}, {0.0, 0.2}}, {{0.0, -0.2}, {0.2, 0.0}}}, {-0.1, -0.1}, {0.1, 0.1});
   const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
   expect_sound(r, s);
   const double exact = 2.0 * std::hypot(0.1, 0.1) + 0.4;
@@ -154,8 +154,11 @@ TEST(Oracle, RectanglesTouchingAtACornerLeaveNoPassage) {
 
 TEST(Oracle, PiecesOfOneRectangleFromTwoDiscs) {
   // One long box seen by two overlapping discs: two overlapping pieces, one obstacle.
-  Sensed s{SensedView(), {{{-0.5, -0.05}, {0.5, 0.05}}}, {{{-0.1, 0.0}, 0.15}, {{0.1, 0.0}, 0.15}},
-           {0.0, -0.3}, {0.0, 0.3}};
+  Sensed s{SensedView(),
+           {{{-0.5, -0.05}, {0.5, 0.05}}},
+           {{{-0.1, 0.0}, 0.15}, {{0.1, 0.0}, 0.15}},
+           {0.0, -0.3},
+           {0.0, 0.3}};
   for (const auto& d : s.discs) s.view.add(s.boxes[0], d);
   ASSERT_EQ(s.view.piece_count(), 2u);
   const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
@@ -167,12 +170,14 @@ TEST(Oracle, PiecesOfOneRectangleFromTwoDiscs) {
 TEST(Oracle, UnreachableGoalIsReportedNotThrown) {
   // The goal sealed by four boxes that share edges, and by four that touch only at corners.
   for (const bool corners_only : {false, true}) {
-    std::vector<Box2> ring =
-        corners_only
-            ? std::vector<Box2>{{{-0.1, 0.1}, {0.1, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
-                                {{-0.1, -0.2}, {0.1, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}}
-            : std::vector<Box2>{{{-0.2, 0.1}, {0.2, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
-                                {{-0.2, -0.2}, {0.2, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}};
+    std::vector<Box2> ring = corners_only ? std::vector<Box2>{{{-0.1, 0.1}, {0.1, 0.2}},
+                                                              {{0.1, -0.1}, {0.2, 0.1}},
+                                                              {{-0.1, -0.2}, {0.1, -0.1}},
+                                                              {{-0.2, -0.1}, {-0.1, 0.1}}}
+                                          : std::vector<Box2>{{{-0.2, 0.1}, {0.2, 0.2}},
+                                                              {{0.1, -0.1}, {0.2, 0.1}},
+                                                              {{-0.2, -0.2}, {0.2, -0.1}},
+                                                              {{-0.2, -0.1}, {-0.1, 0.1}}};
     const Sensed s = whole_boxes(ring, {-0.6, 0.0}, {0.0, 0.0});
     const OracleResult r = optimal_query_cost(s.view, s.start, s.goal);
     EXPECT_EQ(r.status, OracleStatus::unreachable) << "corners only: " << corners_only;
@@ -258,8 +263,8 @@ Sensed random_sensed(std::uint64_t seed, int discs) {
   Sensed s{SensedView(w.bounds), w.boxes_at(0.0), {}, w.start, w.goal};
   Rng rng(seed * 7919 + 1);
   while (static_cast<int>(s.discs.size()) < discs) {
-    const Vec2 c = lerp(w.start, w.goal, rng.uniform(-0.5, 1.5)) +
-                   Vec2{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)};
+    const Vec2 c =
+        lerp(w.start, w.goal, rng.uniform(-0.5, 1.5)) + Vec2{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)};
     if (!w.bounds.contains(c)) continue;
     s.discs.push_back({c, rng.uniform(0.05, 0.25)});
     s.view.sense(s.boxes, s.discs.back());
@@ -313,8 +318,8 @@ TEST(Oracle, RandomSensedViewsAreSoundAndBeatSampling) {
     expect_sound(r, s);
     const double prm = dense_prm_cost(s, 4000, 0.12, seed);
     ASSERT_TRUE(std::isfinite(prm));
-    EXPECT_GE(prm, r.lower);             // no valid path is shorter than the lower bound
-    EXPECT_LE(prm, r.upper * 1.08);      // and the dense graph comes close to the optimum
+    EXPECT_GE(prm, r.lower);         // no valid path is shorter than the lower bound
+    EXPECT_LE(prm, r.upper * 1.08);  // and the dense graph comes close to the optimum
   }
   EXPECT_GE(checked, 4);
 }
@@ -335,8 +340,8 @@ TEST(Oracle, LongRrtConnectSmoothedNeverBeatsTheLowerBound) {
     expect_sound(r, s);
     Rng rng(seed);
     for (int k = 0; k < 20; ++k) {
-      const auto plan = rrt.solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view,
-                                  Deadline::never(), rng);
+      const auto plan =
+          rrt.solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view, Deadline::never(), rng);
       ASSERT_TRUE(plan.solved());
       EXPECT_GE(plan.cost, r.lower);
     }
@@ -365,8 +370,8 @@ TEST(Oracle, IncrementalRunsNeverBeatTheFullKnowledgeOptimum) {
   // full-knowledge optimum. Each followed part is re-checked against the true rectangles.
   auto planner = make_planner("oracle", {});
   SimulationOptions options;
-  for (const World& w : {wall_gap(), double_enclosure(), random_rectangles(1), random_rectangles(2),
-                         random_rectangles(3)}) {
+  for (const World& w :
+       {wall_gap(), double_enclosure(), random_rectangles(1), random_rectangles(2), random_rectangles(3)}) {
     SCOPED_TRACE(w.name);
     const RunRecord run = simulate_run(w, *planner, options, 1);
     ASSERT_EQ(run.outcome, RunOutcome::reached_goal);
@@ -502,8 +507,8 @@ TEST(Oracle, CatalogPlannerReturnsTheUpperBoundPath) {
   const Sensed s = random_sensed(3, 60);
   ASSERT_TRUE(s.view.state_valid(s.start));
   Rng rng(1);
-  const auto plan = planner->solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view,
-                                   Deadline::in(1e-3), rng);
+  const auto plan =
+      planner->solve({EuclideanSpace<2>(s.view.bounds()), s.start, s.goal}, s.view, Deadline::in(1e-3), rng);
   ASSERT_TRUE(plan.solved());
   OracleOptions o;
   o.tolerance = 1e-3;
@@ -511,8 +516,10 @@ TEST(Oracle, CatalogPlannerReturnsTheUpperBoundPath) {
   EXPECT_EQ(plan.path, r.path);
   EXPECT_FALSE(exact::path_hits_sensed(plan.path, s.boxes, s.discs));
 
-  const Sensed sealed = whole_boxes({{{-0.2, 0.1}, {0.2, 0.2}}, {{0.1, -0.1}, {0.2, 0.1}},
-                                     {{-0.2, -0.2}, {0.2, -0.1}}, {{-0.2, -0.1}, {-0.1, 0.1}}},
+  const Sensed sealed = whole_boxes({{{-0.2, 0.1}, {0.2, 0.2}},
+                                     {{0.1, -0.1}, {0.2, 0.1}},
+                                     {{-0.2, -0.2}, {0.2, -0.1}},
+                                     {{-0.2, -0.1}, {-0.1, 0.1}}},
                                     {-0.6, 0.0}, {0.0, 0.0});
   const auto none = planner->solve({EuclideanSpace<2>(sealed.view.bounds()), sealed.start, sealed.goal},
                                    sealed.view, Deadline::in(1e-3), rng);

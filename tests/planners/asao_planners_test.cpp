@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "exact_checker.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/statistics.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/sensed_view.hpp"
+#include "replan/oracle/oracle.hpp"
 #include "replan/planners/aorrtc.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/eit_star.hpp"
 #include "replan/planners/kd_tree.hpp"
 #include "replan/planners/rrt_star.hpp"
-#include "replan/oracle/oracle.hpp"
 
 namespace replan {
 namespace {
@@ -85,8 +85,8 @@ TEST(AsaoPlanners, EveryPathPassesTheExactChecker) {
       const double optimal_sensed = with_oracle ? optimal_query_cost(sensed, start, goal).lower : 0.0;
       for (const auto& name : kPlanners) {
         const std::uint64_t seed = world_seed * 1000 + static_cast<std::uint64_t>(q);
-        const std::string what = name + " world " + std::to_string(world_seed) + " query " +
-                                 std::to_string(q);
+        const std::string what =
+            name + " world " + std::to_string(world_seed) + " query " + std::to_string(q);
         const PlanResult<2> rf = plan(name, problem, full, seed, 400);
         if (rf.solved()) {
           expect_well_formed(rf, problem, what + " full");
@@ -131,8 +131,8 @@ struct Closed {
 
 // One square between start and goal: around one pair of corners, 2 sqrt(0.4^2 + 0.2^2) + 0.4.
 Closed one_square() {
-  return {"one square", {{{-0.2, -0.2}, {0.2, 0.2}}}, {-0.6, 0.0}, {0.6, 0.0},
-          2.0 * std::hypot(0.4, 0.2) + 0.4};
+  return {
+      "one square", {{{-0.2, -0.2}, {0.2, 0.2}}}, {-0.6, 0.0}, {0.6, 0.0}, 2.0 * std::hypot(0.4, 0.2) + 0.4};
 }
 // A wall |x| <= 0.025 across the space with one gap |y| <= 0.1; start and goal off the gap
 // line: around the near corners of the gap.
@@ -220,8 +220,10 @@ TEST(AsaoPlanners, EitStarRunsToItsCapWhenTheLowerBoundIsUnreachable) {
 
 TEST(AsaoPlanners, AorrtcStopsAtItsDeadlineWithoutASolution) {
   // The goal is sealed in a closed ring of rectangles.
-  const std::vector<Box2> ring{{{0.3, 0.3}, {0.7, 0.35}}, {{0.3, 0.65}, {0.7, 0.7}},
-                               {{0.3, 0.3}, {0.35, 0.7}}, {{0.65, 0.3}, {0.7, 0.7}}};
+  const std::vector<Box2> ring{{{0.3, 0.3}, {0.7, 0.35}},
+                               {{0.3, 0.65}, {0.7, 0.7}},
+                               {{0.3, 0.3}, {0.35, 0.7}},
+                               {{0.65, 0.3}, {0.7, 0.7}}};
   const Box2 bounds{{-1, -1}, {1, 1}};
   const SensedView view = full_view(ring, bounds);
   const Problem<2> problem{EuclideanSpace<2>(bounds), {-0.5, -0.5}, {0.5, 0.5}};
@@ -291,8 +293,8 @@ TEST(AsaoPlanners, ReusedPlannerMatchesAFreshOne) {
                                world.goal};
       Rng a(100 + q), b(100 + q);
       const PlanResult<2> r1 = reused->solve(problem, view, Deadline::never(), a);
-      const PlanResult<2> r2 = make_planner(name, {{"max_iterations", 300}})
-                                   ->solve(problem, view, Deadline::never(), b);
+      const PlanResult<2> r2 =
+          make_planner(name, {{"max_iterations", 300}})->solve(problem, view, Deadline::never(), b);
       EXPECT_EQ(r1.path, r2.path) << name << " query " << q;
     }
   }
@@ -328,9 +330,8 @@ TEST(KdTree, MatchesBruteForce) {
     const auto expected = std::count_if(d.begin(), d.end(), [&](double v) { return v <= r * r; });
     EXPECT_EQ(static_cast<long>(out.size()), expected);
     // Predicate: nearest with an even id.
-    const std::uint32_t even = tree.nearest_if(x, [](std::uint32_t id, const Vec<3>&) {
-      return id % 2 == 0;
-    });
+    const std::uint32_t even =
+        tree.nearest_if(x, [](std::uint32_t id, const Vec<3>&) { return id % 2 == 0; });
     double best = 1e300;
     for (std::size_t i = 0; i < pts.size(); i += 2) best = std::min(best, d[i]);
     EXPECT_EQ(d[even], best);

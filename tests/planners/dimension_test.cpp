@@ -47,8 +47,7 @@ Problem<7> around_the_ball() {
 }
 
 template <class Planner>
-void expect_plans_around_the_ball(Planner& planner, const std::string& name, int seeds,
-                                  double seconds) {
+void expect_plans_around_the_ball(Planner& planner, const std::string& name, int seeds, double seconds) {
   const Problem<7> problem = around_the_ball();
   const BallChecker checker;
   ASSERT_FALSE(checker.motion_valid(problem.start, problem.goal));

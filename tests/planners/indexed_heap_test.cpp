@@ -68,9 +68,9 @@ TEST(IndexedHeap, MatchesABruteForceReference) {
     return Pair{std::floor(rng.uniform(0, 10)), std::floor(rng.uniform(0, 4))};
   };
   const auto least = [&] {
-    return std::min_element(ref.begin(), ref.end(), [](const auto& x, const auto& y) {
-             return PairLess{}(x.second, y.second);
-           })->second;
+    return std::min_element(ref.begin(), ref.end(),
+                            [](const auto& x, const auto& y) { return PairLess{}(x.second, y.second); })
+        ->second;
   };
   for (int step = 0; step < 20000; ++step) {
     const auto id = static_cast<std::uint32_t>(rng.uniform(0, kIds));

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "replan/arm/arm_planners.hpp"
-#include "replan/core/error.hpp"
 #include "replan/catalog/planner_catalog.hpp"
+#include "replan/core/error.hpp"
 #include "replan/planners/planner_params.hpp"
 
 namespace replan {
@@ -62,7 +62,8 @@ TEST(ParamTable, SetsEachParameterByName) {
   EXPECT_FALSE(e.flag);
   EXPECT_EQ(e.inner.cut, 0.125);
   EXPECT_EQ(e.small, 200);
-  EXPECT_EQ(t.values(e), (ParamValues{{"range", 2.5}, {"count", 42}, {"flag", 0}, {"cut", 0.125}, {"small", 200}}));
+  EXPECT_EQ(t.values(e),
+            (ParamValues{{"range", 2.5}, {"count", 42}, {"flag", 0}, {"cut", 0.125}, {"small", 200}}));
   // Parameters absent from the values keep the table's defaults.
   EXPECT_EQ(t.make({{"count", 1}}).range, 0.25);
 }
@@ -96,7 +97,8 @@ TEST(ParamTable, IntegersAndBooleansMustBeWholeNumbersInRange) {
     resolve_params(spec, {{"count", 2.5}});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "planner 'p': parameter 'count' = 2.5 is out of range: must be an integer in [0, 100]");
+    EXPECT_STREQ(e.what(),
+                 "planner 'p': parameter 'count' = 2.5 is out of range: must be an integer in [0, 100]");
   }
   EXPECT_THROW(resolve_params(spec, {{"flag", 0.5}}), Error);
   EXPECT_THROW(resolve_params(spec, {{"small", 256}}), Error);
@@ -109,8 +111,9 @@ TEST(ParamTable, UnknownParameterListsTheKnownOnes) {
     make_planner("aorrtc", {{"speed", 1}});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "planner 'aorrtc': unknown parameter 'speed' (known: range balance_ratio cost_resamples "
-                           "smoothing_passes cut_fraction max_iterations)");
+    EXPECT_STREQ(e.what(),
+                 "planner 'aorrtc': unknown parameter 'speed' (known: range balance_ratio cost_resamples "
+                 "smoothing_passes cut_fraction max_iterations)");
   }
 }
 
@@ -121,7 +124,8 @@ TEST(ParamTable, CatalogDefaultsAreTheStructDefaults) {
   EXPECT_EQ(resolve_params(find_planner("eit-star"), {}), eit_star_table().values(EitStarParams{}));
   EXPECT_EQ(resolve_params(find_planner("aorrtc"), {}), aorrtc_table().values(AorrtcParams{}));
   EXPECT_EQ(resolve_params(find_planner("rrtx"), {}), rrtx_table().values(RrtXParams{}));
-  const RrtConnectParams smoothed = rrt_connect_smoothed_table().make(resolve_params(find_planner("rrt-connect-smoothed"), {}));
+  const RrtConnectParams smoothed =
+      rrt_connect_smoothed_table().make(resolve_params(find_planner("rrt-connect-smoothed"), {}));
   EXPECT_TRUE(smoothed.simplify);
   EXPECT_EQ(smoothed.simplifier.smoothing_passes, 2);
   EXPECT_FALSE(rrt_connect_table().make({}).simplify);
@@ -129,13 +133,15 @@ TEST(ParamTable, CatalogDefaultsAreTheStructDefaults) {
 
 TEST(ParamTable, MakeSetsTheNamedMembers) {
   const AorrtcParams a = aorrtc_table().make(resolve_params(
-      find_planner("aorrtc"), {{"range", 0.7}, {"cost_resamples", 12}, {"smoothing_passes", 5}, {"max_iterations", 99}}));
+      find_planner("aorrtc"),
+      {{"range", 0.7}, {"cost_resamples", 12}, {"smoothing_passes", 5}, {"max_iterations", 99}}));
   EXPECT_EQ(a.range, 0.7);
   EXPECT_EQ(a.balance_ratio, AorrtcParams{}.balance_ratio);
   EXPECT_EQ(a.cost_resamples, 12);
   EXPECT_EQ(a.simplifier.smoothing_passes, 5);
   EXPECT_EQ(a.max_iterations, 99u);
-  const RrtXParams x = rrtx_table().make(resolve_params(find_planner("rrtx"), {{"count_change_detection", 1}}));
+  const RrtXParams x =
+      rrtx_table().make(resolve_params(find_planner("rrtx"), {{"count_change_detection", 1}}));
   EXPECT_TRUE(x.count_change_detection);
 }
 
@@ -192,7 +198,8 @@ TEST(ArmPlannerCatalog, UnknownPlannerIsAnErrorListingTheKnownOnes) {
       EXPECT_EQ(std::string(e.what()), "unknown arm planner '" + std::string(name) + "' " + known);
     }
   }
-  for (const PlannerSpec& s : arm_planner_catalog()) EXPECT_TRUE(make_arm_planner(s.name, {}) != nullptr) << s.name;
+  for (const PlannerSpec& s : arm_planner_catalog())
+    EXPECT_TRUE(make_arm_planner(s.name, {}) != nullptr) << s.name;
 }
 
 TEST(PlannerCatalog, UnknownParameterOfTheArmListsTheKnownOnes) {
@@ -200,15 +207,17 @@ TEST(PlannerCatalog, UnknownParameterOfTheArmListsTheKnownOnes) {
     make_arm_planner("rrt-connect", {{"smoothing_passes", 1}});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("planner 'rrt-connect': unknown parameter 'smoothing_passes' (known: range "
-                                    "balance_ratio max_iterations)"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("planner 'rrt-connect': unknown parameter 'smoothing_passes' (known: range "
+                          "balance_ratio max_iterations)"));
   }
 }
 
 // Values remember their type: resolve_params gives each the spec's type, whatever number a
 // front end wrote; integers reach integer members without passing through a double.
 TEST(ParamValue, TypedByTheSpec) {
-  const ParamValues v = resolve_params(find_planner("rrt-star"), {{"max_iterations", 250.0}, {"informed", 1.0}});
+  const ParamValues v =
+      resolve_params(find_planner("rrt-star"), {{"max_iterations", 250.0}, {"informed", 1.0}});
   EXPECT_EQ(v.at("max_iterations").type(), ParamType::integer);
   EXPECT_EQ(v.at("max_iterations").integer(), 250);
   EXPECT_EQ(v.at("informed").type(), ParamType::boolean);

@@ -48,7 +48,7 @@ TEST(Extend, SteerStopsAtRange) {
   EXPECT_EQ(far.distance, 5.0);
   EXPECT_EQ(next_tree(10, 2, 2.0, 0), 1);  // tree 0 too large: grow tree 1
   EXPECT_EQ(next_tree(2, 10, 2.0, 0), 0);
-  EXPECT_EQ(next_tree(5, 6, 2.0, 0), 1);   // balanced: alternate
+  EXPECT_EQ(next_tree(5, 6, 2.0, 0), 1);  // balanced: alternate
 }
 
 template <int K>

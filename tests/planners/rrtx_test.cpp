@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "exact_checker.hpp"
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/sensed_view.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 #include "replan/planners/rrt_star.hpp"
 #include "replan/planners/rrtx.hpp"
 
@@ -349,12 +349,14 @@ TEST(RrtX, ReportsInvalidEndpoints) {
   view.sense(rects, Disc{{0.0, 0.0}, 100.0});
   Planner rrtx(capped(100));
   Rng rng(1);
-  EXPECT_EQ(rrtx.solve({EuclideanSpace<2>(view.bounds()), {0.0, 0.0}, {0.6, 0.0}}, view,
-                       Deadline::never(), rng).status,
-            PlanStatus::invalid_start);
-  EXPECT_EQ(rrtx.solve({EuclideanSpace<2>(view.bounds()), {-0.6, 0.0}, {0.1, 0.1}}, view,
-                       Deadline::never(), rng).status,
-            PlanStatus::invalid_goal);
+  EXPECT_EQ(
+      rrtx.solve({EuclideanSpace<2>(view.bounds()), {0.0, 0.0}, {0.6, 0.0}}, view, Deadline::never(), rng)
+          .status,
+      PlanStatus::invalid_start);
+  EXPECT_EQ(
+      rrtx.solve({EuclideanSpace<2>(view.bounds()), {-0.6, 0.0}, {0.1, 0.1}}, view, Deadline::never(), rng)
+          .status,
+      PlanStatus::invalid_goal);
 }
 
 // A checker that lists no pieces (here 3-D balls that appear and vanish between queries):

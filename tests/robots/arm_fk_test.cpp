@@ -26,7 +26,8 @@ std::vector<std::vector<double>> random_configs(const RobotModel& m, int n, std:
 
 std::map<std::string, double> by_name(const RobotModel& m, const std::vector<double>& q) {
   std::map<std::string, double> r;
-  for (int j = 0; j < m.dof(); ++j) r[m.joints[static_cast<std::size_t>(j)].name] = q[static_cast<std::size_t>(j)];
+  for (int j = 0; j < m.dof(); ++j)
+    r[m.joints[static_cast<std::size_t>(j)].name] = q[static_cast<std::size_t>(j)];
   return r;
 }
 
@@ -43,7 +44,8 @@ std::vector<int> model_order(const RobotModel& m, const test::ReferenceRobot& re
 }
 
 template <int W>
-double simd_error(const RobotModel& m, const test::ReferenceRobot& ref, const std::vector<std::vector<double>>& qs) {
+double simd_error(const RobotModel& m, const test::ReferenceRobot& ref,
+                  const std::vector<std::vector<double>>& qs) {
   const SphereRobot robot(m, 0.0);
   const std::vector<int> order = model_order(m, ref);
   double worst = 0.0;
@@ -51,7 +53,8 @@ double simd_error(const RobotModel& m, const test::ReferenceRobot& ref, const st
     ConfigBlock<W> block;
     for (int lane = 0; lane < W; ++lane)
       for (int j = 0; j < m.dof(); ++j)
-        block.q[j][lane] = static_cast<float>(qs[std::min(start + lane, qs.size() - 1)][static_cast<std::size_t>(j)]);
+        block.q[j][lane] =
+            static_cast<float>(qs[std::min(start + lane, qs.size() - 1)][static_cast<std::size_t>(j)]);
     BodyFrames<W> frames;
     forward_kinematics<W>(robot, block, frames);
     std::vector<simd::F<W>> x(robot.spheres.size()), y(x.size()), z(x.size());

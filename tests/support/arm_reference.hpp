@@ -46,10 +46,10 @@ inline std::string shared_file(const std::string& rel) {
   return std::filesystem::exists(p) ? p : "";
 }
 
-#define REPLAN_REQUIRE_SHARED(var, rel)                                                      \
-  const std::string var = ::replan::test::shared_file(rel);                                \
-  if (var.empty()) GTEST_SKIP() << "shared reference file " << (rel)                        \
-                                << " not found (set REPLAN_SHARED_DIR); skipping"
+#define REPLAN_REQUIRE_SHARED(var, rel)                     \
+  const std::string var = ::replan::test::shared_file(rel); \
+  if (var.empty())                                          \
+  GTEST_SKIP() << "shared reference file " << (rel) << " not found (set REPLAN_SHARED_DIR); skipping"
 
 inline std::string fr3_urdf() { return std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.urdf"; }
 inline std::string fr3_srdf() { return std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.srdf"; }
@@ -155,7 +155,8 @@ class ReferenceRobot {
       for (const auto& o : scene.capsules) consider(squared_distance(p, o));
       for (const auto& o : scene.cylinders) consider(squared_distance(p, o));
       for (const auto& o : scene.boxes) consider(squared_distance(p, o));
-      for (const auto& o : scene.points) consider(std::pow(std::max(0.0, distance(p, o) - scene.point_radius), 2));
+      for (const auto& o : scene.points)
+        consider(std::pow(std::max(0.0, distance(p, o) - scene.point_radius), 2));
       if (!self) continue;
       for (std::size_t k = i + 1; k < spheres_.size(); ++k)
         if (checked_[i * spheres_.size() + k])
@@ -182,7 +183,8 @@ class ReferenceRobot {
     if (!o) return t;
     const Eigen::Vector3d rpy = vec(o->Attribute("rpy"));
     t.translation() = vec(o->Attribute("xyz"));
-    t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+    t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
     return t;

@@ -42,8 +42,7 @@ inline bool within(const LPoint& p, const LPoint& q, const LPoint& r) {
 }
 
 // Do the closed segments p1p2 and q1q2 share a point (proper, touching or overlapping)?
-inline bool segments_intersect(const LPoint& p1, const LPoint& p2, const LPoint& q1,
-                               const LPoint& q2) {
+inline bool segments_intersect(const LPoint& p1, const LPoint& p2, const LPoint& q1, const LPoint& q2) {
   const int d1 = orientation(q1, q2, p1), d2 = orientation(q1, q2, p2);
   const int d3 = orientation(p1, p2, q1), d4 = orientation(p1, p2, q2);
   if (d1 * d2 < 0 && d3 * d4 < 0) return true;
@@ -105,8 +104,7 @@ inline bool segment_hits_rect(const Vec2& a, const Vec2& b, const Box2& r) {
 
 // Parameter interval [t0, t1] of ab inside the closed disc (the disc is convex, so one interval);
 // false when ab misses the disc, decided by the closest point of ab to the centre.
-inline bool disc_interval(const LPoint& a, const LPoint& b, const Disc& d, long double& t0,
-                          long double& t1) {
+inline bool disc_interval(const LPoint& a, const LPoint& b, const Disc& d, long double& t0, long double& t1) {
   const long double dx = b.x - a.x, dy = b.y - a.y, dd = dx * dx + dy * dy;
   const long double ex = a.x - d.center[0], ey = a.y - d.center[1];
   const long double r = d.radius;
@@ -127,8 +125,7 @@ inline bool disc_interval(const LPoint& a, const LPoint& b, const Disc& d, long 
 
 // Segment vs closed (rectangle ∩ disc): the part of ab inside the disc must meet the rectangle
 // (exact up to the rounding of the interval ends). Near misses are also densely sampled.
-inline bool segment_hits_rect_and_disc(const Vec2& a, const Vec2& b, const Box2& r,
-                                       const Disc& d) {
+inline bool segment_hits_rect_and_disc(const Vec2& a, const Vec2& b, const Box2& r, const Disc& d) {
   const LPoint la = lp(a), lb = lp(b);
   long double t0, t1;
   if (!disc_interval(la, lb, d, t0, t1)) return false;

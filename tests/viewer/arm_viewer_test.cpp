@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "replan/core/error.hpp"
+#include "replan/viewer/trace_check.hpp"
 #include "replan/viewer/trace_json.hpp"
 #include "replan/viewer/viewer_page.hpp"
-#include "replan/viewer/trace_check.hpp"
-#include "replan/core/error.hpp"
 
 namespace {
 
@@ -61,9 +61,7 @@ bool some_tag_has(std::string page, const std::string& open, const std::string& 
   return false;
 }
 
-void write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -161,7 +159,8 @@ TEST(ArmViewer, ValidateNamesFileAndField) {
   t["obstacles"] = json::parse(R"([{"name": "c", "shape": "cylinder", "radius": 0.1}])");
   EXPECT_NE(message(t).find("field 'obstacles[0].half_height'"), std::string::npos) << message(t);
   t = tiny_trace();
-  t["static_obstacles"] = json::parse(R"([{"shape": "box", "half_extents": [1, 1, 0.02], "centre": [0, 0]}])");
+  t["static_obstacles"] =
+      json::parse(R"([{"shape": "box", "half_extents": [1, 1, 0.02], "centre": [0, 0]}])");
   EXPECT_NE(message(t).find("field 'static_obstacles[0].centre'"), std::string::npos) << message(t);
   t = tiny_trace();
   t["frames"][0]["plan_ee"] = json::parse("[[0, 0]]");

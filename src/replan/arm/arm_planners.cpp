@@ -55,12 +55,17 @@ ArmEntry arm_entry(const char* name, const char* display_name, const char* summa
 
 const std::vector<ArmEntry>& arm_entries() {
   static const std::vector<ArmEntry> entries{
-      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect>("rrt-connect", "RRT-Connect", "bidirectional RRT, first path"),
-      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect_smoothed>("rrt-connect-smoothed", "RRT-Connect (smoothed)",
-                                                      "RRT-Connect, then shortcutting and corner cutting"),
-      arm_entry<RrtStar<kArmDof, ArmChecker7>, arm_rrt_star>("rrt-star", "RRT*", "RRT with choose-parent and rewiring; anytime"),
-      arm_entry<EitStar<kArmDof, ArmChecker7>, arm_eit_star>("eit-star", "EIT*", "effort informed trees; anytime"),
-      arm_entry<Aorrtc<kArmDof, ArmChecker7>, arm_aorrtc>("aorrtc", "AORRTC", "asymptotically optimal RRT-Connect; anytime, time-bounded"),
+      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect>("rrt-connect", "RRT-Connect",
+                                                                   "bidirectional RRT, first path"),
+      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect_smoothed>(
+          "rrt-connect-smoothed", "RRT-Connect (smoothed)",
+          "RRT-Connect, then shortcutting and corner cutting"),
+      arm_entry<RrtStar<kArmDof, ArmChecker7>, arm_rrt_star>("rrt-star", "RRT*",
+                                                             "RRT with choose-parent and rewiring; anytime"),
+      arm_entry<EitStar<kArmDof, ArmChecker7>, arm_eit_star>("eit-star", "EIT*",
+                                                             "effort informed trees; anytime"),
+      arm_entry<Aorrtc<kArmDof, ArmChecker7>, arm_aorrtc>(
+          "aorrtc", "AORRTC", "asymptotically optimal RRT-Connect; anytime, time-bounded"),
   };
   return entries;
 }

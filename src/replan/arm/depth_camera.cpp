@@ -20,7 +20,9 @@ std::string number(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-std::string vec_text(const Vec3& v) { return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]"; }
+std::string vec_text(const Vec3& v) {
+  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+}
 
 [[noreturn]] void fail(const char* field, const std::string& problem, const std::string& got) {
   throw Error(std::string("depth camera: field '") + field + "' " + problem + " (got " + got + ")");
@@ -38,11 +40,15 @@ void validate(const DepthCameraParams& p) {
     fail("fov_y", "must be an angle in (0, pi) rad", number(p.fov_y));
   if (p.width <= 0) fail("width", "must be a positive integer", std::to_string(p.width));
   if (p.height <= 0) fail("height", "must be a positive integer", std::to_string(p.height));
-  if (p.width > kMaxPixels) fail("width", "must be at most " + std::to_string(kMaxPixels), std::to_string(p.width));
-  if (p.height > kMaxPixels) fail("height", "must be at most " + std::to_string(kMaxPixels), std::to_string(p.height));
-  if (!(std::isfinite(p.min_range) && p.min_range > 0.0)) fail("min_range", "must be a positive finite length", number(p.min_range));
+  if (p.width > kMaxPixels)
+    fail("width", "must be at most " + std::to_string(kMaxPixels), std::to_string(p.width));
+  if (p.height > kMaxPixels)
+    fail("height", "must be at most " + std::to_string(kMaxPixels), std::to_string(p.height));
+  if (!(std::isfinite(p.min_range) && p.min_range > 0.0))
+    fail("min_range", "must be a positive finite length", number(p.min_range));
   if (!(std::isfinite(p.max_range) && p.max_range > p.min_range))
-    fail("max_range", "must be finite and greater than 'min_range' (" + number(p.min_range) + ")", number(p.max_range));
+    fail("max_range", "must be finite and greater than 'min_range' (" + number(p.min_range) + ")",
+         number(p.max_range));
   if (!(std::isfinite(p.noise_stddev) && p.noise_stddev >= 0.0))
     fail("noise_stddev", "must be a finite length >= 0", number(p.noise_stddev));
   if (!(std::isfinite(p.noise_clamp) && p.noise_clamp > 0.0))
@@ -107,8 +113,8 @@ inline Interval ray_cylinder(double oa, const Vec3& op, const Vec3& a, double ha
   if (A < 1e-300) {
     if (squared_norm(op) > r2) return {};
   } else {
-    const double tm = -dot(op, dp) / A;             // closest approach to the axis
-    const double m2 = squared_norm(op + tm * dp);   // its squared distance
+    const double tm = -dot(op, dp) / A;            // closest approach to the axis
+    const double m2 = squared_norm(op + tm * dp);  // its squared distance
     if (m2 > r2) return {};
     const double half = std::sqrt((r2 - m2) / A);
     t0 = std::max(t0, tm - half);
@@ -150,7 +156,9 @@ DepthCamera::DepthCamera(const DepthCameraParams& p) : params_(p) {
   const Vec3 up_dir = unit(p.up);
   const Vec3 side = cross(forward_, up_dir);
   if (norm(side) < 1e-9)
-    fail("up", "must not be parallel to the view direction (target - position = " + vec_text(p.target - p.position) + ")",
+    fail("up",
+         "must not be parallel to the view direction (target - position = " +
+             vec_text(p.target - p.position) + ")",
          vec_text(p.up));
   right_ = unit(side);
   up_ = cross(right_, forward_);
@@ -167,8 +175,10 @@ DepthCamera::DepthCamera(const DepthCameraParams& p) : params_(p) {
   for (std::size_t row = 0; row < h; ++row)
     for (std::size_t col = 0; col < w; ++col) {
       const Vec3& d = directions_[row * w + col];
-      if (col + 1 < w) pixel_pitch_ = std::max(pixel_pitch_, angle_between(d, directions_[row * w + col + 1]));
-      if (row + 1 < h) pixel_pitch_ = std::max(pixel_pitch_, angle_between(d, directions_[(row + 1) * w + col]));
+      if (col + 1 < w)
+        pixel_pitch_ = std::max(pixel_pitch_, angle_between(d, directions_[row * w + col + 1]));
+      if (row + 1 < h)
+        pixel_pitch_ = std::max(pixel_pitch_, angle_between(d, directions_[(row + 1) * w + col]));
     }
   if (w == 1 && h == 1) pixel_pitch_ = 2.0 * std::atan(0.5 / focal_);  // no neighbours: one pixel's width
 }
@@ -296,8 +306,8 @@ void check_margin(double margin, const char* what) {
 }
 }  // namespace
 
-void remove_points_near_spheres(std::vector<Vec3>& points, const Vec3* centres, const double* radii, std::size_t n,
-                                double margin) {
+void remove_points_near_spheres(std::vector<Vec3>& points, const Vec3* centres, const double* radii,
+                                std::size_t n, double margin) {
   check_margin(margin, "self filter");
   if (n == 0 || points.empty()) return;
   // One sphere around all of them rejects most points far from the robot with one test.

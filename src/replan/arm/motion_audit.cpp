@@ -22,8 +22,8 @@ double lever_arm(const RobotModel& m) {
 
 }  // namespace
 
-MotionAudit audit_motion(const RobotModel& model, const ArmScenario& scenario, const std::vector<TimedConfig>& knots,
-                         double max_step) {
+MotionAudit audit_motion(const RobotModel& model, const ArmScenario& scenario,
+                         const std::vector<TimedConfig>& knots, double max_step) {
   if (!(max_step > 0.0)) throw Error("motion audit: max_step must be positive");
   MotionAudit a;
   if (knots.empty()) return a;
@@ -56,9 +56,15 @@ MotionAudit audit_motion(const RobotModel& model, const ArmScenario& scenario, c
       for (std::size_t i = 0; i < centres.size(); ++i) {
         double d2 = 0.0;
         switch (o.shape) {
-          case ObstacleShape::box: d2 = squared_distance(centres[i], box); break;
-          case ObstacleShape::sphere: d2 = squared_distance(centres[i], ball); break;
-          case ObstacleShape::cylinder: d2 = squared_distance(centres[i], cyl); break;
+          case ObstacleShape::box:
+            d2 = squared_distance(centres[i], box);
+            break;
+          case ObstacleShape::sphere:
+            d2 = squared_distance(centres[i], ball);
+            break;
+          case ObstacleShape::cylinder:
+            d2 = squared_distance(centres[i], cyl);
+            break;
         }
         consider(std::sqrt(d2) - model.spheres[i].radius, i, o.name);
       }

@@ -19,18 +19,18 @@ struct TimedConfig {
 };
 
 struct MotionAudit {
-  int collisions = 0;             // contact events: maximal runs of colliding samples
-  double colliding_time = 0.0;    // s spent in contact (sample spacing times colliding samples)
+  int collisions = 0;           // contact events: maximal runs of colliding samples
+  double colliding_time = 0.0;  // s spent in contact (sample spacing times colliding samples)
   double first_collision_time = -1.0;
-  std::string first_collision;    // "link 'fr3_link5' with 'carried box'"
-  double min_clearance = 1e300;   // m: the smallest sphere-obstacle distance seen (< 0 inside)
+  std::string first_collision;   // "link 'fr3_link5' with 'carried box'"
+  double min_clearance = 1e300;  // m: the smallest sphere-obstacle distance seen (< 0 inside)
   std::size_t samples = 0;
 };
 
 // Samples every knot interval so that between two samples no robot sphere and no obstacle
 // centre moves more than max_step metres (a bound from the joint offsets, not a guess), and
 // reports contacts (touching counts).
-MotionAudit audit_motion(const RobotModel& model, const ArmScenario& scenario, const std::vector<TimedConfig>& knots,
-                         double max_step = 0.001);
+MotionAudit audit_motion(const RobotModel& model, const ArmScenario& scenario,
+                         const std::vector<TimedConfig>& knots, double max_step = 0.001);
 
 }  // namespace replan

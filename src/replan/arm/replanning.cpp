@@ -16,9 +16,12 @@ namespace replan {
 
 std::string_view to_string(ArmStatus s) {
   switch (s) {
-    case ArmStatus::moving: return "moving";
-    case ArmStatus::holding: return "holding";
-    case ArmStatus::reached: return "reached";
+    case ArmStatus::moving:
+      return "moving";
+    case ArmStatus::holding:
+      return "holding";
+    case ArmStatus::reached:
+      return "reached";
   }
   return "unknown";
 }
@@ -83,18 +86,24 @@ const ParamTable<ArmReplanningParams>& replanning_table() {
           .add<&P::planning_budget>("planning_budget", -big, big, "s of wall time per plan")
           .add<&P::planning_iterations>("planning_iterations", -big, big,
                                         "> 0: stop each plan after this many planner iterations")
-          .add<&P::obstacle_speed_bound>("obstacle_speed_bound", -big, big, "m/s the map assumes obstacles never exceed")
-          .add<&P::cloud_spacing>("cloud_spacing", -big, big, "m: kept cloud points are at least this far apart")
-          .add<&P::self_filter_margin>("self_filter_margin", -big, big, "m: points this close to a robot sphere are the robot")
-          .add<&P::static_filter_margin>("static_filter_margin", -big, big, "m: points this close to the table are the table")
+          .add<&P::obstacle_speed_bound>("obstacle_speed_bound", -big, big,
+                                         "m/s the map assumes obstacles never exceed")
+          .add<&P::cloud_spacing>("cloud_spacing", -big, big,
+                                  "m: kept cloud points are at least this far apart")
+          .add<&P::self_filter_margin>("self_filter_margin", -big, big,
+                                       "m: points this close to a robot sphere are the robot")
+          .add<&P::static_filter_margin>("static_filter_margin", -big, big,
+                                         "m: points this close to the table are the table")
           .add<&P::shadow_depth>("shadow_depth", -big, big, "m behind each seen point assumed occupied")
           .add<&P::shadow_spacing>("shadow_spacing", -big, big, "m between shadow points along a ray")
           .add<&P::sensor_padding>("sensor_padding", -big, big, "m; < 0: derived from the camera")
           .add<&P::audit_step>("audit_step", -big, big, "m: the audit's largest motion between samples")
           .add<&P::speed_padding_periods>("speed_padding_periods", -big, big,
                                           "periods of obstacle motion the map pads the cloud by")
-          .add<&P::evade_samples>("evade_samples", -big, big, "configurations sampled within one period's reach")
-          .add<&P::evade>("evade", 0, 1, "1 = inside the padded map, move to the sampled configuration of most clearance")
+          .add<&P::evade_samples>("evade_samples", -big, big,
+                                  "configurations sampled within one period's reach")
+          .add<&P::evade>("evade", 0, 1,
+                          "1 = inside the padded map, move to the sampled configuration of most clearance")
           .add<&P::record_cloud>("record_cloud", 0, 1, "1 = trace frames carry the filtered cloud");
   return t;
 }
@@ -117,7 +126,8 @@ const std::vector<std::string>& replanning_param_names() {
   return names;
 }
 
-void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value, const std::string& where) {
+void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value,
+                          const std::string& where) {
   for (const ParamSpec& s : replanning_table().specs()) {
     if (s.name != name) continue;
     if (!std::isfinite(value)) throw Error(where + ": replanning parameter '" + name + "' must be finite");
@@ -137,7 +147,8 @@ std::vector<double> velocity_limits(const RobotModel& robot) {
   std::vector<double> vmax;
   for (const RobotJoint& j : robot.joints) {
     if (!(j.velocity > 0.0))
-      throw Error("arm replanning: joint '" + j.name + "' of '" + robot.urdf_file + "' has no velocity limit");
+      throw Error("arm replanning: joint '" + j.name + "' of '" + robot.urdf_file +
+                  "' has no velocity limit");
     vmax.push_back(j.velocity);
   }
   return vmax;
@@ -156,7 +167,8 @@ void check_endpoints(const RobotModel& robot, const ArmScenario& scenario, const
                      const ArmReplanningParams& params) {
   const std::size_t dof = static_cast<std::size_t>(D);
   if (scenario.start.size() != dof || scenario.goal.size() != dof)
-    throw Error("scenario '" + scenario.name + "': start and goal need " + std::to_string(D) + " joint values");
+    throw Error("scenario '" + scenario.name + "': start and goal need " + std::to_string(D) +
+                " joint values");
   ArmCheckerParams plain;
   plain.resolution = params.checker.resolution;
   const ArmChecker<D> table_only(robot, known, plain);
@@ -175,8 +187,8 @@ double timed(F&& f) {
 
 // The loop for a robot of D joints: sensor -> cloud filter -> map -> plan -> log -> executor.
 template <int D>
-ArmRunResult run_pipeline(const RobotModel& robot, const ArmScenario& scenario, const ArmReplanningParams& params,
-                          std::uint64_t seed) {
+ArmRunResult run_pipeline(const RobotModel& robot, const ArmScenario& scenario,
+                          const ArmReplanningParams& params, std::uint64_t seed) {
   const std::vector<double> vmax = velocity_limits(robot);
   const Scene known = scenario.static_scene();
   check_endpoints<D>(robot, scenario, known, params);
@@ -275,10 +287,12 @@ ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scen
   check_params(params);
   switch (robot.dof()) {
 #define REPLAN_ARM_PIPELINE_CASE(D) \
-  case D: return run_for<D>(robot, scenario, params, seed);
+  case D:                           \
+    return run_for<D>(robot, scenario, params, seed);
     REPLAN_ARM_KERNEL_DIMS(REPLAN_ARM_PIPELINE_CASE)
 #undef REPLAN_ARM_PIPELINE_CASE
-    default: unsupported_joint_count(robot);
+    default:
+      unsupported_joint_count(robot);
   }
 }
 

@@ -38,14 +38,15 @@ struct ArmReplanningParams {
   // > 0: stop each plan after this many planner iterations instead of at the budget (runs then
   // repeat exactly for a seed; kIterationModeTimeCap, 1 s of wall time, still caps a plan).
   double planning_iterations = 0;
-  double obstacle_speed_bound = 0.6;  // m/s the map assumes obstacles never exceed
-  double cloud_spacing = 0.03;        // m: kept cloud points are at least this far apart (CAPT build time)
-  double self_filter_margin = 0.02;   // m: points this close to a robot sphere are the robot
+  double obstacle_speed_bound = 0.6;    // m/s the map assumes obstacles never exceed
+  double cloud_spacing = 0.03;          // m: kept cloud points are at least this far apart (CAPT build time)
+  double self_filter_margin = 0.02;     // m: points this close to a robot sphere are the robot
   double static_filter_margin = 0.015;  // m: points this close to the table are the table
-  double shadow_depth = 0.3;          // m behind each seen point assumed occupied (0: none): the depth of the largest obstacle
-  double shadow_spacing = 0.05;       // m between shadow points along a ray (< 2x the padding)
-  double sensor_padding = -1.0;       // m; < 0: derived from the camera (see sensor_padding())
-  double audit_step = 0.001;          // m: the audit's largest motion between samples
+  double shadow_depth =
+      0.3;  // m behind each seen point assumed occupied (0: none): the depth of the largest obstacle
+  double shadow_spacing = 0.05;  // m between shadow points along a ray (< 2x the padding)
+  double sensor_padding = -1.0;  // m; < 0: derived from the camera (see sensor_padding())
+  double audit_step = 0.001;     // m: the audit's largest motion between samples
   // The map pads the cloud by sensor padding + obstacle_speed_bound * speed_padding_periods * T.
   // 2 periods cover the cloud's age when the plan's period ends; the third is the margin an arm
   // holding still has to evade before an obstacle that keeps coming reaches it.
@@ -54,15 +55,16 @@ struct ArmReplanningParams {
   // it does not plan to the goal: it moves for one period to the sampled configuration within
   // reach that keeps the most clearance from the cloud (a checked motion), then plans again.
   bool evade = true;
-  double evade_samples = 64;          // configurations sampled within one period's reach
-  bool record_cloud = false;          // trace frames carry the filtered cloud
+  double evade_samples = 64;  // configurations sampled within one period's reach
+  bool record_cloud = false;  // trace frames carry the filtered cloud
   ArmCheckerParams checker = arm_planning_checker_params();
 };
 
 // Sets a numeric field of ArmReplanningParams by its name in the struct ("control_period",
 // "planning_budget", ...; the bools evade and record_cloud take 0 or 1). Throws replan::Error
 // naming `where` and the field for an unknown name or a bad value.
-void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value, const std::string& where);
+void set_replanning_param(ArmReplanningParams& p, const std::string& name, double value,
+                          const std::string& where);
 const std::vector<std::string>& replanning_param_names();
 // Every replanning parameter (name, type, meaning) and p's values of them, by name: what is
 // recorded with results and listed by `replan arm params`.
@@ -78,17 +80,17 @@ std::string_view to_string(ArmStatus s);
 
 // One control cycle: the raw record the loop logs (summarize derives the statistics).
 struct ArmCycle {
-  double t = 0.0;  // t_k
+  double t = 0.0;                          // t_k
   std::size_t raw_points = 0, points = 0;  // camera hits; after filtering (with shadows)
   double filter_seconds = 0.0, capt_seconds = 0.0, plan_seconds = 0.0;
   double cycle_seconds = 0.0;  // filter + CAPT + plan (or evasion)
   bool planned = false;        // false when the arm already reaches the goal in this period
   PlanStatus status = PlanStatus::solved;
-  bool evaded = false;         // inside the padded map: an evasive motion instead of a plan
+  bool evaded = false;  // inside the padded map: an evasive motion instead of a plan
   double plan_cost = 0.0;
-  bool new_motion = false;     // from t_{k+1} the arm follows a new path or evasion (else it holds)
-  bool holding = false;        // during [t_k, t_{k+1}] the arm holds still (no path to follow)
-  bool reached = false;        // the arm arrives at the goal within [t_k, t_{k+1}] (the last cycle)
+  bool new_motion = false;  // from t_{k+1} the arm follows a new path or evasion (else it holds)
+  bool holding = false;     // during [t_k, t_{k+1}] the arm holds still (no path to follow)
+  bool reached = false;     // the arm arrives at the goal within [t_k, t_{k+1}] (the last cycle)
 };
 
 // What the trace shows at t_k.
@@ -123,8 +125,8 @@ struct ArmRunSummary {
   double stopped_time = 0.0;  // s holding still before the goal (the first period excluded)
   double path_length = 0.0;   // executed, in configuration space (rad)
   std::size_t cycles = 0, failed_plans = 0, evasions = 0;
-  std::size_t overruns = 0;   // cycles whose cycle time exceeded the control period
-  double planning_p50 = 0.0, planning_p99 = 0.0;     // over the cycles that planned (or evaded)
+  std::size_t overruns = 0;                       // cycles whose cycle time exceeded the control period
+  double planning_p50 = 0.0, planning_p99 = 0.0;  // over the cycles that planned (or evaded)
   double cycle_p50 = 0.0, cycle_p99 = 0.0, cycle_max = 0.0;
   double capt_p50 = 0.0, filter_p50 = 0.0, points_p50 = 0.0;
 };

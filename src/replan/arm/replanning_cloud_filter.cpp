@@ -11,7 +11,8 @@ CloudFilter::CloudFilter(const ArmReplanningParams& params, const Scene& known, 
       static_margin_(params.static_filter_margin),
       shadow_spacing_(params.shadow_spacing),
       shadows_(params.shadow_depth > 0.0),
-      shadow_points_(shadows_ ? static_cast<int>(std::floor(params.shadow_depth / params.shadow_spacing)) : 0) {
+      shadow_points_(shadows_ ? static_cast<int>(std::floor(params.shadow_depth / params.shadow_spacing))
+                              : 0) {
   spacing_.min_spacing = params.cloud_spacing;
   spacing_.origin = viewpoint;
 }

@@ -53,8 +53,8 @@ class ArmEvasion {
     for (Vec<D>& q : samples_)
       for (int j = 0; j < D; ++j) {
         const auto jj = static_cast<std::size_t>(j);
-        q[j] = std::clamp(from[j] + rng.uniform(-reach_[jj], reach_[jj]), static_cast<double>(robot.lower[jj]),
-                          static_cast<double>(robot.upper[jj]));
+        q[j] = std::clamp(from[j] + rng.uniform(-reach_[jj], reach_[jj]),
+                          static_cast<double>(robot.lower[jj]), static_cast<double>(robot.upper[jj]));
       }
     // A motion leaves a start that is valid at no level through colliding states: only the end counts.
     const bool check_motion = start_level < levels;
@@ -71,7 +71,7 @@ class ArmEvasion {
     return {};
   }
 
-  std::vector<double> reach_;   // per joint
+  std::vector<double> reach_;    // per joint
   std::vector<Vec<D>> samples_;  // reused across evasions
 };
 

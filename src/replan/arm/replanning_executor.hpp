@@ -57,7 +57,8 @@ class ArmExecutor {
  public:
   // The arm at `start`, holding still (the first period is spent making the first plan).
   // The executed knots are appended to `executed`, starting with the start.
-  ArmExecutor(const std::vector<double>& start, const std::vector<double>& goal, std::vector<TimedConfig>& executed);
+  ArmExecutor(const std::vector<double>& start, const std::vector<double>& goal,
+              std::vector<TimedConfig>& executed);
 
   // The period [tk, tn] begins: where the arm is at both ends along the current path.
   void begin(double tk, double tn);

@@ -20,7 +20,8 @@ class ArmRunLog {
   ArmRunLog(const RobotModel& robot, bool record_cloud);
 
   // Cycle c's record and its frame: the arm at q(t_k) following `path`; `cloud` is the map's.
-  void cycle(const ArmCycle& c, const std::vector<double>& q, const TimedPath& path, const std::vector<Vec3>& cloud);
+  void cycle(const ArmCycle& c, const std::vector<double>& q, const TimedPath& path,
+             const std::vector<Vec3>& cloud);
   // The arm arrived at the goal q at time t: the last frame.
   void arrival(double t, const std::vector<double>& q);
 

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "replan/core/error.hpp"
-#include "replan/core/random.hpp"
 #include "replan/core/internal/yaml_source.hpp"
+#include "replan/core/random.hpp"
 
 namespace replan {
 
@@ -36,9 +36,12 @@ double MovingObstacle::max_speed() const {
 
 double MovingObstacle::extent() const {
   switch (shape) {
-    case ObstacleShape::sphere: return radius;
-    case ObstacleShape::box: return norm(half_extents);
-    case ObstacleShape::cylinder: return std::hypot(radius, half_height);
+    case ObstacleShape::sphere:
+      return radius;
+    case ObstacleShape::box:
+      return norm(half_extents);
+    case ObstacleShape::cylinder:
+      return std::hypot(radius, half_height);
   }
   return 0.0;
 }
@@ -54,9 +57,15 @@ Scene ArmScenario::scene_at(double t) const {
   for (const MovingObstacle& o : obstacles) {
     const Vec3 c = o.centre_at(t);
     switch (o.shape) {
-      case ObstacleShape::sphere: s.spheres.push_back({c, o.radius}); break;
-      case ObstacleShape::box: s.boxes.push_back({c, o.rotation, o.half_extents}); break;
-      case ObstacleShape::cylinder: s.cylinders.push_back({c, o.rotation.column(2), o.half_height, o.radius}); break;
+      case ObstacleShape::sphere:
+        s.spheres.push_back({c, o.radius});
+        break;
+      case ObstacleShape::box:
+        s.boxes.push_back({c, o.rotation, o.half_extents});
+        break;
+      case ObstacleShape::cylinder:
+        s.cylinders.push_back({c, o.rotation.column(2), o.half_height, o.radius});
+        break;
     }
   }
   return s;
@@ -211,7 +220,8 @@ struct Reader {
     if (count != 0 && n.size() != count)
       src.fail(field, "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
     std::vector<double> v;
-    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
     return v;
   }
   Vec3 vec3(const YAML::Node& n, const std::string& field) const {
@@ -223,7 +233,8 @@ struct Reader {
     const Vec3 r = vec3(map["rpy"], field + ".rpy");
     return rotation_from_rpy(r[0], r[1], r[2]);
   }
-  void known_keys(const YAML::Node& map, const std::string& field, std::initializer_list<const char*> keys) const {
+  void known_keys(const YAML::Node& map, const std::string& field,
+                  std::initializer_list<const char*> keys) const {
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
       if (std::find_if(keys.begin(), keys.end(), [&](const char* x) { return k == x; }) == keys.end())
@@ -234,7 +245,8 @@ struct Reader {
 
 MovingObstacle read_obstacle(const Reader& r, const YAML::Node& n, const std::string& field) {
   if (!n.IsMap()) r.src.fail(field, "expected a map");
-  r.known_keys(n, field, {"name", "shape", "half_extents", "radius", "half_height", "rpy", "waypoints", "swing"});
+  r.known_keys(n, field,
+               {"name", "shape", "half_extents", "radius", "half_height", "rpy", "waypoints", "swing"});
   MovingObstacle o;
   o.name = n["name"] ? n["name"].as<std::string>() : field;
   const std::string shape = n["shape"] ? n["shape"].as<std::string>() : "";
@@ -310,7 +322,8 @@ ScenarioSpec parse_scenario_yaml(const std::string& yaml, const std::string& sou
       const YAML::Node n = st[i];
       if (!n.IsMap()) r.src.fail(f, "expected a map");
       r.known_keys(n, f, {"name", "shape", "centre", "half_extents", "rpy"});
-      if (n["shape"] && n["shape"].as<std::string>() != "box") r.src.fail(f + ".shape", "static obstacles are boxes");
+      if (n["shape"] && n["shape"].as<std::string>() != "box")
+        r.src.fail(f + ".shape", "static obstacles are boxes");
       StaticObstacle o;
       o.name = n["name"] ? n["name"].as<std::string>() : f;
       o.box.centre = r.vec3(n["centre"], f + ".centre");
@@ -329,8 +342,9 @@ ScenarioSpec parse_scenario_yaml(const std::string& yaml, const std::string& sou
   if (root["camera"]) {
     const YAML::Node c = root["camera"];
     if (!c.IsMap()) r.src.fail("camera", "expected a map");
-    r.known_keys(c, "camera", {"position", "target", "up", "fov_y", "width", "height", "min_range", "max_range",
-                               "noise_stddev", "noise_clamp"});
+    r.known_keys(c, "camera",
+                 {"position", "target", "up", "fov_y", "width", "height", "min_range", "max_range",
+                  "noise_stddev", "noise_clamp"});
     DepthCameraParams& p = s.camera;
     if (c["position"]) p.position = r.vec3(c["position"], "camera.position");
     if (c["target"]) p.target = r.vec3(c["target"], "camera.target");

@@ -57,7 +57,7 @@ struct StaticObstacle {
 
 struct ArmScenario {
   std::string name;
-  std::string source;  // "built-in" or the file it was read from
+  std::string source;               // "built-in" or the file it was read from
   std::vector<double> start, goal;  // joint values, the robot's joint order
   double duration = 10.0;           // s: a run that has not reached the goal by then fails
   std::vector<StaticObstacle> statics;

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "replan/core/random.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/core/statistics.hpp"
 #include "replan/oracle/oracle.hpp"
 
 namespace replan {
@@ -19,13 +19,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string world_label(const World& w) {
-  return w.seed ? w.name + " #" + std::to_string(w.seed) : w.name;
-}
+std::string world_label(const World& w) { return w.seed ? w.name + " #" + std::to_string(w.seed) : w.name; }
 
 // The sensed views of an incremental run's queries whose straight line is blocked.
-void add_sensed_queries(const World& world, const std::string& group, int per_world,
-                        std::uint64_t seed, std::vector<ConvergenceQuery>& out) {
+void add_sensed_queries(const World& world, const std::string& group, int per_world, std::uint64_t seed,
+                        std::vector<ConvergenceQuery>& out) {
   // Iteration-capped and with a generous budget, so the run (and the queries) are the same on
   // every machine.
   auto planner = make_planner("rrt-connect-smoothed", {{"max_iterations", 200000}});
@@ -40,15 +38,13 @@ void add_sensed_queries(const World& world, const std::string& group, int per_wo
       view.sense(world.boxes_at(at.robot_time), Disc{at.start, run.sensor_range});
     }
     if (view.motion_valid(q.start, world.goal)) continue;
-    blocked.push_back({world_label(world) + " q" + std::to_string(q.index), group, "sensed",
-                       std::move(view), Problem<2>{EuclideanSpace<2>(world.bounds), q.start,
-                                                   world.goal}});
+    blocked.push_back({world_label(world) + " q" + std::to_string(q.index), group, "sensed", std::move(view),
+                       Problem<2>{EuclideanSpace<2>(world.bounds), q.start, world.goal}});
   }
   // Spread the picks over the run: first, then evenly.
   const int n = static_cast<int>(blocked.size());
   const int take = std::min(per_world, n);
-  for (int i = 0; i < take; ++i)
-    out.push_back(std::move(blocked[static_cast<std::size_t>(i * n / take)]));
+  for (int i = 0; i < take; ++i) out.push_back(std::move(blocked[static_cast<std::size_t>(i * n / take)]));
 }
 
 // Cost of the best solution found by time t (inf if none yet).
@@ -83,16 +79,14 @@ std::string format_ratio(double r) {
 
 }  // namespace
 
-std::vector<ConvergenceQuery> convergence_queries(const ConvergenceOptions& options,
-                                                  int sensed_per_world) {
+std::vector<ConvergenceQuery> convergence_queries(const ConvergenceOptions& options, int sensed_per_world) {
   std::vector<World> worlds{wall_gap(), double_enclosure()};
   for (int s = 1; s <= options.random_worlds; ++s)
     worlds.push_back(random_rectangles(static_cast<std::uint64_t>(s)));
   std::vector<ConvergenceQuery> out;
   for (const World& w : worlds) {
-    const std::string group = w.seed ? "random (" + std::to_string(options.random_worlds) +
-                                           " worlds)"
-                                     : w.name;
+    const std::string group =
+        w.seed ? "random (" + std::to_string(options.random_worlds) + " worlds)" : w.name;
     SensedView full(w.bounds);
     full.sense(w.boxes_at(0.0), Disc{{0.0, 0.0}, 1e3});
     if (!full.motion_valid(w.start, w.goal))
@@ -117,7 +111,8 @@ std::vector<ConvergenceCell> run_convergence(
       for (int s = 0; s < options.seeds; ++s) {
         Rng rng(derive_seed(options.seed, qi * 1000003u + static_cast<std::uint64_t>(s)));
         PlanResult<2> r = planner->solve(q.problem, q.view, Deadline::in(options.budget), rng);
-        if (r.status == PlanStatus::invalid_path) ++invalid[name];  // rejected by the planner's own re-check (OMPL bridge)
+        if (r.status == PlanStatus::invalid_path)
+          ++invalid[name];  // rejected by the planner's own re-check (OMPL bridge)
         if (r.solved() && !valid(q, r.path)) {
           ++invalid[name];
           r.status = PlanStatus::timeout;  // an invalid path counts as no solution
@@ -133,8 +128,8 @@ std::vector<ConvergenceCell> run_convergence(
     if (options.reference) {
       queries[qi].best_known = options.reference(queries[qi]);
     } else {
-      const OracleResult o = optimal_query_cost(queries[qi].view, queries[qi].problem.start,
-                                                queries[qi].problem.goal);
+      const OracleResult o =
+          optimal_query_cost(queries[qi].view, queries[qi].problem.start, queries[qi].problem.goal);
       if (o.reachable()) best[qi] = std::min(best[qi], o.upper);
       queries[qi].best_known = best[qi];
     }
@@ -188,8 +183,8 @@ std::string convergence_markdown(const std::vector<ConvergenceCell>& cells,
   for (const ConvergenceCell& c : cells) {
     char solved[32];
     std::snprintf(solved, sizeof solved, "%.0f%%", 100.0 * c.success);
-    o << "| " << c.group << " | " << c.knowledge << " | " << find_planner(c.planner).display_name
-      << " | " << solved << " | " << format_duration(c.median_first_time) << " |";
+    o << "| " << c.group << " | " << c.knowledge << " | " << find_planner(c.planner).display_name << " | "
+      << solved << " | " << format_duration(c.median_first_time) << " |";
     for (double r : c.median_ratio_at) o << " " << format_ratio(r) << " |";
     o << " " << format_duration(c.median_time_to_tolerance) << " |\n";
   }
@@ -206,8 +201,10 @@ bool path_valid_in_query(const ConvergenceQuery& query, const Path<2>& path) {
 std::string format_duration(double s) {
   if (!std::isfinite(s)) return "-";
   char buf[32];
-  if (s < 1e-3) std::snprintf(buf, sizeof buf, "%.1f us", s * 1e6);
-  else std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
+  if (s < 1e-3)
+    std::snprintf(buf, sizeof buf, "%.1f us", s * 1e6);
+  else
+    std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
   return buf;
 }
 

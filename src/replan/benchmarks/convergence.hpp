@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/sensed_view.hpp"
 #include "replan/environments/world.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan {
 
@@ -25,14 +25,13 @@ struct ConvergenceQuery {
 };
 
 struct ConvergenceOptions {
-  std::vector<std::string> planners{"rrt-connect", "rrt-connect-smoothed", "rrt-star", "eit-star",
-                                    "aorrtc"};
+  std::vector<std::string> planners{"rrt-connect", "rrt-connect-smoothed", "rrt-star", "eit-star", "aorrtc"};
   std::vector<double> checkpoints{1e-4, 1e-3, 1e-2};  // report the cost at these times (s)
-  double budget = 0.01;           // each solve runs this long (or until it stops by itself)
-  int seeds = 20;                 // solves per planner and query
-  std::uint64_t seed = 1;         // master seed
-  int random_worlds = 10;         // random-rectangles worlds 1..N
-  double tolerance = 1.01;        // "time to tolerance x best known cost"
+  double budget = 0.01;     // each solve runs this long (or until it stops by itself)
+  int seeds = 20;           // solves per planner and query
+  std::uint64_t seed = 1;   // master seed
+  int random_worlds = 10;   // random-rectangles worlds 1..N
+  double tolerance = 1.01;  // "time to tolerance x best known cost"
   // The best known cost of a query. Default (empty): the exact optimum from the oracle (its
   // upper bound, the length of a valid path within 1e-4 of optimal), or, should the oracle
   // not resolve a query, the best cost any planner reached on it.
@@ -51,7 +50,7 @@ struct ConvergenceCell {
   double median_first_time = 0.0;       // s; inf when most did not solve
   std::vector<double> median_ratio_at;  // median cost / best known at each checkpoint (inf: none)
   double median_time_to_tolerance = 0.0;
-  double invalid = 0;                   // paths the caller's check rejected (should be 0)
+  double invalid = 0;  // paths the caller's check rejected (should be 0)
 };
 
 // The check both bench commands pass to run_convergence: every segment of the path valid in

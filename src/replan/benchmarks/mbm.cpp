@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "replan/benchmarks/motion_request.hpp"
-#include "replan/collision/simd_kernels.hpp"
 #include "replan/collision/scene_yaml.hpp"
+#include "replan/collision/simd_kernels.hpp"
 #include "replan/core/deadline.hpp"
-#include "replan/core/statistics.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/statistics.hpp"
 #include "replan/planners/simplifier.hpp"
 
 #include "replan/collision/cloud_scene.hpp"
@@ -43,7 +43,8 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
     std::set<std::string> have;
     for (const auto& f : files) have.insert(f.family);
     for (const auto& w : want)
-      if (!have.count(w)) throw Error("bench mbm: option '--families': no family '" + w + "' in '" + o.problems_dir + "'");
+      if (!have.count(w))
+        throw Error("bench mbm: option '--families': no family '" + w + "' in '" + o.problems_dir + "'");
     std::erase_if(files, [&](const MbmProblemFiles& f) { return !want.count(f.family); });
   }
   if (o.limit > 0) {
@@ -196,11 +197,14 @@ std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
     return t.str();
   };
   s << "planner " << o.planner << ", budget " << o.budget << " s, resolution " << o.checker.resolution
-    << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed
-    << (o.point_cloud ? ", point cloud" : "") << ", simd " << default_simd_kernel().name << "\n\n";
+    << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding
+    << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed << (o.point_cloud ? ", point cloud" : "")
+    << ", simd " << default_simd_kernel().name << "\n\n";
   s << "| family | problems | solved | time p50 (us) | time p95 (us) | simplify p50 (us) | cost p50 | "
        "simplified cost p50 | fine invalid (raw) |";
-  if (o.point_cloud) s << " true collisions | padding (m) | points | sample p50 (us) | filter p50 (us) | CAPT build p50 (us) |";
+  if (o.point_cloud)
+    s << " true collisions | padding (m) | points | sample p50 (us) | filter p50 (us) | CAPT build p50 (us) "
+         "|";
   s << "\n|---|---|---|---|---|---|---|---|---|";
   if (o.point_cloud) s << "---|---|---|---|---|---|";
   s << "\n";
@@ -208,12 +212,12 @@ std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
     s << "| " << r.family << " | " << r.problems;
     if (r.invalid_problems) s << " (+" << r.invalid_problems << " invalid)";
     s << " | " << r.solved << " | " << num(r.median_time_us, 1) << " | " << num(r.p95_time_us, 1) << " | "
-      << num(r.median_simplify_us, 1) << " | " << num(r.median_cost, 2) << " | " << num(r.median_cost_simplified, 2)
-      << " | " << r.fine_invalid << " (" << r.fine_invalid_raw << ") |";
+      << num(r.median_simplify_us, 1) << " | " << num(r.median_cost, 2) << " | "
+      << num(r.median_cost_simplified, 2) << " | " << r.fine_invalid << " (" << r.fine_invalid_raw << ") |";
     if (o.point_cloud)
-      s << " " << r.true_collisions << " | " << num(r.median_padding, 4) << " | " << num(r.median_kept_points, 0)
-        << " | " << num(r.median_sample_us, 0) << " | " << num(r.median_filter_us, 0) << " | "
-        << num(r.median_build_us, 0) << " |";
+      s << " " << r.true_collisions << " | " << num(r.median_padding, 4) << " | "
+        << num(r.median_kept_points, 0) << " | " << num(r.median_sample_us, 0) << " | "
+        << num(r.median_filter_us, 0) << " | " << num(r.median_build_us, 0) << " |";
     s << "\n";
   }
   return s.str();

@@ -11,49 +11,49 @@
 #include <vector>
 
 #include "replan/arm/arm_planners.hpp"
-#include "replan/planners/simplifier.hpp"
 #include "replan/collision/primitives.hpp"
+#include "replan/planners/simplifier.hpp"
 #include "replan/robots/robot_model.hpp"
 
 namespace replan {
 
 struct MbmCloudOptions {
-  double spacing = 0.02;            // surface point spacing, m
-  double points_per_object = 0;     // if > 0, overrides the spacing per object
-  double filter_spacing = 0.0;      // 0 = keep every point
-  double fill_radius = -1.0;        // solids' insides filled for spheres >= this; < 0 = the
-                                    // robot's smallest sphere, 0 = surfaces only
+  double spacing = 0.02;         // surface point spacing, m
+  double points_per_object = 0;  // if > 0, overrides the spacing per object
+  double filter_spacing = 0.0;   // 0 = keep every point
+  double fill_radius = -1.0;     // solids' insides filled for spheres >= this; < 0 = the
+                                 // robot's smallest sphere, 0 = surfaces only
 };
 
 struct MbmOptions {
   std::string problems_dir;
   std::string planner = "rrt-connect";
-  ParamValues params;               // planner parameter overrides
-  double budget = 1.0;              // s per problem (wall clock)
+  ParamValues params;                                        // planner parameter overrides
+  double budget = 1.0;                                       // s per problem (wall clock)
   ArmCheckerParams checker = arm_planning_checker_params();  // the planner's checker
-  int fine_factor = 8;              // re-check at this many times the planner's resolution
+  int fine_factor = 8;                   // re-check at this many times the planner's resolution
   SimplifierParams simplifier{2, 0.25};  // applied to every solution, timed separately
-  std::uint64_t seed = 1;           // problem k plans with derive_seed(seed, k)
-  int repeats = 1;                  // solves per problem (same seed); time = their median
-  bool fresh_planner = false;       // a new planner object per solve, its construction timed
-  std::vector<std::string> families;  // empty = all
-  int limit = 0;                    // > 0: at most this many problems per family
+  std::uint64_t seed = 1;                // problem k plans with derive_seed(seed, k)
+  int repeats = 1;                       // solves per problem (same seed); time = their median
+  bool fresh_planner = false;            // a new planner object per solve, its construction timed
+  std::vector<std::string> families;     // empty = all
+  int limit = 0;                         // > 0: at most this many problems per family
   bool point_cloud = false;
   MbmCloudOptions cloud{};
 };
 
 struct MbmProblemResult {
   std::string family, id;
-  bool valid = true;               // start and goal free against the true scene
-  std::string status;              // the planner's PlanStatus
-  double time_us = 0.0;            // planner solve() wall time
+  bool valid = true;     // start and goal free against the true scene
+  std::string status;    // the planner's PlanStatus
+  double time_us = 0.0;  // planner solve() wall time
   double simplify_us = 0.0;
-  double build_us = 0.0;           // the planning checker's construction (CAPT build included)
+  double build_us = 0.0;  // the planning checker's construction (CAPT build included)
   double cost = 0.0, cost_simplified = 0.0;
   std::uint64_t iterations = 0;
-  bool fine_invalid = false;        // the final (simplified) path at fine resolution vs what was planned against
-  bool fine_invalid_raw = false;    // the same for the planner's own path
-  bool true_collision = false;      // the final path vs the true primitives (point-cloud mode)
+  bool fine_invalid = false;  // the final (simplified) path at fine resolution vs what was planned against
+  bool fine_invalid_raw = false;  // the same for the planner's own path
+  bool true_collision = false;    // the final path vs the true primitives (point-cloud mode)
   // Point-cloud mode.
   double padding = 0.0;
   std::size_t raw_points = 0, kept_points = 0;

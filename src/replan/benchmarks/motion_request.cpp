@@ -59,14 +59,17 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
   r.source = source;
 
   const YAML::Node js = root["start_state"]["joint_state"];
-  if (!js || !js.IsMap()) ctx.fail("start_state.joint_state", "missing (expected a map with 'name' and 'position')");
+  if (!js || !js.IsMap())
+    ctx.fail("start_state.joint_state", "missing (expected a map with 'name' and 'position')");
   const YAML::Node names = js["name"], positions = js["position"];
-  if (!names || !names.IsSequence()) ctx.fail("start_state.joint_state.name", "expected a list of joint names");
+  if (!names || !names.IsSequence())
+    ctx.fail("start_state.joint_state.name", "expected a list of joint names");
   if (!positions || !positions.IsSequence())
     ctx.fail("start_state.joint_state.position", "expected a list of numbers");
   if (names.size() != positions.size())
     ctx.fail("start_state.joint_state.position", "expected " + std::to_string(names.size()) +
-                                                     " values (one per name), got " + std::to_string(positions.size()));
+                                                     " values (one per name), got " +
+                                                     std::to_string(positions.size()));
   std::vector<std::pair<std::string, double>> start;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string f = "start_state.joint_state";
@@ -78,7 +81,8 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
   const YAML::Node goals = root["goal_constraints"];
   if (!goals || !goals.IsSequence() || goals.size() == 0)
     ctx.fail("goal_constraints", "missing (expected a list with one joint-space goal)");
-  if (goals.size() != 1) ctx.fail("goal_constraints", "expected one goal, got " + std::to_string(goals.size()));
+  if (goals.size() != 1)
+    ctx.fail("goal_constraints", "expected one goal, got " + std::to_string(goals.size()));
   const YAML::Node jc = goals[0]["joint_constraints"];
   if (!jc || !jc.IsSequence() || jc.size() == 0)
     ctx.fail("goal_constraints[0].joint_constraints", "missing (expected a list of {joint_name, position})");
@@ -86,7 +90,8 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
   for (std::size_t i = 0; i < jc.size(); ++i) {
     const std::string f = "goal_constraints[0].joint_constraints[" + std::to_string(i) + "]";
     if (!jc[i].IsMap()) ctx.fail(f, "expected a map with 'joint_name' and 'position'");
-    goal.emplace_back(text(ctx, jc[i]["joint_name"], f + ".joint_name"), number(ctx, jc[i]["position"], f + ".position"));
+    goal.emplace_back(text(ctx, jc[i]["joint_name"], f + ".joint_name"),
+                      number(ctx, jc[i]["position"], f + ".position"));
   }
   r.goal = resolve(ctx, goal, "goal_constraints[0].joint_constraints", model);
   return r;
@@ -111,7 +116,8 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
       const std::string id = name.substr(7, name.size() - 7 - 5);
       const fs::path scene = d / ("scene" + id + ".yaml");
       if (!fs::exists(scene))
-        throw Error("problems '" + d.string() + "': request '" + name + "' has no scene 'scene" + id + ".yaml'");
+        throw Error("problems '" + d.string() + "': request '" + name + "' has no scene 'scene" + id +
+                    ".yaml'");
       out.push_back({family, id, e.path().string(), scene.string()});
     }
   };
@@ -129,7 +135,8 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
   std::sort(out.begin(), out.end(), [](const MbmProblemFiles& a, const MbmProblemFiles& b) {
     return a.family != b.family ? a.family < b.family : a.id < b.id;
   });
-  if (out.empty()) throw Error("problems '" + dir + "': no requestNNNN.yaml files in it or its subdirectories");
+  if (out.empty())
+    throw Error("problems '" + dir + "': no requestNNNN.yaml files in it or its subdirectories");
   return out;
 }
 

@@ -55,26 +55,26 @@ std::vector<VsOmplRow> vs_ompl_rows(const std::vector<ConvergenceCell>& cells,
 }
 
 double vs_ompl_ratio(double a, double b) {
-  if (!std::isfinite(a) || !std::isfinite(b) || b == 0.0)
-    return std::numeric_limits<double>::infinity();
+  if (!std::isfinite(a) || !std::isfinite(b) || b == 0.0) return std::numeric_limits<double>::infinity();
   return a / b;
 }
 
 std::string vs_ompl_markdown(const std::vector<VsOmplRow>& rows, const ConvergenceOptions& options) {
   std::ostringstream o;
   const std::string tol = number_text(options.tolerance, "%g");
-  o << "| queries | replan | OMPL | solved replan / OMPL | final cost/optimum replan / OMPL (ratio) | first solution replan / OMPL (ratio) | time to " << tol
-    << "x optimum replan / OMPL (ratio) |\n|---|---|---|---|---|---|---|\n";
+  o << "| queries | replan | OMPL | solved replan / OMPL | final cost/optimum replan / OMPL (ratio) | first "
+       "solution replan / OMPL (ratio) | time to "
+    << tol << "x optimum replan / OMPL (ratio) |\n|---|---|---|---|---|---|---|\n";
   for (const VsOmplRow& r : rows) {
     const double ca = r.replan.median_ratio_at.back(), cb = r.ompl.median_ratio_at.back();
     const double fa = r.replan.median_first_time, fb = r.ompl.median_first_time;
     const double ta = r.replan.median_time_to_tolerance, tb = r.ompl.median_time_to_tolerance;
-    o << "| " << r.group << ", " << r.knowledge << " | " << r.pair.replan << " | " << r.pair.ompl
-      << " | " << number_text(100 * r.replan.success, "%.0f%%") << " / "
-      << number_text(100 * r.ompl.success, "%.0f%%") << " | " << number_text(ca, "%.4f") << " / "
-      << number_text(cb, "%.4f") << " (" << number_text(vs_ompl_ratio(ca, cb), "%.3f") << ") | "
-      << format_duration(fa) << " / " << format_duration(fb) << " (" << number_text(vs_ompl_ratio(fa, fb), "%.3g")
-      << ") | " << format_duration(ta) << " / " << format_duration(tb) << " ("
+    o << "| " << r.group << ", " << r.knowledge << " | " << r.pair.replan << " | " << r.pair.ompl << " | "
+      << number_text(100 * r.replan.success, "%.0f%%") << " / " << number_text(100 * r.ompl.success, "%.0f%%")
+      << " | " << number_text(ca, "%.4f") << " / " << number_text(cb, "%.4f") << " ("
+      << number_text(vs_ompl_ratio(ca, cb), "%.3f") << ") | " << format_duration(fa) << " / "
+      << format_duration(fb) << " (" << number_text(vs_ompl_ratio(fa, fb), "%.3g") << ") | "
+      << format_duration(ta) << " / " << format_duration(tb) << " ("
       << number_text(vs_ompl_ratio(ta, tb), "%.3g") << ") |\n";
   }
   bool any_invalid = false;
@@ -83,7 +83,8 @@ std::string vs_ompl_markdown(const std::vector<VsOmplRow>& rows, const Convergen
   if (any_invalid) {
     o << "\nInvalid paths (counted as failures):";
     for (const VsOmplRow& r : rows)
-      o << " " << r.pair.replan << " " << r.replan.invalid << ", " << r.pair.ompl << " " << r.ompl.invalid << ";";
+      o << " " << r.pair.replan << " " << r.replan.invalid << ", " << r.pair.ompl << " " << r.ompl.invalid
+        << ";";
     o << "\n";
   }
   return o.str();

@@ -1,9 +1,9 @@
 // Catalog entry of the oracle planner: at every query the exact optimum (the upper-bound path
 // of replan::Oracle), the best any planner replanning from scratch can do. It ignores the
 // budget (it is a yardstick, not a real-time planner): its queries record their true time.
-#include "replan/oracle/oracle.hpp"
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/catalog/table_entry.hpp"
+#include "replan/oracle/oracle.hpp"
 
 namespace replan {
 
@@ -25,9 +25,15 @@ class OraclePlanner {
         out.cost = r.upper;
         break;
       case OracleStatus::unresolved:
-      case OracleStatus::unreachable: out.status = PlanStatus::unreachable; break;
-      case OracleStatus::invalid_start: out.status = PlanStatus::invalid_start; break;
-      case OracleStatus::invalid_goal: out.status = PlanStatus::invalid_goal; break;
+      case OracleStatus::unreachable:
+        out.status = PlanStatus::unreachable;
+        break;
+      case OracleStatus::invalid_start:
+        out.status = PlanStatus::invalid_start;
+        break;
+      case OracleStatus::invalid_goal:
+        out.status = PlanStatus::invalid_goal;
+        break;
     }
     return out;
   }
@@ -39,13 +45,15 @@ class OraclePlanner {
 const ParamTable<OracleOptions>& oracle_table() {
   static const ParamTable<OracleOptions> t =
       ParamTable<OracleOptions>()
-          .add<&OracleOptions::tolerance>("tolerance", 1e-9, 0.1,
-                                          "refine arcs until (upper - lower) <= tolerance * lower for the query's cost")
-          .add<&OracleOptions::clearance>("clearance", 1e-15, 1e-4,
-                                          "clearance of the returned path from the obstacles, relative to the bounds' "
-                                          "larger side (obstacles are closed: touching is a collision)")
-          .add<&OracleOptions::max_refinements>("max_refinements", 0, 64,
-                                                "refinement rounds before accepting a gap above the tolerance");
+          .add<&OracleOptions::tolerance>(
+              "tolerance", 1e-9, 0.1,
+              "refine arcs until (upper - lower) <= tolerance * lower for the query's cost")
+          .add<&OracleOptions::clearance>(
+              "clearance", 1e-15, 1e-4,
+              "clearance of the returned path from the obstacles, relative to the bounds' "
+              "larger side (obstacles are closed: touching is a collision)")
+          .add<&OracleOptions::max_refinements>(
+              "max_refinements", 0, 64, "refinement rounds before accepting a gap above the tolerance");
   return t;
 }
 

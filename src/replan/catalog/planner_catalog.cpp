@@ -37,7 +37,8 @@ const PlannerSpec& find_planner(const std::string& name) {
       if (s.name.rfind("ompl:", 0) == 0) ompl << " " << s.name;
     throw Error("unknown OMPL planner '" + name + "' (available OMPL planners:" + ompl.str() + ")");
 #else
-    throw Error("planner '" + name + "': replan was built without OMPL (install libompl-dev, "
+    throw Error("planner '" + name +
+                "': replan was built without OMPL (install libompl-dev, "
                 "e.g. bash scripts/install-deps.sh, and configure with -DREPLAN_WITH_OMPL=AUTO or ON)");
 #endif
   }

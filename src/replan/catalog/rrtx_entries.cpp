@@ -1,8 +1,8 @@
 // Catalog entries of RRT^X and RRT^X (initial): the one planner family whose graph persists
 // across the queries of a run (begin_run starts a new one).
-#include "replan/planners/planner_params.hpp"
-#include "replan/catalog/table_entry.hpp"
 #include "replan/catalog/planner_catalog.hpp"
+#include "replan/catalog/table_entry.hpp"
+#include "replan/planners/planner_params.hpp"
 
 namespace replan {
 
@@ -23,8 +23,9 @@ std::vector<PlannerEntry> rrtx_entries() {
           "rrtx", "RRT^X",
           "asymptotically optimal replanning with plan reuse (Otte & Frazzoli 2016): a graph "
           "rooted at the goal kept for the whole run, repaired when obstacles change; anytime"),
-      table_entry<Planner, rrtx_initial_table>("rrtx-initial", "RRT^X (initial)",
-                                               "RRT^X that ends each query as soon as the robot vertex has a path"),
+      table_entry<Planner, rrtx_initial_table>(
+          "rrtx-initial", "RRT^X (initial)",
+          "RRT^X that ends each query as soon as the robot vertex has a path"),
   };
 }
 

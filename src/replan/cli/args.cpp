@@ -27,8 +27,7 @@ Args::Args(const std::string& command, const std::vector<std::string>& argv,
     }
     const bool is_flag = flags.count(name) > 0;
     if (!is_flag && !options.count(name))
-      throw Error(command_ + ": unknown option '--" + name + "' (see 'replan " + command_ +
-                  " --help')");
+      throw Error(command_ + ": unknown option '--" + name + "' (see 'replan " + command_ + " --help')");
     if (is_flag) {
       if (inline_value) throw Error(command_ + ": option '--" + name + "' takes no value");
       value = "1";

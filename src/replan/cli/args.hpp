@@ -15,9 +15,8 @@ namespace replan::cli {
 class Args {
  public:
   // `flags` take no value; `repeatable` may be given several times.
-  Args(const std::string& command, const std::vector<std::string>& argv,
-       const std::set<std::string>& options, const std::set<std::string>& flags = {},
-       const std::set<std::string>& repeatable = {});
+  Args(const std::string& command, const std::vector<std::string>& argv, const std::set<std::string>& options,
+       const std::set<std::string>& flags = {}, const std::set<std::string>& repeatable = {});
 
   bool has(const std::string& name) const;
   std::optional<std::string> get(const std::string& name) const;

@@ -5,14 +5,14 @@
 
 #include <filesystem>
 
-#include "replan/experiments/arm_experiment.hpp"
-#include "replan/viewer/trace_json.hpp"
-#include "replan/viewer/viewer_page.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/experiments/arm_experiment.hpp"
 #include "replan/robots/fr3_model.hpp"
+#include "replan/viewer/trace_json.hpp"
+#include "replan/viewer/viewer_page.hpp"
 
 namespace replan::cli {
 
@@ -65,8 +65,8 @@ int demo(const std::vector<std::string>& argv) {
       return 0;
     }
   const Args a("arm demo", argv,
-               {"scenario", "seed", "planner", "budget", "iterations", "period", "speed-bound", "noise", "shadow", "spacing",
-                "robot", "srdf", "summary", "trace", "html", "param", "set"},
+               {"scenario", "seed", "planner", "budget", "iterations", "period", "speed-bound", "noise",
+                "shadow", "spacing", "robot", "srdf", "summary", "trace", "html", "param", "set"},
                {"record-cloud"}, {"param", "set"});
   if (!a.positional().empty()) throw Error("arm demo: unexpected argument '" + a.positional().front() + "'");
   if (a.has("html") && !viewer_available()) (void)viewer_html("", "");  // says how to get the viewer
@@ -93,7 +93,8 @@ int demo(const std::vector<std::string>& argv) {
   write_file_atomically(trace_path, trace.dump() + "\n");
   if (a.has("summary")) write_file_atomically(a.require("summary"), trace["summary"].dump(2) + "\n");
   if (a.has("html"))
-    write_file_atomically(a.require("html"), viewer_html(trace.dump(), "replan arm demo: " + r.scenario + ", " + r.planner));
+    write_file_atomically(a.require("html"),
+                          viewer_html(trace.dump(), "replan arm demo: " + r.scenario + ", " + r.planner));
 
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "scenario " << r.scenario << ", planner " << r.planner << ", seed " << r.seed << "\n"
@@ -104,8 +105,8 @@ int demo(const std::vector<std::string>& argv) {
             << std::setprecision(2) << "  planning:       p50 " << 1e3 * r.planning_p50 << " ms, p99 "
             << 1e3 * r.planning_p99 << " ms\n"
             << "  cycle:          p50 " << 1e3 * r.cycle_p50 << " ms, p99 " << 1e3 * r.cycle_p99 << " ms, "
-            << r.overruns << " over the period (cloud filter p50 " << 1e3 * r.filter_p50 << " ms, CAPT p50 " << 1e3 * r.capt_p50 << " ms, "
-            << std::setprecision(0) << r.points_p50 << " points)\n"
+            << r.overruns << " over the period (cloud filter p50 " << 1e3 * r.filter_p50 << " ms, CAPT p50 "
+            << 1e3 * r.capt_p50 << " ms, " << std::setprecision(0) << r.points_p50 << " points)\n"
             << std::setprecision(1) << "  map padding:    " << 1e3 * r.sensor_padding << " mm sensor + "
             << 1e3 * r.speed_padding << " mm obstacle motion\n"
             << "  audit:          " << r.audit.collisions << " collisions with the true obstacles over "
@@ -138,11 +139,13 @@ int experiment(const std::vector<std::string>& argv) {
   const std::string db = a.get("db").value_or("results/" + c.name + ".arm.db");
   const std::string report = a.get("report").value_or("results/" + c.name + ".arm.md");
   for (const std::string& f : {db, report})
-    if (const auto dir = std::filesystem::path(f).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+    if (const auto dir = std::filesystem::path(f).parent_path(); !dir.empty())
+      std::filesystem::create_directories(dir);
   std::string command = "replan arm experiment";
   for (const std::string& s : argv) command += " " + s;
   const long max_runs = a.has("max-runs") ? static_cast<long>(a.unsigned_integer("max-runs", 0)) : -1;
-  const ArmExperimentProgress p = run_arm_experiment(c, db, robot, command, std::cout, a.has("quiet"), max_runs);
+  const ArmExperimentProgress p =
+      run_arm_experiment(c, db, robot, command, std::cout, a.has("quiet"), max_runs);
   write_file_atomically(report, arm_report_markdown(db));
   std::cout << "arm experiment '" << c.name << "': " << p.ran << " runs now, " << p.already_done
             << " already in the database, " << (p.total - p.ran - p.already_done) << " left, of " << p.total
@@ -173,8 +176,9 @@ int params_list() {
 int scenarios() {
   for (const std::string& name : builtin_scenario_names()) {
     const ScenarioSpec s = builtin_scenario(name);
-    std::cout << name << ": " << s.nominal.obstacles.size() << " moving obstacle(s), up to " << std::setprecision(2)
-              << s.nominal.max_obstacle_speed() << " m/s, " << s.nominal.duration << " s\n";
+    std::cout << name << ": " << s.nominal.obstacles.size() << " moving obstacle(s), up to "
+              << std::setprecision(2) << s.nominal.max_obstacle_speed() << " m/s, " << s.nominal.duration
+              << " s\n";
   }
   return 0;
 }

@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "replan/viewer/viewer_page.hpp"
-#include "replan/viewer/trace_check.hpp"
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/viewer/trace_check.hpp"
+#include "replan/viewer/viewer_page.hpp"
 
 namespace replan::cli {
 namespace {
@@ -61,7 +61,8 @@ int arm_view_command(const std::vector<std::string>& argv) {
   }
   validate_arm_trace(trace, file);
   const std::string title = a.get("title").value_or(default_title(trace));
-  write_file_atomically(out, viewer_html(trace.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), title));
+  write_file_atomically(
+      out, viewer_html(trace.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), title));
   std::cout << "wrote " << out << " (" << trace.at("frames").size() << " frames)\n";
   return 0;
 }

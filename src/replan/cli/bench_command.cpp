@@ -62,8 +62,7 @@ int convergence(const std::vector<std::string>& argv) {
   if (o.seeds < 1 || o.seeds > 100000)
     throw Error("bench convergence: option '--seeds': must be in [1, 100000]");
   o.random_worlds = static_cast<int>(a.unsigned_integer("random-worlds", 10));
-  if (o.random_worlds > 1000)
-    throw Error("bench convergence: option '--random-worlds': at most 1000");
+  if (o.random_worlds > 1000) throw Error("bench convergence: option '--random-worlds': at most 1000");
   o.seed = a.unsigned_integer("seed", 1);
   const auto sensed = static_cast<int>(a.unsigned_integer("sensed", 2));
   const bool quiet = a.has("quiet");
@@ -81,20 +80,24 @@ int convergence(const std::vector<std::string>& argv) {
   if (auto f = a.get("json")) {
     nlohmann::json j;
     j["version"] = replan_version();
-    j["options"] = {{"planners", o.planners}, {"seeds", o.seeds}, {"budget", o.budget},
-                    {"random_worlds", o.random_worlds}, {"sensed_per_world", sensed},
-                    {"seed", o.seed}, {"checkpoints", o.checkpoints},
-                    {"tolerance", o.tolerance}};
+    j["options"] = {{"planners", o.planners},           {"seeds", o.seeds},           {"budget", o.budget},
+                    {"random_worlds", o.random_worlds}, {"sensed_per_world", sensed}, {"seed", o.seed},
+                    {"checkpoints", o.checkpoints},     {"tolerance", o.tolerance}};
     for (const auto& q : queries)
-      j["queries"].push_back({{"world", q.world}, {"knowledge", q.knowledge},
-                              {"best_known", q.best_known}, {"pieces", q.view.piece_count()}});
+      j["queries"].push_back({{"world", q.world},
+                              {"knowledge", q.knowledge},
+                              {"best_known", q.best_known},
+                              {"pieces", q.view.piece_count()}});
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
     for (const auto& c : cells) {
       nlohmann::json at = nlohmann::json::array();
       for (double r : c.median_ratio_at) at.push_back(num(r));
-      j["cells"].push_back({{"group", c.group}, {"knowledge", c.knowledge},
-                            {"planner", c.planner}, {"solves", c.solves},
-                            {"success", c.success}, {"median_first_time", num(c.median_first_time)},
+      j["cells"].push_back({{"group", c.group},
+                            {"knowledge", c.knowledge},
+                            {"planner", c.planner},
+                            {"solves", c.solves},
+                            {"success", c.success},
+                            {"median_first_time", num(c.median_first_time)},
                             {"median_ratio_at", at},
                             {"median_time_to_tolerance", num(c.median_time_to_tolerance)},
                             {"invalid", c.invalid}});

@@ -63,9 +63,9 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 int bench_mbm_command(const std::vector<std::string>& argv) {
   Args a("bench mbm", argv,
-         {"robot", "srdf", "problems", "planner", "param", "budget", "resolution", "padding", "motion-padding",
-          "fine-factor", "families", "limit", "seed", "repeats", "cloud-spacing", "cloud-points", "cloud-filter", "cloud-fill",
-          "json", "markdown"},
+         {"robot",         "srdf",           "problems",     "planner",    "param", "budget",  "resolution",
+          "padding",       "motion-padding", "fine-factor",  "families",   "limit", "seed",    "repeats",
+          "cloud-spacing", "cloud-points",   "cloud-filter", "cloud-fill", "json",  "markdown"},
          {"help", "quiet", "point-cloud", "fresh-planner"}, {"param"});
   if (a.has("help")) {
     std::cout << kMbmHelp;
@@ -92,7 +92,8 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   if (!(o.checker.motion_padding >= 0.0) || o.checker.motion_padding >= 1.0)
     throw Error("bench mbm: option '--motion-padding': must be in [0, 1) m");
   o.fine_factor = static_cast<int>(a.unsigned_integer("fine-factor", 8));
-  if (o.fine_factor < 1 || o.fine_factor > 1000) throw Error("bench mbm: option '--fine-factor': must be in [1, 1000]");
+  if (o.fine_factor < 1 || o.fine_factor > 1000)
+    throw Error("bench mbm: option '--fine-factor': must be in [1, 1000]");
   if (auto f = a.get("families")) o.families = split(*f);
   o.limit = static_cast<int>(a.unsigned_integer("limit", 0));
   o.seed = a.unsigned_integer("seed", 1);
@@ -134,28 +135,46 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
     nlohmann::json j;
     j["version"] = replan_version();
     j["simd_kernel"] = default_simd_kernel().name;
-    j["options"] = {{"robot", urdf}, {"srdf", srdf}, {"problems", o.problems_dir}, {"planner", o.planner},
-                    {"params", resolve_params(find_arm_planner(o.planner), o.params)},
-                    {"budget", o.budget}, {"resolution", o.checker.resolution},
-                    {"padding", o.checker.padding}, {"motion_padding", o.checker.motion_padding},
-                    {"motion_padding_taper", o.checker.motion_padding_taper},
-                    {"end_refinement", o.checker.end_refinement}, {"self_collision", o.checker.self_collision},
-                    {"fine_factor", o.fine_factor}, {"seed", o.seed}, {"repeats", o.repeats}, {"fresh_planner", o.fresh_planner}, {"families", o.families},
-                    {"limit", o.limit}, {"point_cloud", o.point_cloud},
-                    {"cloud_spacing", o.cloud.spacing}, {"cloud_points", o.cloud.points_per_object},
-                    {"cloud_filter", o.cloud.filter_spacing}, {"cloud_fill", o.cloud.fill_radius},
-                    {"simplifier", {{"smoothing_passes", o.simplifier.smoothing_passes},
-                                    {"cut_fraction", o.simplifier.cut_fraction}}}};
+    j["options"] = {
+        {"robot", urdf},
+        {"srdf", srdf},
+        {"problems", o.problems_dir},
+        {"planner", o.planner},
+        {"params", resolve_params(find_arm_planner(o.planner), o.params)},
+        {"budget", o.budget},
+        {"resolution", o.checker.resolution},
+        {"padding", o.checker.padding},
+        {"motion_padding", o.checker.motion_padding},
+        {"motion_padding_taper", o.checker.motion_padding_taper},
+        {"end_refinement", o.checker.end_refinement},
+        {"self_collision", o.checker.self_collision},
+        {"fine_factor", o.fine_factor},
+        {"seed", o.seed},
+        {"repeats", o.repeats},
+        {"fresh_planner", o.fresh_planner},
+        {"families", o.families},
+        {"limit", o.limit},
+        {"point_cloud", o.point_cloud},
+        {"cloud_spacing", o.cloud.spacing},
+        {"cloud_points", o.cloud.points_per_object},
+        {"cloud_filter", o.cloud.filter_spacing},
+        {"cloud_fill", o.cloud.fill_radius},
+        {"simplifier",
+         {{"smoothing_passes", o.simplifier.smoothing_passes}, {"cut_fraction", o.simplifier.cut_fraction}}}};
     for (const MbmRow& r : report.rows) {
-      nlohmann::json row = {{"family", r.family}, {"problems", r.problems},
-                            {"invalid_problems", r.invalid_problems}, {"solved", r.solved},
-                            {"median_time_us", num(r.median_time_us)}, {"p95_time_us", num(r.p95_time_us)},
+      nlohmann::json row = {{"family", r.family},
+                            {"problems", r.problems},
+                            {"invalid_problems", r.invalid_problems},
+                            {"solved", r.solved},
+                            {"median_time_us", num(r.median_time_us)},
+                            {"p95_time_us", num(r.p95_time_us)},
                             {"max_time_us", num(r.max_time_us)},
                             {"median_simplify_us", num(r.median_simplify_us)},
                             {"median_build_us", num(r.median_build_us)},
                             {"median_cost", num(r.median_cost)},
                             {"median_cost_simplified", num(r.median_cost_simplified)},
-                            {"fine_invalid", r.fine_invalid}, {"fine_invalid_raw", r.fine_invalid_raw}};
+                            {"fine_invalid", r.fine_invalid},
+                            {"fine_invalid_raw", r.fine_invalid_raw}};
       if (o.point_cloud) {
         row["true_collisions"] = r.true_collisions;
         row["median_padding"] = num(r.median_padding);
@@ -167,11 +186,18 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
       j["rows"].push_back(row);
     }
     for (const MbmProblemResult& p : report.problems)
-      j["problems"].push_back({{"family", p.family}, {"id", p.id}, {"valid", p.valid}, {"status", p.status},
-                               {"time_us", p.time_us}, {"simplify_us", p.simplify_us},
-                               {"build_us", p.build_us}, {"cost", p.cost},
-                               {"cost_simplified", p.cost_simplified}, {"iterations", p.iterations},
-                               {"fine_invalid", p.fine_invalid}, {"true_collision", p.true_collision}});
+      j["problems"].push_back({{"family", p.family},
+                               {"id", p.id},
+                               {"valid", p.valid},
+                               {"status", p.status},
+                               {"time_us", p.time_us},
+                               {"simplify_us", p.simplify_us},
+                               {"build_us", p.build_us},
+                               {"cost", p.cost},
+                               {"cost_simplified", p.cost_simplified},
+                               {"iterations", p.iterations},
+                               {"fine_invalid", p.fine_invalid},
+                               {"true_collision", p.true_collision}});
     write_file_atomically(*f, j.dump(2) + "\n");
   }
   return 0;

@@ -46,7 +46,8 @@ std::vector<VsOmplPair> parse_pairs(const std::string& text) {
   for (std::string item; std::getline(ss, item, ',');) {
     const auto slash = item.find('/');
     if (slash == std::string::npos || slash == 0 || slash + 1 == item.size())
-      throw Error("bench vs-ompl: option '--pairs': '" + item + "' is not REPLAN/OMPL (e.g. rrt-star/ompl:RRTstar)");
+      throw Error("bench vs-ompl: option '--pairs': '" + item +
+                  "' is not REPLAN/OMPL (e.g. rrt-star/ompl:RRTstar)");
     out.push_back({item.substr(0, slash), item.substr(slash + 1), ""});
   }
   if (out.empty()) throw Error("bench vs-ompl: option '--pairs': no pairs given");
@@ -56,10 +57,13 @@ std::vector<VsOmplPair> parse_pairs(const std::string& text) {
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json cell_json(const ConvergenceCell& c) {
-  return {{"planner", c.planner}, {"solves", c.solves}, {"success", c.success},
+  return {{"planner", c.planner},
+          {"solves", c.solves},
+          {"success", c.success},
           {"median_cost_over_optimum", num(c.median_ratio_at.back())},
           {"median_first_time", num(c.median_first_time)},
-          {"median_time_to_tolerance", num(c.median_time_to_tolerance)}, {"invalid", c.invalid}};
+          {"median_time_to_tolerance", num(c.median_time_to_tolerance)},
+          {"invalid", c.invalid}};
 }
 
 }  // namespace
@@ -72,8 +76,7 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
     std::cout << kHelp;
     return 0;
   }
-  if (!a.positional().empty())
-    throw Error("bench vs-ompl: unexpected argument '" + a.positional()[0] + "'");
+  if (!a.positional().empty()) throw Error("bench vs-ompl: unexpected argument '" + a.positional()[0] + "'");
   const std::vector<VsOmplPair> pairs =
       a.get("pairs") ? parse_pairs(*a.get("pairs")) : vs_ompl_default_pairs();
   ConvergenceOptions o;
@@ -83,8 +86,7 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
   o.budget = a.number("budget", 0.02);
   if (!(o.budget > 0.0) || o.budget > 3600)
     throw Error("bench vs-ompl: option '--budget': must be in (0, 3600]");
-  if (o.seeds < 1 || o.seeds > 100000)
-    throw Error("bench vs-ompl: option '--seeds': must be in [1, 100000]");
+  if (o.seeds < 1 || o.seeds > 100000) throw Error("bench vs-ompl: option '--seeds': must be in [1, 100000]");
   o.random_worlds = static_cast<int>(a.unsigned_integer("random-worlds", 5));
   if (o.random_worlds > 1000) throw Error("bench vs-ompl: option '--random-worlds': at most 1000");
   o.seed = a.unsigned_integer("seed", 1);
@@ -111,25 +113,33 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
   if (auto f = a.get("json")) {
     nlohmann::json j;
     j["version"] = replan_version();
-    j["options"] = {{"seeds", o.seeds}, {"budget", o.budget}, {"random_worlds", o.random_worlds},
-                    {"sensed_per_world", sensed}, {"seed", o.seed}, {"tolerance", o.tolerance},
+    j["options"] = {{"seeds", o.seeds},
+                    {"budget", o.budget},
+                    {"random_worlds", o.random_worlds},
+                    {"sensed_per_world", sensed},
+                    {"seed", o.seed},
+                    {"tolerance", o.tolerance},
                     {"per_world", a.has("per-world")}};
     for (const auto& q : queries)
-      j["queries"].push_back({{"world", q.world}, {"knowledge", q.knowledge},
-                              {"best_known", q.best_known}, {"pieces", q.view.piece_count()}});
+      j["queries"].push_back({{"world", q.world},
+                              {"knowledge", q.knowledge},
+                              {"best_known", q.best_known},
+                              {"pieces", q.view.piece_count()}});
     j["rows"] = nlohmann::json::array();
     for (const auto& r : rows) {
       const double ca = r.replan.median_ratio_at.back(), cb = r.ompl.median_ratio_at.back();
       j["rows"].push_back(
-          {{"group", r.group}, {"knowledge", r.knowledge}, {"note", r.pair.note},
-           {"replan", cell_json(r.replan)}, {"ompl", cell_json(r.ompl)},
-           {"ratio", {{"success", num(vs_ompl_ratio(r.replan.success, r.ompl.success))},
-                      {"median_cost_over_optimum", num(vs_ompl_ratio(ca, cb))},
-                      {"median_first_time",
-                       num(vs_ompl_ratio(r.replan.median_first_time, r.ompl.median_first_time))},
-                      {"median_time_to_tolerance",
-                       num(vs_ompl_ratio(r.replan.median_time_to_tolerance,
-                                         r.ompl.median_time_to_tolerance))}}}});
+          {{"group", r.group},
+           {"knowledge", r.knowledge},
+           {"note", r.pair.note},
+           {"replan", cell_json(r.replan)},
+           {"ompl", cell_json(r.ompl)},
+           {"ratio",
+            {{"success", num(vs_ompl_ratio(r.replan.success, r.ompl.success))},
+             {"median_cost_over_optimum", num(vs_ompl_ratio(ca, cb))},
+             {"median_first_time", num(vs_ompl_ratio(r.replan.median_first_time, r.ompl.median_first_time))},
+             {"median_time_to_tolerance",
+              num(vs_ompl_ratio(r.replan.median_time_to_tolerance, r.ompl.median_time_to_tolerance))}}}});
     }
     write_file_atomically(*f, j.dump(2) + "\n");
   }

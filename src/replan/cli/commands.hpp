@@ -9,9 +9,9 @@
 
 namespace replan::cli {
 
-int bench_command(const std::vector<std::string>& argv);  // bench_command.cpp
+int bench_command(const std::vector<std::string>& argv);          // bench_command.cpp
 int bench_vs_ompl_command(const std::vector<std::string>& argv);  // bench_vs_ompl_command.cpp
-int bench_mbm_command(const std::vector<std::string>& argv);  // bench_mbm_command.cpp
+int bench_mbm_command(const std::vector<std::string>& argv);      // bench_mbm_command.cpp
 // replan experiment run | report | merge | export | status (experiment_command.cpp).
 int experiment_command(const std::vector<std::string>& argv);
 // replan arm demo | scenarios | experiment | view (arm_command.cpp).

@@ -14,10 +14,10 @@
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/csv_export.hpp"
 #include "replan/experiments/database.hpp"
+#include "replan/experiments/optimal_cost.hpp"
 #include "replan/experiments/report.hpp"
 #include "replan/experiments/results.hpp"
 #include "replan/experiments/runner.hpp"
-#include "replan/experiments/optimal_cost.hpp"
 #include "replan/oracle/oracle.hpp"
 
 namespace replan::cli {
@@ -76,7 +76,8 @@ int run(const std::vector<std::string>& argv) {
   }
   if (o.jobs > 1 && !quiet)
     std::cerr << "experiment run: --jobs " << o.jobs
-              << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with every run)\n";
+              << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with "
+                 "every run)\n";
   // Suboptimality: with --oracle the visibility-graph oracle fills the optimal-cost columns
   // (experiments/optimal_cost.hpp). One Oracle per worker thread (thread-safe): it keeps the
   // obstacle unions of a run's earlier queries, which the next query's view mostly repeats.
@@ -92,16 +93,18 @@ int run(const std::vector<std::string>& argv) {
            return ex::OptimalCost{r.lower, r.upper};
          }});
   const ex::RunnerResult r = ex::run_experiment(config, db, o);
-  std::cout << config.name << ": " << r.ran << " runs done now, " << r.already_done
-            << " found finished, " << r.runs_in_shard << " in "
-            << (o.shard.count > 1 ? "shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)
-                                  : std::string("the experiment"))
+  std::cout << config.name << ": " << r.ran << " runs done now, " << r.already_done << " found finished, "
+            << r.runs_in_shard << " in "
+            << (o.shard.count > 1
+                    ? "shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)
+                    : std::string("the experiment"))
             << " (" << r.runs_total << " in all), " << r.seconds << " s -> " << db << "\n";
   return 0;
 }
 
 int report(const std::vector<std::string>& argv) {
-  Args a("experiment report", argv, {"out", "python", "figures-script", "formats"}, {"help", "no-figures", "quiet"});
+  Args a("experiment report", argv, {"out", "python", "figures-script", "formats"},
+         {"help", "no-figures", "quiet"});
   if (a.has("help")) {
     std::cout << kExperimentHelp;
     return 0;
@@ -133,8 +136,10 @@ int report(const std::vector<std::string>& argv) {
   for (std::size_t b = 0; b < results.budgets.size(); ++b)
     std::cout << "Planning budget " << ex::budget_text(results.budgets[b]) << "\n\n"
               << ex::table_markdown(results, static_cast<int>(b)) << "\n";
-  if (!out.figures_problem.empty()) std::cerr << "experiment report: warning: " << out.figures_problem << "\n";
-  std::cout << "report: " << out.report_md << " (" << out.files.size() << " files in " << req.out_dir << ")\n";
+  if (!out.figures_problem.empty())
+    std::cerr << "experiment report: warning: " << out.figures_problem << "\n";
+  std::cout << "report: " << out.report_md << " (" << out.files.size() << " files in " << req.out_dir
+            << ")\n";
   return 0;
 }
 
@@ -156,8 +161,8 @@ int merge(const std::vector<std::string>& argv) {
     std::int64_t skipped = 0;
     const std::int64_t n = target.merge_from(in, skipped);
     total += n;
-    std::cout << in << ": " << n << " runs merged" << (skipped ? ", " + std::to_string(skipped) + " already present" : "")
-              << "\n";
+    std::cout << in << ": " << n << " runs merged"
+              << (skipped ? ", " + std::to_string(skipped) + " already present" : "") << "\n";
   }
   std::cout << out << ": " << target.finished_run_ids().size() << " runs (" << total << " added)\n";
   return 0;

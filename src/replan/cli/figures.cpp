@@ -50,13 +50,14 @@ experiments::FigureDrawer figure_drawer(const std::string& python, const std::st
       std::string looked;
       for (const fs::path& p : default_locations())
         looked += (looked.empty() ? "" : ", ") + p.lexically_normal().string();
-      return "the figure script figures.py was not found (" + (script.empty() ? "looked in " + looked : script) +
-             "; give --figures-script FILE)";
+      return "the figure script figures.py was not found (" +
+             (script.empty() ? "looked in " + looked : script) + "; give --figures-script FILE)";
     }
     std::string list;
     for (const auto& f : formats) list += (list.empty() ? "" : ",") + f;
-    const std::string cmd = shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(figures_json) + " " +
-                            shell_quote(figure_dir) + " --formats " + shell_quote(list) + " 2>&1";
+    const std::string cmd = shell_quote(python) + " " + shell_quote(script) + " " +
+                            shell_quote(figures_json) + " " + shell_quote(figure_dir) + " --formats " +
+                            shell_quote(list) + " 2>&1";
     const fs::path log_path = fs::path(figure_dir) / "figures.log";
     std::ofstream log(log_path);
     FILE* pipe = ::popen(cmd.c_str(), "r");
@@ -88,7 +89,8 @@ experiments::FigureDrawer figure_drawer(const std::string& python, const std::st
     if (status == 0) return "";
     // The last line of the script's output says what went wrong.
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return "'" + python + " " + script + "' failed (exit " + std::to_string(code) + "; see figures/figures.log): " + last;
+    return "'" + python + " " + script + "' failed (exit " + std::to_string(code) +
+           "; see figures/figures.log): " + last;
   };
 }
 

@@ -97,13 +97,11 @@ std::string format_summary(const RunSetConfig& c, const Summary& s) {
   };
   std::ostringstream o;
   o << c.world.name << (c.world.seed ? " #" + std::to_string(c.world.seed) : "") << " | "
-    << find_planner(c.planner).display_name << " | budget " << num(c.options.budget, " s")
-    << " | " << s.runs << " runs | success " << num(100.0 * s.success_rate, "%")
-    << " | median path length " << num(s.median_path_length, "")
-    << " | median solution time " << num(s.median_solution_time, " s")
-    << " | median queries " << num(s.median_queries, "")
-    << " | median query time " << num(s.median_query_time * 1e6, " us")
-    << " | max overrun " << num(s.max_overrun * 1e6, " us");
+    << find_planner(c.planner).display_name << " | budget " << num(c.options.budget, " s") << " | " << s.runs
+    << " runs | success " << num(100.0 * s.success_rate, "%") << " | median path length "
+    << num(s.median_path_length, "") << " | median solution time " << num(s.median_solution_time, " s")
+    << " | median queries " << num(s.median_queries, "") << " | median query time "
+    << num(s.median_query_time * 1e6, " us") << " | max overrun " << num(s.max_overrun * 1e6, " us");
   return o.str();
 }
 
@@ -118,11 +116,12 @@ std::string plot_title(const nlohmann::json& config) {
 
 int run_command(const std::vector<std::string>& argv) {
   Args a("run", argv,
-         {"world", "world-seed", "planner", "param", "budget", "runs", "seed", "max-queries",
-          "sensor-range", "tau", "robot-speed", "trace", "summary", "svg"},
+         {"world", "world-seed", "planner", "param", "budget", "runs", "seed", "max-queries", "sensor-range",
+          "tau", "robot-speed", "trace", "summary", "svg"},
          {"help", "quiet"}, {"param"});
   if (a.has("help")) {
-    std::cout << kRunHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
+    std::cout << kRunHelp << "worlds:\n"
+              << worlds_help() << "\nplanners and parameters:\n"
               << planners_help(planner_catalog());
     return 0;
   }
@@ -177,8 +176,10 @@ int world_command(const std::vector<std::string>& argv) {
     Args a("world export", rest, {"world", "world-seed", "out"});
     const World w = load_world(a.require("world"), a.unsigned_integer("world-seed", 1));
     const std::string text = world_to_toml(w);
-    if (auto out = a.get("out")) write_file_atomically(*out, text);
-    else std::cout << text;
+    if (auto out = a.get("out"))
+      write_file_atomically(*out, text);
+    else
+      std::cout << text;
     return 0;
   }
   if (argv[0] == "check") {
@@ -208,7 +209,8 @@ int plot_command(const std::vector<std::string>& argv) {
 
 int main_impl(const std::vector<std::string>& argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
-    std::cout << kMainHelp << "worlds:\n" << worlds_help() << "\nplanners and parameters:\n"
+    std::cout << kMainHelp << "worlds:\n"
+              << worlds_help() << "\nplanners and parameters:\n"
               << planners_help(planner_catalog());
     return argv.empty() ? 2 : 0;
   }

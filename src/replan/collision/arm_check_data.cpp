@@ -17,8 +17,8 @@ double checked_padding(double padding, const char* name) {
 
 const RobotModel& checked_dof(const RobotModel& model, int dof) {
   if (model.dof() != dof)
-    throw Error("robot '" + model.name + "' has " + std::to_string(model.dof()) + " movable joints, the checker " +
-                std::to_string(dof));
+    throw Error("robot '" + model.name + "' has " + std::to_string(model.dof()) +
+                " movable joints, the checker " + std::to_string(dof));
   return model;
 }
 
@@ -44,8 +44,9 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
 }
 
 void ArmCheckData::set_scene(const Scene& scene) {
-  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
-                             robot.max_radius + params.padding + params.motion_padding + params.cloud_padding);
+  env =
+      CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
+                           robot.max_radius + params.padding + params.motion_padding + params.cloud_padding);
 }
 
 }  // namespace replan

@@ -11,8 +11,8 @@
 namespace replan {
 
 struct ArmCheckerParams {
-  double resolution = 32.0;      // motion checks per unit of configuration-space distance
-  bool self_collision = true;    // check the robot's self-collision pairs
+  double resolution = 32.0;    // motion checks per unit of configuration-space distance
+  bool self_collision = true;  // check the robot's self-collision pairs
   // Metres added to every robot sphere (and link bound, and the CAPT radius range) when it is
   // checked against obstacles (never for self collision), at every state and rake point:
   // what point-cloud planning needs to cover the gaps between the cloud's points.

@@ -69,7 +69,9 @@ class ArmChecker {
 
   // Collision-free flags of n configurations (row-major, D joint values each; limits not
   // checked), checked a SIMD block at a time.
-  void states_free(const double* q, std::size_t n, bool* free) const { kernel_->states_free(data_, q, n, free); }
+  void states_free(const double* q, std::size_t n, bool* free) const {
+    kernel_->states_free(data_, q, n, free);
+  }
 
   // What a full motion check costs, in rake points (EIT*'s effort heuristic).
   double motion_effort(const Vec<D>& a, const Vec<D>& b) const {

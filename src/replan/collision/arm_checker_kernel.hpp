@@ -71,7 +71,8 @@ class ArmCheckerKernel {
       for (int lane = 0; lane < W; ++lane)
         if ((h >> lane) & 1u) {
           const float k = u[lane];
-          if (k > static_cast<float>(d_.zone_steps) && k < seg.n - static_cast<float>(d_.zone_steps)) return false;
+          if (k > static_cast<float>(d_.zone_steps) && k < seg.n - static_cast<float>(d_.zone_steps))
+            return false;
         }
       // The same points with 2's tapered padding: a hit now fails 2 as well (the common case
       // of a motion running into an obstacle near its far end costs one block, not a rerun).
@@ -89,7 +90,8 @@ class ArmCheckerKernel {
     const int spare = per_lane * W - (n + 1);
     auto refine_u = [&](int r) {
       const int q = r < per_end ? r : r - per_end;
-      const float off = static_cast<float>(q / (e - 1)) + static_cast<float>(q % (e - 1) + 1) / static_cast<float>(e);
+      const float off =
+          static_cast<float>(q / (e - 1)) + static_cast<float>(q % (e - 1) + 1) / static_cast<float>(e);
       return r < per_end ? std::min(off, seg.n) : std::max(seg.n - off, 0.0f);
     };
     for (int s = 0; s < per_lane; ++s) {
@@ -118,11 +120,11 @@ class ArmCheckerKernel {
   bool motion_free_at(const Vec<D>& a, const Vec<D>& b, int k) const {
     const float inv = 1.0f / static_cast<float>(k + 1);
     for (int first = 1; first <= k; first += W) {
-      const F i = simd::min<W>(simd::iota<W>() + static_cast<float>(first), simd::broadcast<W>(static_cast<float>(k)));
+      const F i = simd::min<W>(simd::iota<W>() + static_cast<float>(first),
+                               simd::broadcast<W>(static_cast<float>(k)));
       const F t = i * inv;
       Block blk;
-      for (int j = 0; j < D; ++j)
-        blk.q[j] = static_cast<float>(a[j]) + t * static_cast<float>(b[j] - a[j]);
+      for (int j = 0; j < D; ++j) blk.q[j] = static_cast<float>(a[j]) + t * static_cast<float>(b[j] - a[j]);
       if (check<true>(blk, simd::broadcast<W>(d_.motion_pad)) != 0) return false;
     }
     return true;
@@ -131,7 +133,9 @@ class ArmCheckerKernel {
   // Block level: does any lane collide (joint limits not checked)?
   bool block_collides(const Block& q) const { return check<true>(q, simd::broadcast<W>(d_.pad)) != 0; }
   // Block level: one bit per colliding lane.
-  std::uint32_t block_collision_mask(const Block& q) const { return check<false>(q, simd::broadcast<W>(d_.pad)); }
+  std::uint32_t block_collision_mask(const Block& q) const {
+    return check<false>(q, simd::broadcast<W>(d_.pad));
+  }
 
   static void set_lane(Block& b, int lane, const Vec<D>& q) {
     for (int j = 0; j < D; ++j) b.q[j][lane] = static_cast<float>(q[j]);
@@ -218,7 +222,8 @@ class ArmCheckerKernel {
           const float r = d_.robot.spheres[static_cast<std::size_t>(i)].r;
           for (int lane = 0; lane < W; ++lane) {
             if (hit & (1u << lane)) continue;
-            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r + pad[lane] + d_.cloud_pad)) {
+            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane],
+                                 r + pad[lane] + d_.cloud_pad)) {
               if constexpr (kAny) return 1u << lane;
               hit |= 1u << lane;
             }

@@ -24,7 +24,8 @@
 #if REPLAN_KERNEL_LEVEL == 3
 #pragma GCC target("sse3,ssse3,sse4.1,sse4.2,popcnt,avx,avx2,bmi,bmi2,f16c,fma,lzcnt,movbe,xsave")
 #elif REPLAN_KERNEL_LEVEL == 4
-#pragma GCC target("sse3,ssse3,sse4.1,sse4.2,popcnt,avx,avx2,bmi,bmi2,f16c,fma,lzcnt,movbe,xsave,avx512f,avx512bw,avx512cd,avx512dq,avx512vl")
+#pragma GCC target( \
+    "sse3,ssse3,sse4.1,sse4.2,popcnt,avx,avx2,bmi,bmi2,f16c,fma,lzcnt,movbe,xsave,avx512f,avx512bw,avx512cd,avx512dq,avx512vl")
 #elif REPLAN_KERNEL_LEVEL != 1
 #error "REPLAN_KERNEL_LEVEL must be 1, 3 or 4"
 #endif
@@ -56,7 +57,8 @@ void states_free(const ArmCheckData& d, const double* q, std::size_t n, bool* fr
   for (std::size_t first = 0; first < n; first += W) {
     typename ArmCheckerKernel<D, W>::Block b;
     for (int lane = 0; lane < W; ++lane) {
-      const std::size_t i = first + static_cast<std::size_t>(lane) < n ? first + static_cast<std::size_t>(lane) : n - 1;
+      const std::size_t i =
+          first + static_cast<std::size_t>(lane) < n ? first + static_cast<std::size_t>(lane) : n - 1;
       for (int j = 0; j < D; ++j) b.q[j][lane] = static_cast<float>(q[i * D + static_cast<std::size_t>(j)]);
     }
     const std::uint32_t hit = kernel.block_collision_mask(b);
@@ -66,7 +68,8 @@ void states_free(const ArmCheckData& d, const double* q, std::size_t n, bool* fr
 }
 
 template <int D>
-constexpr detail::ArmKernelTable<D> kTable{&state_free<D>, &motion_free<D>, &motion_free_at<D>, &states_free<D>};
+constexpr detail::ArmKernelTable<D> kTable{&state_free<D>, &motion_free<D>, &motion_free_at<D>,
+                                           &states_free<D>};
 
 }  // namespace
 REPLAN_SIMD_NAMESPACE_END

@@ -16,8 +16,8 @@ using P3 = std::array<float, 3>;
 
 struct Builder {
   const std::vector<P3>& pts;
-  double reach;        // r_max + point radius (+ a float guard)
-  double cover;        // r_min + point radius
+  double reach;                   // r_max + point radius (+ a float guard)
+  double cover;                   // r_min + point radius
   double clip_lo[3], clip_hi[3];  // outside this box no query can touch any point
   int depth;
   std::vector<float>& splits;
@@ -79,7 +79,8 @@ struct Builder {
   }
 
   // own: this node's tree points (padded index list); the node's candidates are scratch[level].
-  void build(std::uint32_t node, int level, std::uint32_t* own, std::size_t count, double lo[3], double hi[3]) {
+  void build(std::uint32_t node, int level, std::uint32_t* own, std::size_t count, double lo[3],
+             double hi[3]) {
     const std::vector<std::uint32_t>& cand = scratch[static_cast<std::size_t>(level)];
     if (level == depth) {
       leaf(cand, lo, hi);
@@ -115,7 +116,10 @@ struct Builder {
 }  // namespace
 
 Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double point_radius, int leaf_points)
-    : point_count_(points.size()), r_min_(r_min), r_max_(r_max), point_radius_(static_cast<float>(point_radius)) {
+    : point_count_(points.size()),
+      r_min_(r_min),
+      r_max_(r_max),
+      point_radius_(static_cast<float>(point_radius)) {
   if (!(r_min >= 0.0 && r_min <= r_max) || !(point_radius >= 0.0))
     throw Error("CAPT: need 0 <= r_min <= r_max and point_radius >= 0");
   if (leaf_points < 1) throw Error("CAPT: leaf_points must be at least 1");
@@ -159,7 +163,8 @@ Capt::Capt(const std::vector<Vec3>& points, double r_min, double r_max, double p
   std::vector<std::uint32_t>& all = b.scratch[0];
   for (std::uint32_t i = 0; i < pts.size(); ++i) all.push_back(i);
   std::vector<std::uint32_t> own(leaves_ * per_leaf);
-  for (std::size_t i = 0; i < own.size(); ++i) own[i] = static_cast<std::uint32_t>(std::min(i, pts.size() - 1));
+  for (std::size_t i = 0; i < own.size(); ++i)
+    own[i] = static_cast<std::uint32_t>(std::min(i, pts.size() - 1));
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
     lo[d] = -std::numeric_limits<double>::infinity();

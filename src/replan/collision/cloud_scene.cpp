@@ -23,14 +23,18 @@ double volume(const CapsuleObstacle& c) {
 
 bool sizes_ok(const BoxObstacle& b) {
   for (int d = 0; d < 3; ++d)
-    if (!(b.half_extents[d] >= 0.0 && std::isfinite(b.half_extents[d]) && std::isfinite(b.centre[d]))) return false;
+    if (!(b.half_extents[d] >= 0.0 && std::isfinite(b.half_extents[d]) && std::isfinite(b.centre[d])))
+      return false;
   return true;
 }
 bool sizes_ok(const CylinderObstacle& c) {
-  return c.radius >= 0.0 && c.half_height >= 0.0 && std::isfinite(c.radius + c.half_height + norm(c.centre) + norm(c.axis));
+  return c.radius >= 0.0 && c.half_height >= 0.0 &&
+         std::isfinite(c.radius + c.half_height + norm(c.centre) + norm(c.axis));
 }
 bool sizes_ok(const SphereObstacle& s) { return s.radius >= 0.0 && std::isfinite(s.radius + norm(s.centre)); }
-bool sizes_ok(const CapsuleObstacle& c) { return c.radius >= 0.0 && std::isfinite(c.radius + norm(c.a) + norm(c.b)); }
+bool sizes_ok(const CapsuleObstacle& c) {
+  return c.radius >= 0.0 && std::isfinite(c.radius + norm(c.a) + norm(c.b));
+}
 
 void check_param(double v, bool positive, const char* name) {
   if (std::isfinite(v) && (positive ? v > 0.0 : v >= 0.0)) return;
@@ -65,8 +69,9 @@ struct Builder {
 
   template <class O>
   double estimate(const O& o, const char* kind, std::size_t index) const {
-    if (!sizes_ok(o)) throw Error("cloud scene: " + std::string(kind) + " " + std::to_string(index) +
-                                  " has a negative or non-finite size or position");
+    if (!sizes_ok(o))
+      throw Error("cloud scene: " + std::string(kind) + " " + std::to_string(index) +
+                  " has a negative or non-finite size or position");
     return estimate(o);
   }
 
@@ -97,8 +102,10 @@ struct Builder {
 }  // namespace
 
 CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) {
-  if (params.points_per_object > 0) check_param(params.points_per_object, true, "points_per_object");
-  else check_param(params.spacing, true, "spacing");
+  if (params.points_per_object > 0)
+    check_param(params.points_per_object, true, "points_per_object");
+  else
+    check_param(params.spacing, true, "spacing");
   check_param(params.points_per_object, false, "points_per_object");
   check_param(params.filter_spacing, false, "filter_spacing");
   check_param(params.fill_radius, false, "fill_radius");
@@ -114,8 +121,10 @@ CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) 
   double estimate = 0;  // also checks every primitive's sizes
   for (std::size_t i = 0; i < balls.size(); ++i)
     estimate += b.estimate(balls[i], i < truth.spheres.size() ? "sphere" : "point", i);
-  for (std::size_t i = 0; i < truth.capsules.size(); ++i) estimate += b.estimate(truth.capsules[i], "capsule", i);
-  for (std::size_t i = 0; i < truth.cylinders.size(); ++i) estimate += b.estimate(truth.cylinders[i], "cylinder", i);
+  for (std::size_t i = 0; i < truth.capsules.size(); ++i)
+    estimate += b.estimate(truth.capsules[i], "capsule", i);
+  for (std::size_t i = 0; i < truth.cylinders.size(); ++i)
+    estimate += b.estimate(truth.cylinders[i], "cylinder", i);
   for (std::size_t i = 0; i < truth.boxes.size(); ++i) estimate += b.estimate(truth.boxes[i], "box", i);
   if (!(estimate <= kMaxCloudPoints)) {  // also NaN
     std::ostringstream s;

@@ -10,8 +10,8 @@
 //   every sphere with r >= fill_radius that touches the SOLID (also wholly inside it).
 //
 // Without the fill, a sphere wholly inside a solid, deeper than r below every face, is not
-// seen (nor would a depth camera see it); see docs/arm-collision-checking.md, "Point-cloud scenes", for what a planner
-// needs then.
+// seen (nor would a depth camera see it); see docs/arm-collision-checking.md, "Point-cloud scenes", for what
+// a planner needs then.
 #include <cstddef>
 
 #include "replan/collision/primitives.hpp"
@@ -19,23 +19,23 @@
 namespace replan {
 
 struct CloudSceneParams {
-  double spacing = 0.02;          // surface point spacing, m (points at most this far apart)
-  double points_per_object = 0;   // if > 0, overrides spacing per primitive: sqrt(area / this)
-  double filter_spacing = 0.0;    // 0 = keep; else filter_point_cloud's min_spacing
-  double fill_radius = 0.0;       // > 0: also fill each solid's inside (points inside it, spaced
-                                  // so that spheres of radius >= this wholly inside are seen
-                                  // without more padding); 0 = surfaces only
+  double spacing = 0.02;         // surface point spacing, m (points at most this far apart)
+  double points_per_object = 0;  // if > 0, overrides spacing per primitive: sqrt(area / this)
+  double filter_spacing = 0.0;   // 0 = keep; else filter_point_cloud's min_spacing
+  double fill_radius = 0.0;      // > 0: also fill each solid's inside (points inside it, spaced
+                                 // so that spheres of radius >= this wholly inside are seen
+                                 // without more padding); 0 = surfaces only
 };
 
 struct CloudScene {
-  Scene scene;                     // no primitives, only the filtered cloud (point_radius 0)
-  double padding = 0.0;            // m to add to every robot sphere
+  Scene scene;           // no primitives, only the filtered cloud (point_radius 0)
+  double padding = 0.0;  // m to add to every robot sphere
   std::size_t raw_points = 0, kept_points = 0;
   double sample_seconds = 0.0, filter_seconds = 0.0;
   // Additions: the parts of padding = covering_radius + filter_spacing + rounding margin.
-  double covering_radius = 0.0;    // worst covering radius over primitives, before the filter
-  double rounding_margin = 0.0;    // float storage of the points in CAPT (and double rounding)
-  std::size_t interior_points = 0;  // raw points that fill_radius added
+  double covering_radius = 0.0;                 // worst covering radius over primitives, before the filter
+  double rounding_margin = 0.0;                 // float storage of the points in CAPT (and double rounding)
+  std::size_t interior_points = 0;              // raw points that fill_radius added
   double min_spacing = 0.0, max_spacing = 0.0;  // surface spacing used, over primitives
 };
 

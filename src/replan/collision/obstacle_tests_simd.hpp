@@ -9,14 +9,16 @@ REPLAN_SIMD_NAMESPACE_BEGIN
 
 // Which lanes' spheres may touch the obstacle (its bounding sphere test).
 template <int W>
-inline simd::M<W> sphere_near(const PackedObstacle& o, simd::F<W> x, simd::F<W> y, simd::F<W> z, simd::F<W> r) {
+inline simd::M<W> sphere_near(const PackedObstacle& o, simd::F<W> x, simd::F<W> y, simd::F<W> z,
+                              simd::F<W> r) {
   const simd::F<W> vx = x - o.bound[0], vy = y - o.bound[1], vz = z - o.bound[2], rr = r + o.bound[3];
   return vx * vx + vy * vy + vz * vz <= rr * rr;
 }
 
 // Which lanes' spheres (centre x, y, z, radius r) touch or overlap the obstacle.
 template <int W>
-inline simd::M<W> sphere_hits(const PackedObstacle& o, simd::F<W> x, simd::F<W> y, simd::F<W> z, simd::F<W> r) {
+inline simd::M<W> sphere_hits(const PackedObstacle& o, simd::F<W> x, simd::F<W> y, simd::F<W> z,
+                              simd::F<W> r) {
   using F = simd::F<W>;
   const F vx = x - o.c[0], vy = y - o.c[1], vz = z - o.c[2];
   switch (o.kind) {
@@ -25,7 +27,8 @@ inline simd::M<W> sphere_hits(const PackedObstacle& o, simd::F<W> x, simd::F<W> 
       return vx * vx + vy * vy + vz * vz <= rr * rr;
     }
     case ObstacleKind::capsule: {
-      const F t = simd::min<W>(simd::max<W>((vx * o.u[0] + vy * o.u[1] + vz * o.u[2]) * o.e[1], F{}), F{} + 1.0f);
+      const F t =
+          simd::min<W>(simd::max<W>((vx * o.u[0] + vy * o.u[1] + vz * o.u[2]) * o.e[1], F{}), F{} + 1.0f);
       const F dx = vx - t * o.u[0], dy = vy - t * o.u[1], dz = vz - t * o.u[2];
       const F rr = r + o.e[0];
       return dx * dx + dy * dy + dz * dz <= rr * rr;

@@ -42,7 +42,8 @@ std::vector<Vec3> filter_point_cloud(const std::vector<Vec3>& points, const Poin
       continue;
     }
     std::array<std::int64_t, 3> c;
-    for (int d = 0; d < 3; ++d) c[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::floor(p[d] / s));
+    for (int d = 0; d < 3; ++d)
+      c[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::floor(p[d] / s));
     bool close = false;
     for (int dx = -1; dx <= 1 && !close; ++dx)
       for (int dy = -1; dy <= 1 && !close; ++dy)
@@ -87,7 +88,8 @@ std::vector<Vec3> sample_scene_surface(const Scene& scene, double spacing, Rng& 
     const std::size_t side = count_for(2 * M_PI * c.radius * 2 * c.half_height, spacing);
     for (std::size_t i = 0; i < side; ++i) {
       const double phi = rng.uniform(0.0, 2 * M_PI);
-      const Vec3 l{{c.radius * std::cos(phi), c.radius * std::sin(phi), rng.uniform(-c.half_height, c.half_height)}};
+      const Vec3 l{
+          {c.radius * std::cos(phi), c.radius * std::sin(phi), rng.uniform(-c.half_height, c.half_height)}};
       out.push_back(frame * l + c.centre);
     }
     const std::size_t cap = count_for(M_PI * c.radius * c.radius, spacing);
@@ -106,7 +108,8 @@ std::vector<Vec3> sample_scene_surface(const Scene& scene, double spacing, Rng& 
     const std::size_t side = count_for(2 * M_PI * c.radius * len, spacing);
     for (std::size_t i = 0; i < side; ++i) {
       const double phi = rng.uniform(0.0, 2 * M_PI);
-      out.push_back(frame * Vec3{{c.radius * std::cos(phi), c.radius * std::sin(phi), rng.uniform(0.0, len)}} + c.a);
+      out.push_back(
+          frame * Vec3{{c.radius * std::cos(phi), c.radius * std::sin(phi), rng.uniform(0.0, len)}} + c.a);
     }
     const std::size_t caps = count_for(4 * M_PI * c.radius * c.radius, spacing);
     for (std::size_t i = 0; i < caps; ++i) {

@@ -83,7 +83,9 @@ struct Scene {
   std::vector<Vec3> points;
   double point_radius = 0.0;
 
-  std::size_t primitive_count() const { return spheres.size() + capsules.size() + cylinders.size() + boxes.size(); }
+  std::size_t primitive_count() const {
+    return spheres.size() + capsules.size() + cylinders.size() + boxes.size();
+  }
 };
 
 // Exact: does a sphere collide with anything in the scene (brute force over every primitive

@@ -15,7 +15,8 @@ namespace {
 
 using Ctx = YamlSource;
 
-std::vector<double> numbers(const Ctx& ctx, const YAML::Node& n, const std::string& field, std::size_t count) {
+std::vector<double> numbers(const Ctx& ctx, const YAML::Node& n, const std::string& field,
+                            std::size_t count) {
   if (!n || !n.IsSequence()) ctx.fail(field, "expected a list of " + std::to_string(count) + " numbers");
   if (n.size() != count)
     ctx.fail(field, "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
@@ -59,8 +60,10 @@ Scene parse_moveit_scene(const std::string& yaml, const std::string& source) {
     std::string field = "world.collision_objects[" + std::to_string(i) + "]";
     if (!obj.IsMap()) ctx.fail(field, "expected a map");
     if (obj["id"]) field += " (id '" + obj["id"].as<std::string>("?") + "')";
-    if (obj["meshes"] && obj["meshes"].size() > 0) ctx.fail(field + ".meshes", "mesh objects are not supported");
-    if (obj["planes"] && obj["planes"].size() > 0) ctx.fail(field + ".planes", "plane objects are not supported");
+    if (obj["meshes"] && obj["meshes"].size() > 0)
+      ctx.fail(field + ".meshes", "mesh objects are not supported");
+    if (obj["planes"] && obj["planes"].size() > 0)
+      ctx.fail(field + ".planes", "plane objects are not supported");
     RigidTransform object_pose;
     if (obj["pose"]) object_pose = pose(ctx, obj["pose"], field + ".pose");
     const YAML::Node prims = obj["primitives"];
@@ -68,13 +71,15 @@ Scene parse_moveit_scene(const std::string& yaml, const std::string& source) {
     if (!prims) continue;
     if (!prims.IsSequence()) ctx.fail(field + ".primitives", "expected a list");
     if (!poses || !poses.IsSequence() || poses.size() != prims.size())
-      ctx.fail(field + ".primitive_poses", "expected one pose per primitive (" + std::to_string(prims.size()) + ")");
+      ctx.fail(field + ".primitive_poses",
+               "expected one pose per primitive (" + std::to_string(prims.size()) + ")");
     for (std::size_t k = 0; k < prims.size(); ++k) {
       const std::string pf = field + ".primitives[" + std::to_string(k) + "]";
       const YAML::Node prim = prims[k];
       if (!prim.IsMap() || !prim["type"]) ctx.fail(pf + ".type", "missing");
       const std::string type = prim["type"].as<std::string>("");
-      const RigidTransform t = object_pose * pose(ctx, poses[k], field + ".primitive_poses[" + std::to_string(k) + "]");
+      const RigidTransform t =
+          object_pose * pose(ctx, poses[k], field + ".primitive_poses[" + std::to_string(k) + "]");
       const std::string df = pf + ".dimensions";
       auto positive = [&](const std::vector<double>& d) {
         for (double v : d)

@@ -22,8 +22,9 @@ struct Entry {
 bool cpu_v3() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c") && __builtin_cpu_supports("movbe") &&
-         __builtin_cpu_supports("popcnt") && __builtin_cpu_supports("sse4.2");
+         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c") &&
+         __builtin_cpu_supports("movbe") && __builtin_cpu_supports("popcnt") &&
+         __builtin_cpu_supports("sse4.2");
 }
 bool cpu_v4() {
   return cpu_v3() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
@@ -87,16 +88,16 @@ std::string simd_kernel_summary() {
 #else
   const char* kind = "built for one CPU";
 #endif
-  return std::string("simd kernel: ") + k.name + " (" + std::to_string(k.lanes) + " lanes; compiled: " +
-         names(compiled_simd_kernels()) + "; " + kind + ")";
+  return std::string("simd kernel: ") + k.name + " (" + std::to_string(k.lanes) +
+         " lanes; compiled: " + names(compiled_simd_kernels()) + "; " + kind + ")";
 }
 
 namespace detail {
 
 const ArmKernelSet& arm_kernel_set(std::string_view name) {
   if (const ArmKernelSet* s = find_available(name)) return *s;
-  throw Error("no SIMD kernel '" + std::string(name) + "' on this CPU (available: " +
-              names(available_simd_kernels()) + ")");
+  throw Error("no SIMD kernel '" + std::string(name) +
+              "' on this CPU (available: " + names(available_simd_kernels()) + ")");
 }
 
 const ArmKernelSet& default_arm_kernel_set() {

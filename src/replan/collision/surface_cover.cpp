@@ -156,7 +156,8 @@ double cover_core(const BoxObstacle& b, double depth, double spacing, std::vecto
   for (int i = 0; i <= n[0]; ++i)
     for (int j = 0; j <= n[1]; ++j)
       for (int k = 0; k <= n[2]; ++k)
-        out.push_back(b.rotation * Vec3{{lattice(h[0], i, n[0]), lattice(h[1], j, n[1]), lattice(h[2], k, n[2])}} +
+        out.push_back(b.rotation *
+                          Vec3{{lattice(h[0], i, n[0]), lattice(h[1], j, n[1]), lattice(h[2], k, n[2])}} +
                       b.centre);
   return 0.5 * std::sqrt(sum2);
 }
@@ -182,7 +183,8 @@ double cover_core(const SphereObstacle& s, double depth, double spacing, std::ve
   double worst = dt / 2;
   // Shell i answers for radii within dt/2 of its own: the radial step, then the shell's cover.
   for (int i = 1; i <= n; ++i)
-    worst = std::max(worst, dt / 2 + zone(Mat3{}, s.centre, i == n ? r : r * i / n, kPi, 1.0, false, spacing, out));
+    worst = std::max(worst,
+                     dt / 2 + zone(Mat3{}, s.centre, i == n ? r : r * i / n, kPi, 1.0, false, spacing, out));
   return worst;
 }
 
@@ -194,11 +196,13 @@ double cover_core(const CapsuleObstacle& c, double depth, double spacing, std::v
   const Mat3 frame = rotation_with_z_axis(len > 0 ? ab * (1.0 / len) : Vec3{{0, 0, 1}});
   const int n = intervals(len, spacing);
   double disk_worst = 0.0;
-  for (int j = 0; j <= n; ++j) disk_worst = disk(frame, c.a, r, n == 0 ? 0.0 : len * j / n, true, spacing, out);
+  for (int j = 0; j <= n; ++j)
+    disk_worst = disk(frame, c.a, r, n == 0 ? 0.0 : len * j / n, true, spacing, out);
   const double dz = n == 0 ? 0.0 : len / n;
   double worst = std::sqrt(dz * dz / 4 + disk_worst * disk_worst);
   // Core points nearest an end of the segment lie in that end's ball.
-  for (const Vec3& end : {c.a, c.b}) worst = std::max(worst, cover_core(SphereObstacle{end, r}, 0.0, spacing, out));
+  for (const Vec3& end : {c.a, c.b})
+    worst = std::max(worst, cover_core(SphereObstacle{end, r}, 0.0, spacing, out));
   return worst;
 }
 

@@ -19,8 +19,8 @@ class Deadline {
     // Beyond ~30 years the conversion to clock ticks would overflow: treat as no deadline.
     if (!(seconds < 1e9)) return never();
     Deadline d;
-    d.end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(seconds));
+    d.end_ =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     return d;
   }
   // A deadline that never expires (iteration-bounded or exhaustive use).

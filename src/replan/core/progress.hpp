@@ -35,8 +35,10 @@ inline std::string clock_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
   const long s = std::lround(seconds);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
   return buf;
 }
 
@@ -69,9 +71,9 @@ inline void Progress::update(std::int64_t done, bool final) {
   if (!final && done % step != 0 && t - last_ < 30.0) return;
   if (final && done % step == 0) return;  // already printed
   last_ = t;
-  std::snprintf(buf, sizeof buf, "  %lld/%lld %s (%.0f%%), elapsed %s, ETA %s\n", static_cast<long long>(done),
-                static_cast<long long>(total_), unit_.c_str(), 100.0 * frac, detail::clock_text(t).c_str(),
-                detail::clock_text(eta).c_str());
+  std::snprintf(buf, sizeof buf, "  %lld/%lld %s (%.0f%%), elapsed %s, ETA %s\n",
+                static_cast<long long>(done), static_cast<long long>(total_), unit_.c_str(), 100.0 * frac,
+                detail::clock_text(t).c_str(), detail::clock_text(eta).c_str());
   *out_ << buf << std::flush;
 }
 

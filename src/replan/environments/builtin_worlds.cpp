@@ -40,8 +40,8 @@ World random_rectangles(std::uint64_t seed, const RandomRectanglesParams& p) {
       return w;
     }
   }
-  throw Error("random-rectangles: no valid world after " + std::to_string(p.max_draws) +
-              " draws for seed " + std::to_string(seed));
+  throw Error("random-rectangles: no valid world after " + std::to_string(p.max_draws) + " draws for seed " +
+              std::to_string(seed));
 }
 
 World wall_gap(const WallGapParams& p) {

@@ -10,13 +10,13 @@
 namespace replan {
 
 struct RandomRectanglesParams {
-  int count = 20;              // rectangles per world
-  double min_side = 0.1;       // side lengths uniform in [min_side, max_side] per axis
+  int count = 20;         // rectangles per world
+  double min_side = 0.1;  // side lengths uniform in [min_side, max_side] per axis
   double max_side = 0.2;
   Vec2 start{-0.1, -0.1};
   Vec2 goal{0.4, 0.4};
   double sensor_range = 0.1;
-  int max_draws = 100000;      // give up (error) after this many rejected draws
+  int max_draws = 100000;  // give up (error) after this many rejected draws
 };
 
 struct WallGapParams {
@@ -28,10 +28,10 @@ struct WallGapParams {
 };
 
 struct DoubleEnclosureParams {
-  double outer_width = 0.25;     // each enclosure is an outer_width square
+  double outer_width = 0.25;  // each enclosure is an outer_width square
   double wall_thickness = 0.025;
-  Vec2 start{-0.2, 0.0};         // centre of the left enclosure (open on its left side)
-  Vec2 goal{0.2, 0.0};           // centre of the right enclosure (open on its right side)
+  Vec2 start{-0.2, 0.0};  // centre of the left enclosure (open on its left side)
+  Vec2 goal{0.2, 0.0};    // centre of the right enclosure (open on its right side)
   double sensor_range = 0.05;
 };
 

@@ -32,8 +32,7 @@ std::size_t cell_of(const std::vector<double>& lines, double c) {
 
 }  // namespace
 
-bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2& start,
-                 const Vec2& goal) {
+bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2& start, const Vec2& goal) {
   if (!bounds.contains(start) || !bounds.contains(goal)) return false;
   if (point_in_boxes(start, boxes) || point_in_boxes(goal, boxes)) return false;
   const auto xs = grid_lines(bounds, boxes, 0);

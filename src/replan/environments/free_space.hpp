@@ -14,7 +14,6 @@ bool point_in_boxes(const Vec2& p, const std::vector<Box2>& boxes);
 
 // True when a collision-free path joins start and goal inside `bounds` avoiding every closed
 // box. Start and goal must be free and inside the bounds (otherwise returns false).
-bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2& start,
-                 const Vec2& goal);
+bool path_exists(const Box2& bounds, const std::vector<Box2>& boxes, const Vec2& start, const Vec2& goal);
 
 }  // namespace replan

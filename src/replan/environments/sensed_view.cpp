@@ -15,8 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void SensedView::clear() {
   count_ = 0;
-  for (auto* v : {&lo_x_, &lo_y_, &hi_x_, &hi_y_, &rect_lo_x_, &rect_lo_y_, &rect_hi_x_,
-                  &rect_hi_y_, &cx_, &cy_, &r2_})
+  for (auto* v :
+       {&lo_x_, &lo_y_, &hi_x_, &hi_y_, &rect_lo_x_, &rect_lo_y_, &rect_hi_x_, &rect_hi_y_, &cx_, &cy_, &r2_})
     v->clear();
 }
 
@@ -77,8 +77,7 @@ bool SensedView::state_valid(const Vec2& p) const {
   return true;
 }
 
-std::uint32_t SensedView::screen_block(std::size_t base, double x0, double x1, double y0,
-                                       double y1) const {
+std::uint32_t SensedView::screen_block(std::size_t base, double x0, double x1, double y0, double y1) const {
   // kBlock lanes at once with the compiler's vector types (AVX-512: one register per array;
   // AVX2: two), no branches; the result has bit j set when piece base + j may be hit.
   using Lanes = double __attribute__((vector_size(kBlock * sizeof(double))));
@@ -106,8 +105,7 @@ bool SensedView::motion_valid(const Vec2& a, const Vec2& b) const {
       Vec2 c;
       exact_piece(i, rect, c);
       double t0, t1;
-      if (clip_segment(a, b, rect, t0, t1) &&
-          squared_distance_to_subsegment(a, b, t0, t1, c) <= r2_[i])
+      if (clip_segment(a, b, rect, t0, t1) && squared_distance_to_subsegment(a, b, t0, t1, c) <= r2_[i])
         return false;
     }
   }

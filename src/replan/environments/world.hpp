@@ -10,8 +10,8 @@
 namespace replan {
 
 struct Obstacle {
-  Box2 box;          // position at time 0
-  Vec2 velocity{};   // constant velocity (units per second of robot time); zero = static
+  Box2 box;         // position at time 0
+  Vec2 velocity{};  // constant velocity (units per second of robot time); zero = static
 
   bool is_static() const { return velocity[0] == 0.0 && velocity[1] == 0.0; }
   Box2 at(double time) const { return is_static() ? box : box.translated(velocity * time); }

@@ -40,13 +40,11 @@ struct Reader {
     return {number(a->get(0), field + "[0]"), number(a->get(1), field + "[1]")};
   }
 
-  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
-                 const std::string& where) const {
+  void only_keys(const toml::table& t, const std::set<std::string>& allowed, const std::string& where) const {
     for (const auto& [k, v] : t) {
       (void)v;
       if (!allowed.count(std::string(k.str())))
-        fail(where.empty() ? std::string(k.str()) : where + "." + std::string(k.str()),
-             "unknown key");
+        fail(where.empty() ? std::string(k.str()) : where + "." + std::string(k.str()), "unknown key");
     }
   }
 
@@ -131,8 +129,7 @@ World parse_world_toml(const std::string& text, const std::string& source) {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream ss;
-    ss << "world file '" << source << "': line " << e.source().begin.line << ": "
-       << e.description();
+    ss << "world file '" << source << "': line " << e.source().begin.line << ": " << e.description();
     throw Error(ss.str());
   }
   r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "rectangles"}, "");

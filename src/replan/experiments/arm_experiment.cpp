@@ -8,14 +8,14 @@
 
 #include <toml++/toml.h>
 
-#include "replan/viewer/trace_json.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/database.hpp"
-#include "replan/experiments/sqlite.hpp"
 #include "replan/experiments/internal/toml_reader.hpp"
+#include "replan/experiments/sqlite.hpp"
 #include "replan/incremental/records_json.hpp"
+#include "replan/viewer/trace_json.hpp"
 
 namespace replan {
 
@@ -26,12 +26,14 @@ using experiments::TomlReader;
 namespace {
 
 std::string resolve_scenario(const std::string& text, const std::string& base_dir) {
-  const bool is_file = text.find('/') != std::string::npos || text.ends_with(".yaml") || text.ends_with(".yml");
+  const bool is_file =
+      text.find('/') != std::string::npos || text.ends_with(".yaml") || text.ends_with(".yml");
   if (!is_file || std::filesystem::path(text).is_absolute() || base_dir.empty()) return text;
   return (std::filesystem::path(base_dir) / text).lexically_normal().string();
 }
 
-void parse_planner(const TomlReader& r, const toml::table& t, const std::string& key, ArmExperimentConfig& c) {
+void parse_planner(const TomlReader& r, const toml::table& t, const std::string& key,
+                   ArmExperimentConfig& c) {
   r.only_keys(t, {"name", "label", "params"}, key + ".");
   const toml::node* name = t.get("name");
   if (name == nullptr) r.fail(t, key + ".name", "missing");
@@ -45,9 +47,11 @@ void parse_planner(const TomlReader& r, const toml::table& t, const std::string&
   } catch (const Error& e) {
     r.fail(t, key, e.what());
   }
-  if (const toml::node* params = t.get("params")) p.params = r.planner_params(*params, key + ".params", *spec);
+  if (const toml::node* params = t.get("params"))
+    p.params = r.planner_params(*params, key + ".params", *spec);
   for (const ArmExperimentPlanner& other : c.planners)
-    if (other.label == p.label) r.fail(t, key + ".label", "'" + p.label + "' is used twice (give each a label)");
+    if (other.label == p.label)
+      r.fail(t, key + ".label", "'" + p.label + "' is used twice (give each a label)");
   c.planners.push_back(std::move(p));
 }
 
@@ -92,7 +96,8 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
   if (auto n = root.get("seeds")) {
     const toml::table& t = r.table(*n, "seeds");
     r.only_keys(t, {"first", "count"}, "seeds.");
-    if (auto f = t.get("first")) c.first_seed = static_cast<std::uint64_t>(r.integer(*f, "seeds.first", 0, INT32_MAX));
+    if (auto f = t.get("first"))
+      c.first_seed = static_cast<std::uint64_t>(r.integer(*f, "seeds.first", 0, INT32_MAX));
     if (auto k = t.get("count")) c.seeds = static_cast<int>(r.integer(*k, "seeds.count", 1, 1000000));
   }
   if (auto n = root.get("budgets")) c.budgets = r.distinct_positives(*n, "budgets", "budget");
@@ -140,9 +145,11 @@ nlohmann::json arm_experiment_identity(const ArmExperimentConfig& c) {
   for (const char* per_run : {"planner", "planner_params", "planning_budget"}) replanning.erase(per_run);
   nlohmann::json scenarios = nlohmann::json::array();
   for (const std::string& s : c.scenarios)
-    scenarios.push_back({{"scenario", s}, {"definition", experiments::fnv1a_hex(scenario_spec_json(load_scenario(s)).dump())}});
-  return {{"kind", "arm-replanning"},   {"scenarios", scenarios},   {"planners", planners},
-          {"budgets", c.budgets},       {"first_seed", c.first_seed}, {"seeds", c.seeds},
+    scenarios.push_back(
+        {{"scenario", s},
+         {"definition", experiments::fnv1a_hex(scenario_spec_json(load_scenario(s)).dump())}});
+  return {{"kind", "arm-replanning"}, {"scenarios", scenarios},     {"planners", planners},
+          {"budgets", c.budgets},     {"first_seed", c.first_seed}, {"seeds", c.seeds},
           {"replanning", replanning}};
 }
 
@@ -213,9 +220,12 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
     Statement q(*db, "SELECT scenario, label, budget, seed FROM arm_runs");
     while (q.step()) done.insert({q.text(0), q.text(1), q.real(2), q.integer(3)});
   }
-  Statement session(*db, "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
-                         "VALUES (?, ?, ?, 1, '', ?)");
-  session.bind(1, experiments::utc_now()).bind(2, replan_version()).bind(3, experiments::machine_description());
+  Statement session(*db,
+                    "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
+                    "VALUES (?, ?, ?, 1, '', ?)");
+  session.bind(1, experiments::utc_now())
+      .bind(2, replan_version())
+      .bind(3, experiments::machine_description());
   session.bind(4, command).run();
   const std::int64_t session_id = db->last_insert_rowid();
 
@@ -224,11 +234,12 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
   const std::vector<ArmRunKey> runs = enumerate_arm_runs(c);
   ArmExperimentProgress progress;
   progress.total = runs.size();
-  Statement ins(*db, "INSERT INTO arm_runs (scenario, planner, label, budget, seed, reached_goal, collisions, "
-                     "time_to_goal, stopped_time, path_length, planning_p50, planning_p99, cycle_p50, cycle_p99, "
-                     "cycle_max, capt_p50, min_clearance, cycles, failed_plans, cycle_times, plan_times, "
-                     "summary_json, session_id, finished_utc) "
-                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  Statement ins(*db,
+                "INSERT INTO arm_runs (scenario, planner, label, budget, seed, reached_goal, collisions, "
+                "time_to_goal, stopped_time, path_length, planning_p50, planning_p99, cycle_p50, cycle_p99, "
+                "cycle_max, capt_p50, min_clearance, cycles, failed_plans, cycle_times, plan_times, "
+                "summary_json, session_id, finished_utc) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const ArmRunKey& k = runs[i];
     const std::string scenario = scenario_label(c.scenarios[k.scenario]);
@@ -253,7 +264,9 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
     db->exec("BEGIN");
     ins.bind(1, scenario).bind(2, planner.name).bind(3, planner.label).bind(4, budget);
     ins.bind(5, static_cast<std::int64_t>(k.seed)).bind(6, r.reached_goal ? 1 : 0);
-    ins.bind(7, static_cast<std::int64_t>(r.audit.collisions)).bind(8, r.time_to_goal).bind(9, r.stopped_time);
+    ins.bind(7, static_cast<std::int64_t>(r.audit.collisions))
+        .bind(8, r.time_to_goal)
+        .bind(9, r.stopped_time);
     ins.bind(10, r.path_length).bind(11, r.planning_p50).bind(12, r.planning_p99).bind(13, r.cycle_p50);
     ins.bind(14, r.cycle_p99).bind(15, r.cycle_max).bind(16, r.capt_p50).bind(17, r.audit.min_clearance);
     ins.bind(18, static_cast<std::int64_t>(r.cycles)).bind(19, static_cast<std::int64_t>(r.failed_plans));
@@ -262,10 +275,10 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
     db->exec("COMMIT");
     ++progress.ran;
     if (!quiet)
-      log << "[" << (i + 1) << "/" << runs.size() << "] " << scenario << " seed " << k.seed << " " << planner.label
-          << ": " << (r.reached_goal ? "reached" : "not reached") << " in " << r.time_to_goal << " s, stopped "
-          << r.stopped_time << " s, " << r.audit.collisions << " collisions, cycle p99 " << 1e3 * r.cycle_p99
-          << " ms\n";
+      log << "[" << (i + 1) << "/" << runs.size() << "] " << scenario << " seed " << k.seed << " "
+          << planner.label << ": " << (r.reached_goal ? "reached" : "not reached") << " in " << r.time_to_goal
+          << " s, stopped " << r.stopped_time << " s, " << r.audit.collisions << " collisions, cycle p99 "
+          << 1e3 * r.cycle_p99 << " ms\n";
   }
   return progress;
 }

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "replan/experiments/arm_experiment.hpp"
 #include "replan/core/error.hpp"
+#include "replan/experiments/arm_experiment.hpp"
 #include "replan/experiments/sqlite.hpp"
 #include "replan/experiments/statistics.hpp"
 
@@ -38,7 +38,8 @@ std::string fixed(double v, int digits) {
 }
 
 // The rows of one table: a metric per row, a planner per column.
-void table(std::ostringstream& out, const std::vector<std::string>& labels, const std::map<std::string, Group>& g) {
+void table(std::ostringstream& out, const std::vector<std::string>& labels,
+           const std::map<std::string, Group>& g) {
   out << "| |";
   for (const std::string& l : labels) out << " " << l << " |";
   out << "\n|---|";
@@ -107,7 +108,8 @@ std::string arm_report_markdown(const std::string& db_path) {
   Connection db(db_path, Connection::Mode::read_only);
   std::ostringstream out;
   {
-    Statement q(db, "SELECT name, description, file_path, config_hash, config_json FROM arm_experiment WHERE id = 1");
+    Statement q(
+        db, "SELECT name, description, file_path, config_hash, config_json FROM arm_experiment WHERE id = 1");
     if (!q.step()) throw Error("results database '" + db_path + "' holds no arm experiment");
     out << "# Arm replanning: " << q.text(0) << "\n\n";
     if (!q.text(1).empty()) out << q.text(1) << "\n\n";
@@ -118,7 +120,8 @@ std::string arm_report_markdown(const std::string& db_path) {
     Statement q(db, "SELECT DISTINCT replan_version FROM sessions ORDER BY id");
     out << "replan versions:";
     while (q.step()) out << " " << q.text(0);
-    out << ". Every run's seed is its variation of the scenario; the runs' raw metrics are in table arm_runs.\n\n";
+    out << ". Every run's seed is its variation of the scenario; the runs' raw metrics are in table "
+           "arm_runs.\n\n";
   }
   struct Keyed {
     std::string scenario, label;
@@ -127,8 +130,9 @@ std::string arm_report_markdown(const std::string& db_path) {
   };
   std::vector<Keyed> rows;
   std::set<double> budgets;
-  Statement q(db, "SELECT scenario, label, reached_goal, collisions, time_to_goal, stopped_time, path_length, "
-                  "min_clearance, cycle_times, plan_times, budget FROM arm_runs ORDER BY id");
+  Statement q(db,
+              "SELECT scenario, label, reached_goal, collisions, time_to_goal, stopped_time, path_length, "
+              "min_clearance, cycle_times, plan_times, budget FROM arm_runs ORDER BY id");
   while (q.step()) {
     RunRow r;
     r.reached = q.integer(2) != 0;
@@ -148,12 +152,14 @@ std::string arm_report_markdown(const std::string& db_path) {
   for (Keyed& k : rows) {
     // One column per planner, and per budget when the experiment has several.
     const std::string label = budgets.size() > 1 ? k.label + " " + fixed(1e3 * k.budget, 2) + " ms" : k.label;
-    if (std::find(scenarios.begin(), scenarios.end(), k.scenario) == scenarios.end()) scenarios.push_back(k.scenario);
+    if (std::find(scenarios.begin(), scenarios.end(), k.scenario) == scenarios.end())
+      scenarios.push_back(k.scenario);
     if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
     by_scenario[k.scenario][label].runs.push_back(k.row);
     all[label].runs.push_back(std::move(k.row));
   }
-  if (budgets.size() == 1) out << "Planning budget " << fixed(1e3 * *budgets.begin(), 2) << " ms per cycle.\n\n";
+  if (budgets.size() == 1)
+    out << "Planning budget " << fixed(1e3 * *budgets.begin(), 2) << " ms per cycle.\n\n";
   if (scenarios.empty()) {
     out << "No finished runs yet.\n";
     return out.str();

@@ -24,10 +24,14 @@ namespace {
 // name from this list that the catalog lacks is "not available yet", not "unknown".
 const std::vector<std::pair<std::string, std::string>>& paper_planners() {
   static const std::vector<std::pair<std::string, std::string>> names{
-      {"RRT-Connect", "rrt-connect"}, {"RRT-Connect (smoothed)", "rrt-connect-smoothed"},
-      {"RRT*", "rrt-star"},           {"EIT*", "eit-star"},
-      {"AORRTC", "aorrtc"},           {"RRT^X", "rrtx"},
-      {"RRT^X (initial)", "rrtx-initial"}, {"oracle", "oracle"}};
+      {"RRT-Connect", "rrt-connect"},
+      {"RRT-Connect (smoothed)", "rrt-connect-smoothed"},
+      {"RRT*", "rrt-star"},
+      {"EIT*", "eit-star"},
+      {"AORRTC", "aorrtc"},
+      {"RRT^X", "rrtx"},
+      {"RRT^X (initial)", "rrtx-initial"},
+      {"oracle", "oracle"}};
   return names;
 }
 
@@ -67,17 +71,17 @@ void parse_planner(const Reader& r, const toml::table& t, const std::string& key
   p.label = spec->display_name;
   if (const toml::node* l = t.get("label")) p.label = r.string(*l, key + ".label");
   ParamValues overrides;
-  if (const toml::node* params = t.get("params")) overrides = r.planner_params(*params, key + ".params", *spec);
+  if (const toml::node* params = t.get("params"))
+    overrides = r.planner_params(*params, key + ".params", *spec);
   p.params = resolve_params(*spec, overrides);
   for (const auto& other : c.planners)
     if (other.label == p.label)
-      r.fail(t, key + ".label",
-             "two planners are labelled '" + p.label + "' (give one a different 'label')");
+      r.fail(t, key + ".label", "two planners are labelled '" + p.label + "' (give one a different 'label')");
   c.planners.push_back(std::move(p));
 }
 
-void parse_world(const Reader& r, const toml::table& t, const std::string& key,
-                 const std::string& base_dir, ExperimentConfig& c) {
+void parse_world(const Reader& r, const toml::table& t, const std::string& key, const std::string& base_dir,
+                 ExperimentConfig& c) {
   r.only_keys(t, {"world", "seeds", "set", "representative", "runs"}, key + ".");
   const toml::node* wn = t.get("world");
   if (wn == nullptr) r.fail(t, key + ".world", "missing");
@@ -92,7 +96,8 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key,
       std::string known;
       for (const auto& n : builtin_world_names()) known += (known.empty() ? "" : ", ") + n;
       r.fail(*wn, key + ".world",
-             "unknown world '" + spec + "' (built-in: " + known + "; or a world file, relative to the experiment file)");
+             "unknown world '" + spec + "' (built-in: " + known +
+                 "; or a world file, relative to the experiment file)");
     }
     file = p.string();
   }
@@ -125,7 +130,8 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key,
   if (const toml::node* rn = t.get("runs"))
     runs = static_cast<int>(r.integer(*rn, key + ".runs", 1, 10000000));
   std::string set;
-  if (const toml::node* s = t.get("set")) set = r.string(*s, key + ".set");
+  if (const toml::node* s = t.get("set"))
+    set = r.string(*s, key + ".set");
   else if (seeds.size() > 1)
     set = "random-rectangles #" + std::to_string(seeds.front()) + "-#" + std::to_string(seeds.back());
   std::uint64_t representative = seeds.front();
@@ -149,8 +155,7 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key,
     w.representative = !set.empty() && seed == representative;
     w.runs = runs;
     for (const auto& other : c.worlds)
-      if (other.label == w.label)
-        r.fail(*wn, key + ".world", "world '" + w.label + "' is listed twice");
+      if (other.label == w.label) r.fail(*wn, key + ".world", "world '" + w.label + "' is listed twice");
     c.worlds.push_back(std::move(w));
   }
 }
@@ -167,8 +172,8 @@ const PlannerSpec& find_planner_by_any_name(const std::string& name) {
         if (s.name == cli) return s;
   for (const auto& [display, cli] : paper_planners())
     if (name == display || name == cli)
-      throw Error("planner '" + name + "' is not available in this build yet (available: " +
-                  available_planners() + ")");
+      throw Error("planner '" + name +
+                  "' is not available in this build yet (available: " + available_planners() + ")");
   throw Error("unknown planner '" + name + "' (available: " + available_planners() + ")");
 }
 
@@ -180,12 +185,12 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
-    s << "experiment file '" << source << "': line " << e.source().begin.line << ": "
-      << e.description();
+    s << "experiment file '" << source << "': line " << e.source().begin.line << ": " << e.description();
     throw Error(s.str());
   }
-  r.only_keys(root, {"name", "description", "seed", "runs", "budgets", "max_queries", "sensor_range",
-                     "tau", "robot_speed", "planners", "worlds", "report"},
+  r.only_keys(root,
+              {"name", "description", "seed", "runs", "budgets", "max_queries", "sensor_range", "tau",
+               "robot_speed", "planners", "worlds", "report"},
               "");
   ExperimentConfig c;
   c.file_path = source;
@@ -207,7 +212,8 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   if (auto n = root.get("report")) {
     const toml::table& t = r.table(*n, "report");
     r.only_keys(t, {"path_runs", "snapshot_queries"}, "report.");
-    if (auto m = t.get("path_runs")) c.report.path_runs = static_cast<int>(r.integer(*m, "report.path_runs", 1, 100000));
+    if (auto m = t.get("path_runs"))
+      c.report.path_runs = static_cast<int>(r.integer(*m, "report.path_runs", 1, 100000));
     if (auto m = t.get("snapshot_queries"))
       c.report.snapshot_queries = static_cast<int>(r.integer(*m, "report.snapshot_queries", 1, 12));
   }
@@ -259,8 +265,12 @@ nlohmann::json identity_json(const ExperimentConfig& c) {
   j["planners"] = planners;
   auto worlds = nlohmann::json::array();
   for (const auto& w : c.worlds)
-    worlds.push_back({{"label", w.label}, {"source", w.source}, {"world_seed", w.world_seed},
-                      {"set", w.set}, {"representative", w.representative}, {"runs", w.runs},
+    worlds.push_back({{"label", w.label},
+                      {"source", w.source},
+                      {"world_seed", w.world_seed},
+                      {"set", w.set},
+                      {"representative", w.representative},
+                      {"runs", w.runs},
                       {"world_toml", world_to_toml(w.world)}});
   j["worlds"] = worlds;
   return j;
@@ -317,8 +327,6 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-bool in_shard(const RunKey& run, const Shard& shard) {
-  return run.id % shard.count == shard.index - 1;
-}
+bool in_shard(const RunKey& run, const Shard& shard) { return run.id % shard.count == shard.index - 1; }
 
 }  // namespace replan::experiments

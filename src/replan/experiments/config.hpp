@@ -33,25 +33,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/world.hpp"
 #include "replan/incremental/simulation.hpp"
-#include "replan/catalog/planner_catalog.hpp"
 
 namespace replan::experiments {
 
 struct PlannerConfig {
-  std::string name;     // catalog (command-line) name
-  std::string label;    // table column and legend entry
-  ParamValues params;   // resolved: every parameter of the planner
+  std::string name;    // catalog (command-line) name
+  std::string label;   // table column and legend entry
+  ParamValues params;  // resolved: every parameter of the planner
 };
 
 struct WorldConfig {
-  std::string label;        // e.g. "wall-gap", "random-rectangles #7", a file's world name
-  std::string source;       // built-in name or the world file path as resolved
+  std::string label;   // e.g. "wall-gap", "random-rectangles #7", a file's world name
+  std::string source;  // built-in name or the world file path as resolved
   std::uint64_t world_seed = 0;
-  std::string set;          // world set for aggregate rows ("" = none)
+  std::string set;              // world set for aggregate rows ("" = none)
   bool representative = false;  // the set's example world
-  int runs = 0;             // runs per planner x budget
+  int runs = 0;                 // runs per planner x budget
   World world;
 };
 
@@ -63,8 +63,8 @@ struct ReportOptions {
 struct ExperimentConfig {
   std::string name;
   std::string description;
-  std::string file_path;      // as given to the parser
-  std::string file_text;      // the experiment file, verbatim
+  std::string file_path;  // as given to the parser
+  std::string file_text;  // the experiment file, verbatim
   std::uint64_t seed = 1;
   int runs = 100;
   std::vector<double> budgets{0.001};
@@ -98,7 +98,7 @@ struct RunKey {
   int planner = 0;
   int world = 0;
   int budget = 0;
-  int run = 0;          // run index within its planner x world x budget cell
+  int run = 0;             // run index within its planner x world x budget cell
   std::uint64_t seed = 0;  // derive_seed(master, run): the same for every planner, world, budget
 };
 std::vector<RunKey> enumerate_runs(const ExperimentConfig& config);

@@ -43,10 +43,17 @@ std::string table_csv(Connection& c, const std::string& sql) {
     for (int i = 0; i < n; ++i) {
       if (i) o << ",";
       switch (s.column_type(i)) {
-        case Statement::Type::null: break;
-        case Statement::Type::integer: o << s.integer(i); break;
-        case Statement::Type::real: o << exact(s.real(i)); break;
-        case Statement::Type::text: o << csv_field(s.text(i)); break;
+        case Statement::Type::null:
+          break;
+        case Statement::Type::integer:
+          o << s.integer(i);
+          break;
+        case Statement::Type::real:
+          o << exact(s.real(i));
+          break;
+        case Statement::Type::text:
+          o << csv_field(s.text(i));
+          break;
         case Statement::Type::blob: {
           const auto v = s.blob(i);
           std::string path;
@@ -81,13 +88,15 @@ std::vector<std::string> export_csv(const std::string& db_path, const std::strin
       {"planner_params", "SELECT * FROM planner_params ORDER BY planner_id, name"},
       {"worlds", "SELECT * FROM worlds ORDER BY id"},
       {"budgets", "SELECT * FROM budgets ORDER BY id"},
-      {"runs", "SELECT r.*, p.label AS planner, w.label AS world, b.seconds AS budget FROM runs r "
-               "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
-               "JOIN budgets b ON b.id = r.budget_id ORDER BY r.id"},
-      {"queries", "SELECT q.*, p.label AS planner, w.label AS world, b.seconds AS budget, "
-                  "r.run_index AS run_index FROM queries q JOIN runs r ON r.id = q.run_id "
-                  "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
-                  "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
+      {"runs",
+       "SELECT r.*, p.label AS planner, w.label AS world, b.seconds AS budget FROM runs r "
+       "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
+       "JOIN budgets b ON b.id = r.budget_id ORDER BY r.id"},
+      {"queries",
+       "SELECT q.*, p.label AS planner, w.label AS world, b.seconds AS budget, "
+       "r.run_index AS run_index FROM queries q JOIN runs r ON r.id = q.run_id "
+       "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
+       "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
   };
   std::vector<std::pair<std::string, std::string>> all = tables;
   {

@@ -133,8 +133,8 @@ void ResultsDatabase::create_schema() {
     auto v = db_->prepare("SELECT version FROM schema_version");
     v.step();
     if (v.integer(0) != kSchemaVersion)
-      throw Error("results database '" + db_->path() + "': schema version " +
-                  std::to_string(v.integer(0)) + ", this replan writes " + std::to_string(kSchemaVersion));
+      throw Error("results database '" + db_->path() + "': schema version " + std::to_string(v.integer(0)) +
+                  ", this replan writes " + std::to_string(kSchemaVersion));
   }
   t.commit();
 }
@@ -147,8 +147,7 @@ ResultsDatabase ResultsDatabase::create(const std::string& path) {
 }
 
 ResultsDatabase ResultsDatabase::open_existing(const std::string& path, bool writable) {
-  if (::access(path.c_str(), F_OK) != 0)
-    throw Error("results database '" + path + "': no such file");
+  if (::access(path.c_str(), F_OK) != 0) throw Error("results database '" + path + "': no such file");
   ResultsDatabase d(std::make_unique<Connection>(
       path, writable ? Connection::Mode::read_write_create : Connection::Mode::read_only));
   if (writable) configure(*d.db_);
@@ -157,7 +156,8 @@ ResultsDatabase ResultsDatabase::open_existing(const std::string& path, bool wri
     s.step();
     if (s.integer(0) != 1) throw Error("");
   } catch (const Error&) {
-    throw Error("results database '" + path + "': holds no experiment (not written by 'replan experiment run')");
+    throw Error("results database '" + path +
+                "': holds no experiment (not written by 'replan experiment run')");
   }
   return d;
 }
@@ -170,9 +170,9 @@ ResultsDatabase ResultsDatabase::open_for(const std::string& path, const Experim
   } else if (stored != config_hash(config)) {
     auto s = d.db_->prepare("SELECT name, file_path FROM experiment");
     s.step();
-    throw Error("results database '" + path + "': holds a different experiment ('" + s.text(0) +
-                "' from '" + s.text(1) + "', configuration " + stored + "; this one is " +
-                config_hash(config) + "): use another --db, or the same experiment file");
+    throw Error("results database '" + path + "': holds a different experiment ('" + s.text(0) + "' from '" +
+                s.text(1) + "', configuration " + stored + "; this one is " + config_hash(config) +
+                "): use another --db, or the same experiment file");
   }
   return d;
 }
@@ -190,15 +190,24 @@ std::string ResultsDatabase::stored_config_json() {
 void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
   Transaction t(*db_);
   db_->prepare("INSERT INTO experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?)")
-      .bind(1, c.name).bind(2, c.description).bind(3, c.file_path).bind(4, c.file_text)
-      .bind(5, resolved_config_json(c).dump()).bind(6, config_hash(c)).bind(7, seed_text(c.seed))
-      .bind(8, utc_now()).run();
+      .bind(1, c.name)
+      .bind(2, c.description)
+      .bind(3, c.file_path)
+      .bind(4, c.file_text)
+      .bind(5, resolved_config_json(c).dump())
+      .bind(6, config_hash(c))
+      .bind(7, seed_text(c.seed))
+      .bind(8, utc_now())
+      .run();
   auto planner = db_->prepare("INSERT INTO planners VALUES (?, ?, ?, ?)");
   auto param = db_->prepare("INSERT INTO planner_params VALUES (?, ?, ?)");
   for (std::size_t i = 0; i < c.planners.size(); ++i) {
     const auto& p = c.planners[i];
-    planner.bind(1, static_cast<std::int64_t>(i)).bind(2, p.name)
-        .bind(3, find_planner(p.name).display_name).bind(4, p.label).run();
+    planner.bind(1, static_cast<std::int64_t>(i))
+        .bind(2, p.name)
+        .bind(3, find_planner(p.name).display_name)
+        .bind(4, p.label)
+        .run();
     for (const auto& [name, value] : p.params)
       param.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value.real()).run();
   }
@@ -206,9 +215,16 @@ void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
   for (std::size_t i = 0; i < c.worlds.size(); ++i) {
     const auto& w = c.worlds[i];
     const double range = c.options.sensor_range > 0.0 ? c.options.sensor_range : w.world.sensor_range;
-    world.bind(1, static_cast<std::int64_t>(i)).bind(2, w.label).bind(3, w.source)
-        .bind(4, seed_text(w.world_seed)).bind(5, w.set).bind(6, w.representative ? 1 : 0)
-        .bind(7, w.runs).bind(8, range).bind(9, world_to_toml(w.world)).run();
+    world.bind(1, static_cast<std::int64_t>(i))
+        .bind(2, w.label)
+        .bind(3, w.source)
+        .bind(4, seed_text(w.world_seed))
+        .bind(5, w.set)
+        .bind(6, w.representative ? 1 : 0)
+        .bind(7, w.runs)
+        .bind(8, range)
+        .bind(9, world_to_toml(w.world))
+        .run();
   }
   auto budget = db_->prepare("INSERT INTO budgets VALUES (?, ?)");
   for (std::size_t i = 0; i < c.budgets.size(); ++i)
@@ -218,10 +234,16 @@ void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
 
 std::int64_t ResultsDatabase::start_session(const SessionInfo& info) {
   Transaction t(*db_);
-  db_->prepare("INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
-               "VALUES (?, ?, ?, ?, ?, ?)")
-      .bind(1, utc_now()).bind(2, info.replan_version).bind(3, info.machine).bind(4, info.jobs)
-      .bind(5, info.shard).bind(6, info.command).run();
+  db_->prepare(
+         "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
+         "VALUES (?, ?, ?, ?, ?, ?)")
+      .bind(1, utc_now())
+      .bind(2, info.replan_version)
+      .bind(3, info.machine)
+      .bind(4, info.jobs)
+      .bind(5, info.shard)
+      .bind(6, info.command)
+      .run();
   const std::int64_t id = db_->last_insert_rowid();
   t.commit();
   return id;
@@ -234,24 +256,36 @@ std::set<std::int64_t> ResultsDatabase::finished_run_ids() {
   return ids;
 }
 
-void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::int64_t session,
-                                int jobs, const RunOptima* optima) {
+void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::int64_t session, int jobs,
+                                const RunOptima* optima) {
   Transaction t(*db_);
-  auto r = db_->prepare(
-      "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  auto r = db_->prepare("INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   std::optional<double> wlo, whi;
   if (optima && optima->world) {
     wlo = optima->world->lower;
     whi = optima->world->upper;
   }
-  r.bind(1, key.id).bind(2, key.planner).bind(3, key.world).bind(4, key.budget).bind(5, key.run)
-      .bind(6, seed_text(run.seed)).bind(7, std::string(to_string(run.outcome)))
-      .bind(8, run.success ? 1 : 0).bind(9, run.path_length).bind(10, run.solution_time)
-      .bind(11, run.queries).bind(12, run.max_overrun).bind(13, run.sensor_range)
-      .bind_blob(14, flatten(run.global_path)).bind(15, session).bind(16, jobs)
-      .bind(17, utc_now()).bind(18, wlo).bind(19, whi).run();
-  auto q = db_->prepare(
-      "INSERT INTO queries VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  r.bind(1, key.id)
+      .bind(2, key.planner)
+      .bind(3, key.world)
+      .bind(4, key.budget)
+      .bind(5, key.run)
+      .bind(6, seed_text(run.seed))
+      .bind(7, std::string(to_string(run.outcome)))
+      .bind(8, run.success ? 1 : 0)
+      .bind(9, run.path_length)
+      .bind(10, run.solution_time)
+      .bind(11, run.queries)
+      .bind(12, run.max_overrun)
+      .bind(13, run.sensor_range)
+      .bind_blob(14, flatten(run.global_path))
+      .bind(15, session)
+      .bind(16, jobs)
+      .bind(17, utc_now())
+      .bind(18, wlo)
+      .bind(19, whi)
+      .run();
+  auto q = db_->prepare("INSERT INTO queries VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (std::size_t i = 0; i < run.query_records.size(); ++i) {
     const QueryRecord& x = run.query_records[i];
     std::optional<double> lo, hi, cost;
@@ -260,30 +294,52 @@ void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::in
       hi = optima->queries[i]->upper;
     }
     if (!x.planned.empty()) cost = path_length(x.planned);
-    q.bind(1, key.id).bind(2, x.index).bind(3, x.start[0]).bind(4, x.start[1])
-        .bind(5, x.robot_time).bind(6, x.first_sensed_query)
-        .bind(7, static_cast<std::int64_t>(x.sensed_pieces)).bind(8, x.planning_time)
-        .bind(9, x.overrun).bind(10, std::string(to_string(x.status)))
-        .bind(11, static_cast<std::int64_t>(x.iterations)).bind_blob(12, flatten(x.planned))
-        .bind_blob(13, flatten(x.followed)).bind(14, cost).bind(15, x.followed_length)
-        .bind(16, lo).bind(17, hi).run();
+    q.bind(1, key.id)
+        .bind(2, x.index)
+        .bind(3, x.start[0])
+        .bind(4, x.start[1])
+        .bind(5, x.robot_time)
+        .bind(6, x.first_sensed_query)
+        .bind(7, static_cast<std::int64_t>(x.sensed_pieces))
+        .bind(8, x.planning_time)
+        .bind(9, x.overrun)
+        .bind(10, std::string(to_string(x.status)))
+        .bind(11, static_cast<std::int64_t>(x.iterations))
+        .bind_blob(12, flatten(x.planned))
+        .bind_blob(13, flatten(x.followed))
+        .bind(14, cost)
+        .bind(15, x.followed_length)
+        .bind(16, lo)
+        .bind(17, hi)
+        .run();
   }
   auto setup = db_->prepare("INSERT INTO query_setup VALUES (?, ?, ?)");
   for (const QueryRecord& x : run.query_records)
     if (x.setup_time > 0.0) setup.bind(1, key.id).bind(2, x.index).bind(3, x.setup_time).run();
   if (optima && optima->world) {
     db_->prepare("UPDATE worlds SET optimal_cost_lower = ?, optimal_cost_upper = ? WHERE id = ?")
-        .bind(1, optima->world->lower).bind(2, optima->world->upper).bind(3, key.world).run();
+        .bind(1, optima->world->lower)
+        .bind(2, optima->world->upper)
+        .bind(3, key.world)
+        .run();
   }
   t.commit();
 }
 
 std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int64_t& skipped) {
-  { ResultsDatabase check = open_existing(other_path); (void)check; }
+  {
+    ResultsDatabase check = open_existing(other_path);
+    (void)check;
+  }
   db_->prepare("ATTACH DATABASE ? AS src").bind(1, other_path).run();
   struct Detach {
     Connection& c;
-    ~Detach() { try { c.exec("DETACH DATABASE src"); } catch (const Error&) {} }
+    ~Detach() {
+      try {
+        c.exec("DETACH DATABASE src");
+      } catch (const Error&) {
+      }
+    }
   } detach{*db_};
   std::string their_hash;
   {
@@ -296,21 +352,30 @@ std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int
     for (const char* table : {"experiment", "planners", "planner_params", "worlds", "budgets"})
       db_->exec(std::string("INSERT INTO main.") + table + " SELECT * FROM src." + table);
   } else if (mine != their_hash) {
-    throw Error("merge: '" + other_path + "' holds a different experiment (configuration " +
-                their_hash + ", the merged database has " + mine + ")");
+    throw Error("merge: '" + other_path + "' holds a different experiment (configuration " + their_hash +
+                ", the merged database has " + mine + ")");
   }
   // Optimal world costs a shard found fill the ones still missing.
-  db_->exec("UPDATE main.worlds SET optimal_cost_lower = (SELECT s.optimal_cost_lower FROM src.worlds s "
-            "WHERE s.id = main.worlds.id), optimal_cost_upper = (SELECT s.optimal_cost_upper FROM "
-            "src.worlds s WHERE s.id = main.worlds.id) WHERE optimal_cost_lower IS NULL");
+  db_->exec(
+      "UPDATE main.worlds SET optimal_cost_lower = (SELECT s.optimal_cost_lower FROM src.worlds s "
+      "WHERE s.id = main.worlds.id), optimal_cost_upper = (SELECT s.optimal_cost_upper FROM "
+      "src.worlds s WHERE s.id = main.worlds.id) WHERE optimal_cost_lower IS NULL");
   // Sessions get new ids here; runs follow them.
   std::map<std::int64_t, std::int64_t> session_map;
   {
-    auto s = db_->prepare("SELECT id, started_utc, replan_version, machine, jobs, shard, command FROM src.sessions");
-    auto ins = db_->prepare("INSERT INTO main.sessions (started_utc, replan_version, machine, jobs, shard, command) VALUES (?, ?, ?, ?, ?, ?)");
+    auto s = db_->prepare(
+        "SELECT id, started_utc, replan_version, machine, jobs, shard, command FROM src.sessions");
+    auto ins = db_->prepare(
+        "INSERT INTO main.sessions (started_utc, replan_version, machine, jobs, shard, command) VALUES (?, "
+        "?, ?, ?, ?, ?)");
     while (s.step()) {
-      ins.bind(1, s.text(1)).bind(2, s.text(2)).bind(3, s.text(3)).bind(4, s.integer(4))
-          .bind(5, s.text(5)).bind(6, s.text(6)).run();
+      ins.bind(1, s.text(1))
+          .bind(2, s.text(2))
+          .bind(3, s.text(3))
+          .bind(4, s.integer(4))
+          .bind(5, s.text(5))
+          .bind(6, s.text(6))
+          .run();
       session_map[s.integer(0)] = db_->last_insert_rowid();
     }
   }
@@ -336,14 +401,16 @@ std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int
       "r.max_overrun, r.sensor_range, r.global_path, m.new, r.jobs, r.finished_utc, "
       "r.optimal_cost_lower, r.optimal_cost_upper FROM src.runs r "
       "JOIN temp.session_map m ON m.old = r.session_id WHERE r.id IN (SELECT id FROM temp.new_runs)");
-  db_->exec("INSERT INTO main.queries SELECT q.* FROM src.queries q "
-            "WHERE q.run_id IN (SELECT id FROM temp.new_runs)");
+  db_->exec(
+      "INSERT INTO main.queries SELECT q.* FROM src.queries q "
+      "WHERE q.run_id IN (SELECT id FROM temp.new_runs)");
   {
     auto has = db_->prepare("SELECT COUNT(*) FROM src.sqlite_master WHERE name = 'query_setup'");
     has.step();
     if (has.integer(0) > 0)  // absent in databases written before it
-      db_->exec("INSERT INTO main.query_setup SELECT s.* FROM src.query_setup s "
-                "WHERE s.run_id IN (SELECT id FROM temp.new_runs)");
+      db_->exec(
+          "INSERT INTO main.query_setup SELECT s.* FROM src.query_setup s "
+          "WHERE s.run_id IN (SELECT id FROM temp.new_runs)");
   }
   {
     auto s = db_->prepare("SELECT COUNT(*) FROM main.runs");

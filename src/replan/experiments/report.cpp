@@ -61,8 +61,10 @@ std::string slug(const std::string& s) {
   std::string out;
   for (const char ch : s) {
     const auto u = static_cast<unsigned char>(ch);
-    if (std::isalnum(u)) out += static_cast<char>(std::tolower(u));
-    else if (!out.empty() && out.back() != '-') out += '-';
+    if (std::isalnum(u))
+      out += static_cast<char>(std::tolower(u));
+    else if (!out.empty() && out.back() != '-')
+      out += '-';
   }
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "x" : out;
@@ -177,14 +179,16 @@ std::vector<Group> table_groups(const Results& r, int budget) {
     Row total{"Total Succ.", true, {}}, med{"Med. Succ.", true, {}}, rank{"Med. Rank", false, {}};
     for (const auto& s : stats) {
       total.cells.push_back({percent(s.total_success), percent_ci(s.total_ci), s.total_success});
-      med.cells.push_back({std::isnan(s.median_success.median) ? "–" : percent(s.median_success.median),
-                           std::isnan(s.median_success.median)
-                               ? ""
-                               : percent_ci({std::max(0.0, s.median_success.ci.lo),
-                                             std::min(1.0, s.median_success.ci.hi)}),
-                           s.median_success.median});
+      med.cells.push_back(
+          {std::isnan(s.median_success.median) ? "–" : percent(s.median_success.median),
+           std::isnan(s.median_success.median)
+               ? ""
+               : percent_ci({std::max(0.0, s.median_success.ci.lo), std::min(1.0, s.median_success.ci.hi)}),
+           s.median_success.median});
       // Rank cells: the three ranks joined; "best" is decided per component below.
-      rank.cells.push_back({count_text(s.rank_path) + "/" + count_text(s.rank_time) + "/" + count_text(s.rank_queries), "", NAN});
+      rank.cells.push_back(
+          {count_text(s.rank_path) + "/" + count_text(s.rank_time) + "/" + count_text(s.rank_queries), "",
+           NAN});
     }
     g.rows = {total, med, rank};
     groups.push_back(std::move(g));
@@ -211,10 +215,13 @@ std::vector<std::vector<bool>> best_ranks(const Results& r, const std::vector<in
   std::vector<std::vector<bool>> best(stats.size(), std::vector<bool>(3, false));
   for (int k = 0; k < 3; ++k) {
     double b = NAN;
-    auto value = [&](const SetStats& s) { return k == 0 ? s.rank_path : k == 1 ? s.rank_time : s.rank_queries; };
+    auto value = [&](const SetStats& s) {
+      return k == 0 ? s.rank_path : k == 1 ? s.rank_time : s.rank_queries;
+    };
     for (const auto& s : stats)
       if (!std::isnan(value(s)) && (std::isnan(b) || value(s) < b)) b = value(s);
-    for (std::size_t p = 0; p < stats.size(); ++p) best[p][static_cast<std::size_t>(k)] = value(stats[p]) == b;
+    for (std::size_t p = 0; p < stats.size(); ++p)
+      best[p][static_cast<std::size_t>(k)] = value(stats[p]) == b;
   }
   return best;
 }
@@ -270,7 +277,8 @@ nlohmann::json points(const Path<2>& p) {
 }
 
 // The PNG inline, the other formats as links.
-std::string figure_links(const std::string& title, const std::string& base, const std::vector<std::string>& formats) {
+std::string figure_links(const std::string& title, const std::string& base,
+                         const std::vector<std::string>& formats) {
   std::string s = "![" + title + "](figures/" + base + ".png)\n";
   std::string others;
   for (const auto& f : formats)
@@ -313,7 +321,8 @@ std::string table_markdown(const Results& r, int budget) {
           std::istringstream parts(cell.value);
           std::string part, joined;
           for (int k = 0; std::getline(parts, part, '/'); ++k)
-            joined += (k ? "/" : "") + (rank_best[c][static_cast<std::size_t>(k)] ? "**" + part + "**" : part);
+            joined +=
+                (k ? "/" : "") + (rank_best[c][static_cast<std::size_t>(k)] ? "**" + part + "**" : part);
           v = joined;
         } else if (best[c]) {
           v = "**" + v + "**";
@@ -434,7 +443,8 @@ nlohmann::json figure_data(const Results& r) {
     wj["label"] = w.label;
     wj["bounds"] = {w.world.bounds.lo[0], w.world.bounds.lo[1], w.world.bounds.hi[0], w.world.bounds.hi[1]};
     auto rects = nlohmann::json::array();
-    for (const auto& o : w.world.obstacles) rects.push_back({o.box.lo[0], o.box.lo[1], o.box.hi[0], o.box.hi[1]});
+    for (const auto& o : w.world.obstacles)
+      rects.push_back({o.box.lo[0], o.box.lo[1], o.box.hi[0], o.box.hi[1]});
     wj["rects"] = rects;
     wj["start"] = {w.world.start[0], w.world.start[1]};
     wj["goal"] = {w.world.goal[0], w.world.goal[1]};
@@ -475,16 +485,21 @@ nlohmann::json figure_data(const Results& r) {
       for (std::size_t p = 0; p < r.planners.size(); ++p)
         cells.push_back(cell_stats(r, static_cast<int>(p), w, static_cast<int>(b)));
       // (c) success rate at query n.
-      nlohmann::json sq{{"kind", "success_vs_query"}, {"file", "success-" + ws + "-" + bs},
+      nlohmann::json sq{{"kind", "success_vs_query"},
+                        {"file", "success-" + ws + "-" + bs},
                         {"title", "Success rate at query n: " + wt + ", budget " + bt}};
       sq["series"] = nlohmann::json::array();
       for (std::size_t p = 0; p < cells.size(); ++p)
-        sq["series"].push_back({{"planner", r.planners[p].label}, {"runs", cells[p].runs},
-                                {"rate", cells[p].success_curve}, {"lo", cells[p].curve_lo},
+        sq["series"].push_back({{"planner", r.planners[p].label},
+                                {"runs", cells[p].runs},
+                                {"rate", cells[p].success_curve},
+                                {"lo", cells[p].curve_lo},
                                 {"hi", cells[p].curve_hi}});
       figures.push_back(sq);
       // (a) travelled paths of the first path_runs runs, one panel per planner.
-      nlohmann::json pf{{"kind", "paths"}, {"file", "paths-" + ws + "-" + bs}, {"world", w},
+      nlohmann::json pf{{"kind", "paths"},
+                        {"file", "paths-" + ws + "-" + bs},
+                        {"world", w},
                         {"title", "Paths travelled: " + wt + ", budget " + bt}};
       pf["panels"] = nlohmann::json::array();
       for (std::size_t p = 0; p < cells.size(); ++p) {
@@ -493,7 +508,8 @@ nlohmann::json figure_data(const Results& r) {
                              {"median_path_length", finite(cells[p].path_length.median)}};
         panel["runs"] = nlohmann::json::array();
         std::vector<std::size_t> pos = cells[p].run_positions;
-        std::sort(pos.begin(), pos.end(), [&](std::size_t a, std::size_t c) { return r.runs[a].run_index < r.runs[c].run_index; });
+        std::sort(pos.begin(), pos.end(),
+                  [&](std::size_t a, std::size_t c) { return r.runs[a].run_index < r.runs[c].run_index; });
         for (std::size_t k = 0; k < pos.size() && static_cast<int>(k) < path_runs; ++k) {
           const StoredRun& run = r.runs[pos[k]];
           global_path.bind(1, run.id);
@@ -523,29 +539,40 @@ nlohmann::json figure_data(const Results& r) {
       std::vector<Q> qs;
       query_rows.bind(1, run.id);
       while (query_rows.step())
-        qs.push_back({{query_rows.real(1), query_rows.real(2)}, static_cast<int>(query_rows.integer(3)),
-                      unflatten(query_rows.blob(4)), unflatten(query_rows.blob(5))});
+        qs.push_back({{query_rows.real(1), query_rows.real(2)},
+                      static_cast<int>(query_rows.integer(3)),
+                      unflatten(query_rows.blob(4)),
+                      unflatten(query_rows.blob(5))});
       query_rows.reset();
       if (qs.empty()) continue;
-      nlohmann::json sf{{"kind", "snapshots"}, {"file", "queries-" + ws + "-" + bs}, {"world", w},
-                        {"title", "Intermediate paths: " + wt + ", " + r.planners[best].label +
-                                      ", budget " + bt + ", run " + std::to_string(run.run_index) +
-                                      (run.success ? "" : " (failed)")},
-                        {"radius", r.worlds[static_cast<std::size_t>(w)].sensor_range}};
+      nlohmann::json sf{
+          {"kind", "snapshots"},
+          {"file", "queries-" + ws + "-" + bs},
+          {"world", w},
+          {"title", "Intermediate paths: " + wt + ", " + r.planners[best].label + ", budget " + bt +
+                        ", run " + std::to_string(run.run_index) + (run.success ? "" : " (failed)")},
+          {"radius", r.worlds[static_cast<std::size_t>(w)].sensor_range}};
       sf["panels"] = nlohmann::json::array();
       const int n = static_cast<int>(qs.size());
       const int panels = std::min(n, snapshots);
       std::set<int> picked;
       for (int k = 0; k < panels; ++k)
-        picked.insert(panels == 1 ? n - 1 : static_cast<int>(std::lround(static_cast<double>(k) * (n - 1) / (panels - 1))));
+        picked.insert(panels == 1
+                          ? n - 1
+                          : static_cast<int>(std::lround(static_cast<double>(k) * (n - 1) / (panels - 1))));
       Path<2> travelled{qs.front().start};
       for (int i = 0; i < n; ++i) {
         const Q& q = qs[static_cast<std::size_t>(i)];
         if (picked.count(i)) {
           auto discs = nlohmann::json::array();
-          for (int d = q.first; d <= i; ++d) discs.push_back({qs[static_cast<std::size_t>(d)].start[0], qs[static_cast<std::size_t>(d)].start[1]});
-          sf["panels"].push_back({{"query", i + 1}, {"start", {q.start[0], q.start[1]}}, {"discs", discs},
-                                  {"planned", points(q.planned)}, {"travelled", points(travelled)}});
+          for (int d = q.first; d <= i; ++d)
+            discs.push_back(
+                {qs[static_cast<std::size_t>(d)].start[0], qs[static_cast<std::size_t>(d)].start[1]});
+          sf["panels"].push_back({{"query", i + 1},
+                                  {"start", {q.start[0], q.start[1]}},
+                                  {"discs", discs},
+                                  {"planned", points(q.planned)},
+                                  {"travelled", points(travelled)}});
         }
         for (std::size_t k = 1; k < q.followed.size(); ++k) travelled.push_back(q.followed[k]);
       }
@@ -562,9 +589,11 @@ nlohmann::json figure_data(const Results& r) {
     }
     std::vector<std::size_t> order(r.budgets.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return r.budgets[a] < r.budgets[c]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t c) { return r.budgets[a] < r.budgets[c]; });
     for (const auto& [name, ids] : groups) {
-      nlohmann::json f{{"kind", "success_vs_budget"}, {"file", "success-vs-budget-" + slug(name)},
+      nlohmann::json f{{"kind", "success_vs_budget"},
+                       {"file", "success-vs-budget-" + slug(name)},
                        {"title", "Total success against planning budget: " + name}};
       f["series"] = nlohmann::json::array();
       std::vector<std::vector<SetStats>> by_budget;  // in `order`
@@ -602,7 +631,8 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
   const Stopwatch watch;
   auto step = [&](const std::string& what) {
     if (req.progress)
-      *req.progress << "report: " << what << " (elapsed " << fmt("%.1f", watch.seconds()) << " s)\n" << std::flush;
+      *req.progress << "report: " << what << " (elapsed " << fmt("%.1f", watch.seconds()) << " s)\n"
+                    << std::flush;
   };
 
   // Figures first, so the report can say which exist.
@@ -618,7 +648,8 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     if (!req.draw_figures)
       out.figures_problem = "no figure drawer was given (figure data in figures.json)";
     else
-      out.figures_problem = req.draw_figures((fs::path(req.out_dir) / "figures.json").string(), fig_dir.string());
+      out.figures_problem =
+          req.draw_figures((fs::path(req.out_dir) / "figures.json").string(), fig_dir.string());
     for (const auto& f : figs["figures"]) {
       const std::string base = f["file"].get<std::string>();
       if (fs::exists(fig_dir / (base + ".png"))) {
@@ -638,10 +669,12 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
   md << "- Results database: `" << r.db_path << "`; experiment file `" << r.file_path
      << "`; configuration hash `" << r.config_hash << "`; master seed " << r.master_seed
      << " (run k of every planner, world and budget uses seed derive_seed(master, k): `replan run "
-        "--seed " << r.master_seed << "` reproduces it)\n";
+        "--seed "
+     << r.master_seed << "` reproduces it)\n";
   md << "- Runs: " << done << " of " << r.expected_runs;
   if (done < r.expected_runs)
-    md << " — **incomplete**: re-run `replan experiment run` to finish (statistics below cover the finished runs)";
+    md << " — **incomplete**: re-run `replan experiment run` to finish (statistics below cover the finished "
+          "runs)";
   md << "; " << r.total_queries << " queries\n";
   std::set<std::string> versions, machines;
   int max_jobs = 1;
@@ -678,7 +711,8 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     write("table-" + bs + ".md", table);
     write("table-" + bs + ".tex", table_latex(r, static_cast<int>(b)));
     md << table << "\n(also as [Markdown](table-" << bs << ".md) and [LaTeX](table-" << bs << ".tex))\n\n";
-    md << "Real-time behaviour (median planning time per query, 99th percentile and worst deadline overrun):\n\n"
+    md << "Real-time behaviour (median planning time per query, 99th percentile and worst deadline "
+          "overrun):\n\n"
        << timing_markdown(r, static_cast<int>(b));
     const std::string sw = set_worlds_markdown(r, static_cast<int>(b));
     if (!sw.empty()) md << sw;
@@ -722,7 +756,8 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     md << (w ? ", " : "") << r.worlds[w].label << " (" << r.worlds[w].runs << " runs)";
   md << ". Budgets:";
   for (const double b : r.budgets) md << " " << budget_text(b);
-  md << ".\n\nResolved configuration (every default filled in; worlds in the database as world files):\n\n```json\n";
+  md << ".\n\nResolved configuration (every default filled in; worlds in the database as world "
+        "files):\n\n```json\n";
   try {
     nlohmann::json c = nlohmann::json::parse(r.config_json);
     for (auto& w : c["worlds"]) w.erase("world_toml");
@@ -730,8 +765,8 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
   } catch (const std::exception&) {
     md << r.config_json << "\n";
   }
-  md << "```\n\nThe experiment file `" << r.file_path << "`:\n\n```toml\n" << r.file_text
-     << (r.file_text.empty() || r.file_text.back() == '\n' ? "" : "\n") << "```\n";
+  md << "```\n\nThe experiment file `" << r.file_path << "`:\n\n```toml\n"
+     << r.file_text << (r.file_text.empty() || r.file_text.back() == '\n' ? "" : "\n") << "```\n";
   write("report.md", md.str());
   out.report_md = (fs::path(req.out_dir) / "report.md").string();
   step("done");

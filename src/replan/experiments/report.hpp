@@ -17,20 +17,21 @@ namespace replan::experiments {
 // Draws every figure of the figure data file `figures_json` into `figure_dir` as
 // <file>.<format> for the request's formats; returns "" when drawn, else why not. The library
 // starts no processes: the caller (the CLI) supplies this.
-using FigureDrawer = std::function<std::string(const std::string& figures_json, const std::string& figure_dir)>;
+using FigureDrawer =
+    std::function<std::string(const std::string& figures_json, const std::string& figure_dir)>;
 
 struct ReportRequest {
   std::string out_dir;
-  bool figures = true;          // false: no figure data and no figures
-  FigureDrawer draw_figures;    // empty: figure data only
+  bool figures = true;                      // false: no figure data and no figures
+  FigureDrawer draw_figures;                // empty: figure data only
   std::vector<std::string> formats{"png"};  // png first: report.md shows the PNGs
-  std::ostream* progress = nullptr;          // one line per step of the report (nullptr: none)
+  std::ostream* progress = nullptr;         // one line per step of the report (nullptr: none)
 };
 
 struct ReportOutput {
-  std::string report_md;              // path of report.md
-  std::vector<std::string> files;     // every file written (relative to out_dir)
-  std::string figures_problem;        // why figures are missing, "" when drawn
+  std::string report_md;           // path of report.md
+  std::vector<std::string> files;  // every file written (relative to out_dir)
+  std::string figures_problem;     // why figures are missing, "" when drawn
 };
 
 ReportOutput write_report(const Results& results, const ReportRequest& request);

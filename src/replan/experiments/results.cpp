@@ -27,8 +27,9 @@ Results load_results(const std::string& db_path) {
   Results r;
   r.db_path = db_path;
   {
-    auto s = c.prepare("SELECT name, description, file_path, file_text, config_json, config_hash, "
-                       "master_seed, created_utc FROM experiment");
+    auto s = c.prepare(
+        "SELECT name, description, file_path, file_text, config_json, config_hash, "
+        "master_seed, created_utc FROM experiment");
     s.step();
     r.name = s.text(0);
     r.description = s.text(1);
@@ -47,8 +48,9 @@ Results load_results(const std::string& db_path) {
       r.planners.at(static_cast<std::size_t>(p.integer(0))).params.emplace_back(p.text(1), p.real(2));
   }
   {
-    auto s = c.prepare("SELECT label, source, world_seed, world_set, representative, runs, sensor_range, "
-                       "world_toml, optimal_cost_lower FROM worlds ORDER BY id");
+    auto s = c.prepare(
+        "SELECT label, source, world_seed, world_set, representative, runs, sensor_range, "
+        "world_toml, optimal_cost_lower FROM worlds ORDER BY id");
     while (s.step()) {
       StoredWorld w;
       w.label = s.text(0);
@@ -68,17 +70,20 @@ Results load_results(const std::string& db_path) {
     while (s.step()) r.budgets.push_back(s.real(0));
   }
   {
-    auto s = c.prepare("SELECT started_utc, replan_version, machine, jobs, shard, command FROM sessions ORDER BY id");
+    auto s = c.prepare(
+        "SELECT started_utc, replan_version, machine, jobs, shard, command FROM sessions ORDER BY id");
     while (s.step())
-      r.sessions.push_back({s.text(0), s.text(1), s.text(2), s.text(4), s.text(5), static_cast<int>(s.integer(3))});
+      r.sessions.push_back(
+          {s.text(0), s.text(1), s.text(2), s.text(4), s.text(5), static_cast<int>(s.integer(3))});
   }
   for (const auto& w : r.worlds) r.expected_runs += static_cast<std::int64_t>(w.runs);
   r.expected_runs *= static_cast<std::int64_t>(r.planners.size() * r.budgets.size());
   std::map<std::int64_t, std::size_t> position;
   {
-    auto s = c.prepare("SELECT id, planner_id, world_id, budget_id, run_index, seed, outcome, success, "
-                       "path_length, solution_time, queries, max_overrun, jobs, optimal_cost_lower "
-                       "FROM runs ORDER BY id");
+    auto s = c.prepare(
+        "SELECT id, planner_id, world_id, budget_id, run_index, seed, outcome, success, "
+        "path_length, solution_time, queries, max_overrun, jobs, optimal_cost_lower "
+        "FROM runs ORDER BY id");
     while (s.step()) {
       StoredRun x;
       x.id = s.integer(0);
@@ -103,12 +108,14 @@ Results load_results(const std::string& db_path) {
   r.query_overruns.resize(r.runs.size());
   r.query_subopt.resize(r.runs.size());
   {
-    auto s = c.prepare("SELECT run_id, planning_time, overrun, planned_cost, optimal_cost_lower FROM queries");
+    auto s =
+        c.prepare("SELECT run_id, planning_time, overrun, planned_cost, optimal_cost_lower FROM queries");
     while (s.step()) {
       const std::size_t i = position.at(s.integer(0));
       r.query_times[i].push_back(s.real(1));
       r.query_overruns[i].push_back(s.real(2));
-      if (!s.is_null(3) && !s.is_null(4) && s.real(4) > 0.0 && std::isfinite(s.real(4))) r.query_subopt[i].push_back(s.real(3) / s.real(4));
+      if (!s.is_null(3) && !s.is_null(4) && s.real(4) > 0.0 && std::isfinite(s.real(4)))
+        r.query_subopt[i].push_back(s.real(3) / s.real(4));
       ++r.total_queries;
     }
   }
@@ -132,7 +139,8 @@ CellStats cell_stats(const Results& r, int planner, int world, int budget) {
     queries.push_back(x.success ? x.queries : kInf);
     if (x.optimal_lower && *x.optimal_lower > 0.0 && std::isfinite(*x.optimal_lower))
       subopt.push_back(x.success ? x.path_length / *x.optimal_lower : kInf);
-    else all_have_optimum = false;
+    else
+      all_have_optimum = false;
     // A query-capped run solved all its queries and fails after the last one.
     const int failed_at = x.outcome == "query_cap" ? x.queries + 1 : x.queries;
     progress.push_back({x.success, failed_at});

@@ -43,8 +43,7 @@ struct StoredRun {
 
 struct Results {
   std::string db_path;
-  std::string name, description, file_path, file_text, config_json, config_hash, master_seed,
-      created_utc;
+  std::string name, description, file_path, file_text, config_json, config_hash, master_seed, created_utc;
   std::vector<StoredPlanner> planners;
   std::vector<StoredWorld> worlds;
   std::vector<double> budgets;
@@ -64,8 +63,8 @@ struct CellStats {
   double success_rate = 0.0;
   Interval success_ci;
   MedianEstimate path_length, solution_time, queries;
-  std::optional<MedianEstimate> suboptimality;        // global path length / world optimum
-  std::optional<MedianEstimate> query_suboptimality;  // over solved queries with an optimum
+  std::optional<MedianEstimate> suboptimality;            // global path length / world optimum
+  std::optional<MedianEstimate> query_suboptimality;      // over solved queries with an optimum
   std::vector<double> success_curve, curve_lo, curve_hi;  // success at query n = 1 ...
   double median_query_time = 0.0, p99_overrun = 0.0, max_overrun = 0.0;
   std::vector<std::size_t> run_positions;  // into Results::runs, by run index

@@ -28,8 +28,10 @@ RunOptima compute_optima(const World& world, const RunRecord& run,
     // disc (the same add() calls in the same order): rebuilding it at every query would be
     // quadratic in a run's queries (up to 1000).
     int from = q.first_sensed_query;
-    if (from == view_first && view_last == q.index - 1) from = q.index;
-    else view.clear();
+    if (from == view_first && view_last == q.index - 1)
+      from = q.index;
+    else
+      view.clear();
     view_first = q.first_sensed_query;
     view_last = q.index;
     for (int j = from; j <= q.index; ++j) {
@@ -54,8 +56,10 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
   for (const auto& k : all) {
     if (!in_shard(k, options.shard)) continue;
     ++result.runs_in_shard;
-    if (done.count(k.id)) ++result.already_done;
-    else todo.push_back(k);
+    if (done.count(k.id))
+      ++result.already_done;
+    else
+      todo.push_back(k);
   }
   if (todo.empty()) return result;
 
@@ -63,15 +67,15 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
   info.replan_version = replan_version();
   info.machine = machine_description();
   info.jobs = options.jobs;
-  info.shard = options.shard.count > 1 ? std::to_string(options.shard.index) + "/" +
-                                             std::to_string(options.shard.count)
-                                       : "";
+  info.shard = options.shard.count > 1
+                   ? std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count)
+                   : "";
   info.command = options.command;
   const std::int64_t session = db.start_session(info);
 
   const auto& provider = optimal_cost_provider();
   std::map<int, std::optional<OptimalCost>> world_costs;  // computed once per world
-  std::mutex mutex;          // guards the database, world_costs, progress and errors
+  std::mutex mutex;  // guards the database, world_costs, progress and errors
   std::atomic<std::size_t> next{0};
   std::int64_t finished = 0;
   std::exception_ptr error;
@@ -94,7 +98,8 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
         SimulationOptions so = config.options;
         so.budget = config.budgets[static_cast<std::size_t>(k.budget)];
         so.record_queries = true;
-        const RunRecord run = simulate_run(w.world, *planners[static_cast<std::size_t>(k.planner)], so, k.seed);
+        const RunRecord run =
+            simulate_run(w.world, *planners[static_cast<std::size_t>(k.planner)], so, k.seed);
         std::optional<RunOptima> optima;
         if (!provider.empty()) {
           std::optional<OptimalCost> wc;
@@ -102,7 +107,8 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
             std::lock_guard<std::mutex> lock(mutex);
             auto it = world_costs.find(k.world);
             if (it == world_costs.end())
-              it = world_costs.emplace(k.world, provider.world ? provider.world(w.world) : std::nullopt).first;
+              it =
+                  world_costs.emplace(k.world, provider.world ? provider.world(w.world) : std::nullopt).first;
             wc = it->second;
           }
           optima = compute_optima(w.world, run, wc);

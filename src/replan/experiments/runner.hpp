@@ -12,17 +12,17 @@
 namespace replan::experiments {
 
 struct RunnerOptions {
-  int jobs = 1;            // parallel runs; > 1 distorts wall-clock budgets and is recorded
-  Shard shard;             // 1/1 = every run
-  std::string command;     // the command line, recorded with the session
+  int jobs = 1;                      // parallel runs; > 1 distorts wall-clock budgets and is recorded
+  Shard shard;                       // 1/1 = every run
+  std::string command;               // the command line, recorded with the session
   std::ostream* progress = nullptr;  // progress output (nullptr: none)
   bool progress_bar = false;         // a redrawn bar with ETA (terminal) instead of lines
 };
 
 struct RunnerResult {
-  std::int64_t runs_total = 0;     // runs of the experiment
+  std::int64_t runs_total = 0;  // runs of the experiment
   std::int64_t runs_in_shard = 0;
-  std::int64_t already_done = 0;   // found finished in the database
+  std::int64_t already_done = 0;  // found finished in the database
   std::int64_t ran = 0;
   double seconds = 0.0;
 };

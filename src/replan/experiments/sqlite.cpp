@@ -11,8 +11,8 @@
 namespace replan::experiments {
 
 Connection::Connection(const std::string& path, Mode mode) : path_(path) {
-  const int flags = mode == Mode::read_only ? SQLITE_OPEN_READONLY
-                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int flags =
+      mode == Mode::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -70,8 +70,8 @@ Statement& Statement::bind_blob(int i, const std::vector<double>& v) {
     if (sqlite3_bind_zeroblob(s_, i, 0) != SQLITE_OK) c_->fail("bind");
     return *this;
   }
-  if (sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size() * sizeof(double)),
-                        SQLITE_TRANSIENT) != SQLITE_OK)
+  if (sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size() * sizeof(double)), SQLITE_TRANSIENT) !=
+      SQLITE_OK)
     c_->fail("bind");
   return *this;
 }
@@ -99,7 +99,8 @@ double Statement::real(int col) const {
 }
 std::string Statement::text(int col) const {
   const auto* p = sqlite3_column_text(s_, col);
-  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(s_, col)))
+  return p ? std::string(reinterpret_cast<const char*>(p),
+                         static_cast<std::size_t>(sqlite3_column_bytes(s_, col)))
            : std::string();
 }
 std::vector<double> Statement::blob(int col) const {
@@ -114,11 +115,16 @@ int Statement::column_count() const { return sqlite3_column_count(s_); }
 std::string Statement::column_name(int col) const { return sqlite3_column_name(s_, col); }
 Statement::Type Statement::column_type(int col) const {
   switch (sqlite3_column_type(s_, col)) {
-    case SQLITE_INTEGER: return Type::integer;
-    case SQLITE_FLOAT: return Type::real;
-    case SQLITE_TEXT: return Type::text;
-    case SQLITE_BLOB: return Type::blob;
-    default: return Type::null;
+    case SQLITE_INTEGER:
+      return Type::integer;
+    case SQLITE_FLOAT:
+      return Type::real;
+    case SQLITE_TEXT:
+      return Type::text;
+    case SQLITE_BLOB:
+      return Type::blob;
+    default:
+      return Type::null;
   }
 }
 

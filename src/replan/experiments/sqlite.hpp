@@ -44,13 +44,17 @@ class Statement {
 
   Statement& bind(int i, std::int64_t v);
   Statement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
-  Statement& bind(int i, double v);          // NaN binds NULL; +-inf bind as REAL inf
+  Statement& bind(int i, double v);  // NaN binds NULL; +-inf bind as REAL inf
   Statement& bind(int i, const std::string& v);
   Statement& bind(int i, std::optional<double> v);
   Statement& bind_blob(int i, const std::vector<double>& v);
   Statement& bind_null(int i);
   bool step();
-  void run() { while (step()) {} reset(); }
+  void run() {
+    while (step()) {
+    }
+    reset();
+  }
   void reset();
 
   bool is_null(int col) const;

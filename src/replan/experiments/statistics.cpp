@@ -18,9 +18,8 @@ std::vector<double> binomial_cdfs(long n, double p) {
   const double lp = std::log(p), lq = std::log1p(-p);
   const double lgn = std::lgamma(static_cast<double>(n) + 1.0);
   auto log_pmf = [&](long i) {
-    return lgn - std::lgamma(static_cast<double>(i) + 1.0) -
-           std::lgamma(static_cast<double>(n - i) + 1.0) + static_cast<double>(i) * lp +
-           static_cast<double>(n - i) * lq;
+    return lgn - std::lgamma(static_cast<double>(i) + 1.0) - std::lgamma(static_cast<double>(n - i) + 1.0) +
+           static_cast<double>(i) * lp + static_cast<double>(n - i) * lq;
   };
   // The largest term is at the mode, floor((n + 1) p).
   const long mode = std::clamp(static_cast<long>(std::floor(static_cast<double>(n + 1) * p)), 0L, n);
@@ -67,8 +66,10 @@ double solve_decreasing(F f, double target) {
   double lo = 0.0, hi = 1.0;
   for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
     const double mid = 0.5 * (lo + hi);
-    if (f(mid) > target) lo = mid;
-    else hi = mid;
+    if (f(mid) > target)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }

@@ -29,7 +29,8 @@ inline Mat3 operator*(const Mat3& a, const Mat3& b) {
   return r;
 }
 inline Vec3 operator*(const Mat3& a, const Vec3& v) {
-  return Vec3{{a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2], a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
+  return Vec3{{a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2],
+               a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
                a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]}};
 }
 inline Mat3 transpose(const Mat3& a) {
@@ -44,9 +45,15 @@ inline Mat3 rotation_from_rpy(double roll, double pitch, double yaw) {
   const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch), sp = std::sin(pitch);
   const double cy = std::cos(yaw), sy = std::sin(yaw);
   Mat3 r;
-  r.m = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
-         sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,  //
-         -sp,     cp * sr,                cp * cr};
+  r.m = {cy * cp,
+         cy * sp * sr - sy * cr,
+         cy * sp * cr + sy * sr,  //
+         sy * cp,
+         sy * sp * sr + cy * cr,
+         sy * sp * cr - cy * sr,  //
+         -sp,
+         cp * sr,
+         cp * cr};
   return r;
 }
 

@@ -49,8 +49,7 @@ inline bool segment_meets_box(const Vec2& a, const Vec2& b, const Box2& box) {
 // Does the segment ab meet (closed box) intersected with (closed disc)? The part of the
 // segment inside the box is one sub-segment (the box is convex); it meets the disc iff its
 // closest point to the centre is within the radius.
-inline bool segment_meets_box_and_disc(const Vec2& a, const Vec2& b, const Box2& box,
-                                       const Disc& disc) {
+inline bool segment_meets_box_and_disc(const Vec2& a, const Vec2& b, const Box2& box, const Disc& disc) {
   double t0, t1;
   if (!clip_segment(a, b, box, t0, t1)) return false;
   return squared_distance_to_subsegment(a, b, t0, t1, disc.center) <= disc.radius * disc.radius;

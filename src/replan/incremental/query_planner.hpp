@@ -19,8 +19,8 @@ class QueryPlanner2D {
   // state across the queries of a run (RRT^X) forget the previous run here; the others keep
   // nothing between queries and ignore it.
   virtual void begin_run() {}
-  virtual PlanResult<2> solve(const Problem<2>& problem, const SensedView& view,
-                              const Deadline& deadline, Rng& rng) = 0;
+  virtual PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline,
+                              Rng& rng) = 0;
 };
 
 // An entry of the 2D catalog.

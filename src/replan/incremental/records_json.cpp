@@ -36,16 +36,16 @@ Path<2> polyline_from(const nlohmann::json& j) {
 }
 
 RunOutcome outcome_from(const std::string& s) {
-  for (auto o : {RunOutcome::reached_goal, RunOutcome::planning_failed, RunOutcome::query_cap,
-                 RunOutcome::collision})
+  for (auto o :
+       {RunOutcome::reached_goal, RunOutcome::planning_failed, RunOutcome::query_cap, RunOutcome::collision})
     if (to_string(o) == s) return o;
   throw Error("unknown outcome '" + s + "'");
 }
 
 PlanStatus status_from(const std::string& s) {
-  for (auto st : {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap,
-                  PlanStatus::invalid_start, PlanStatus::invalid_goal, PlanStatus::unreachable,
-                  PlanStatus::invalid_path})
+  for (auto st :
+       {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap, PlanStatus::invalid_start,
+        PlanStatus::invalid_goal, PlanStatus::unreachable, PlanStatus::invalid_path})
     if (to_string(st) == s) return st;
   throw Error("unknown status '" + s + "'");
 }
@@ -144,8 +144,11 @@ nlohmann::json run_json(const RunRecord& r) {
         {"index", q.index},
         {"start", point(q.start)},
         {"robot_time", q.robot_time},
-        {"sensed", {{"first_query", q.first_sensed_query}, {"last_query", q.index},
-                    {"radius", r.sensor_range}, {"pieces", q.sensed_pieces}}},
+        {"sensed",
+         {{"first_query", q.first_sensed_query},
+          {"last_query", q.index},
+          {"radius", r.sensor_range},
+          {"pieces", q.sensed_pieces}}},
         {"planning_time", q.planning_time},
         {"uncounted_time", q.uncounted_time},
         {"setup_time", q.setup_time},

@@ -15,12 +15,12 @@ namespace replan {
 
 struct RunSetConfig {
   World world;
-  std::string world_source;     // built-in name or file path
+  std::string world_source;  // built-in name or file path
   std::string planner;
-  ParamValues planner_params;   // resolved: defaults and overrides
+  ParamValues planner_params;  // resolved: defaults and overrides
   SimulationOptions options;
   int runs = 0;
-  std::uint64_t seed = 0;       // master seed; run k uses derive_seed(seed, k)
+  std::uint64_t seed = 0;  // master seed; run k uses derive_seed(seed, k)
 };
 
 nlohmann::json config_json(const RunSetConfig& config);

@@ -10,8 +10,8 @@ namespace replan {
 
 void validate(const SimulationOptions& o) {
   if (!(o.budget > 0.0) || !std::isfinite(o.budget))
-    throw Error("option 'budget': must be a positive number of seconds (got " +
-                std::to_string(o.budget) + ")");
+    throw Error("option 'budget': must be a positive number of seconds (got " + std::to_string(o.budget) +
+                ")");
   if (o.max_queries < 1) throw Error("option 'max_queries': must be at least 1");
   if (!(o.tau > 0.0)) throw Error("option 'tau': must be positive (or infinite)");
   if (!(o.robot_speed > 0.0) || !std::isfinite(o.robot_speed))
@@ -64,8 +64,8 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
   SensedView view(world.bounds);
   Problem<2> problem{EuclideanSpace<2>(world.bounds), world.start, world.goal};
 
-  std::vector<Vec2> centres;    // x_0, x_1, ...: where the robot sensed
-  std::vector<double> times;    // robot time of each sensing
+  std::vector<Vec2> centres;  // x_0, x_1, ...: where the robot sensed
+  std::vector<double> times;  // robot time of each sensing
   Vec2 x = world.start;
   double robot_time = 0.0;
   run.global_path.push_back(x);

@@ -17,12 +17,12 @@
 namespace replan {
 
 struct SimulationOptions {
-  double budget = 0.001;      // planning budget per query, seconds of wall time
-  int max_queries = 1000;     // a run that needs more queries fails
+  double budget = 0.001;                                 // planning budget per query, seconds of wall time
+  int max_queries = 1000;                                // a run that needs more queries fails
   double tau = std::numeric_limits<double>::infinity();  // retrospective horizon (robot s)
-  double robot_speed = 1.0;   // robot speed, units per second of robot time
-  double sensor_range = 0.0;  // 0 = the world's own sensor range
-  bool record_queries = true; // keep per-query records (paths) for traces
+  double robot_speed = 1.0;                              // robot speed, units per second of robot time
+  double sensor_range = 0.0;                             // 0 = the world's own sensor range
+  bool record_queries = true;                            // keep per-query records (paths) for traces
 };
 
 // Validates options; throws replan::Error naming the bad option.
@@ -31,8 +31,8 @@ void validate(const SimulationOptions& options);
 struct QueryRecord {
   int index = 0;
   Vec2 start{};
-  double robot_time = 0.0;      // robot time when the query was posed
-  int first_sensed_query = 0;   // the sensed area is the discs of queries [first, index]
+  double robot_time = 0.0;     // robot time when the query was posed
+  int first_sensed_query = 0;  // the sensed area is the discs of queries [first, index]
   std::size_t sensed_pieces = 0;
   double planning_time = 0.0;   // wall time of the planner call, seconds, less uncounted_time
   double uncounted_time = 0.0;  // planner time the budget does not count (RRT^X change detection)
@@ -40,18 +40,22 @@ struct QueryRecord {
   double overrun = 0.0;         // planning_time - budget when positive
   PlanStatus status = PlanStatus::timeout;
   std::uint64_t iterations = 0;
-  Path<2> planned;              // empty unless solved
-  Path<2> followed;             // the part executed, planned[0] ... x_{i+1}
+  Path<2> planned;   // empty unless solved
+  Path<2> followed;  // the part executed, planned[0] ... x_{i+1}
   double followed_length = 0.0;
 };
 
 enum class RunOutcome { reached_goal, planning_failed, query_cap, collision };
 constexpr std::string_view to_string(RunOutcome o) {
   switch (o) {
-    case RunOutcome::reached_goal: return "reached_goal";
-    case RunOutcome::planning_failed: return "planning_failed";
-    case RunOutcome::query_cap: return "query_cap";
-    case RunOutcome::collision: return "collision";
+    case RunOutcome::reached_goal:
+      return "reached_goal";
+    case RunOutcome::planning_failed:
+      return "planning_failed";
+    case RunOutcome::query_cap:
+      return "query_cap";
+    case RunOutcome::collision:
+      return "collision";
   }
   return "unknown";
 }
@@ -60,12 +64,12 @@ struct RunRecord {
   std::uint64_t seed = 0;
   RunOutcome outcome = RunOutcome::planning_failed;
   bool success = false;
-  double path_length = 0.0;     // global path length: sum of the followed parts
-  double solution_time = 0.0;   // global solution time: sum of the planning times
+  double path_length = 0.0;    // global path length: sum of the followed parts
+  double solution_time = 0.0;  // global solution time: sum of the planning times
   int queries = 0;
   double max_overrun = 0.0;
   double sensor_range = 0.0;
-  Path<2> global_path;          // concatenation of the followed parts
+  Path<2> global_path;  // concatenation of the followed parts
   std::vector<QueryRecord> query_records;
 };
 

@@ -12,13 +12,13 @@ namespace replan {
 struct Summary {
   int runs = 0;
   int successes = 0;
-  double success_rate = 0.0;         // 0-1
-  double median_path_length = 0.0;   // +inf when the median falls on failed runs
+  double success_rate = 0.0;        // 0-1
+  double median_path_length = 0.0;  // +inf when the median falls on failed runs
   double median_solution_time = 0.0;
   double median_queries = 0.0;
   int total_queries = 0;
-  double median_query_time = 0.0;    // over every query of every run
-  double max_overrun = 0.0;          // worst planning_time - budget over every query
+  double median_query_time = 0.0;  // over every query of every run
+  double max_overrun = 0.0;        // worst planning_time - budget over every query
   double p99_overrun = 0.0;
 };
 

@@ -42,8 +42,8 @@ Box2 region_of_interest(const World& world, const RunRecord& run) {
   for (int i = 0; i < 2; ++i) {
     const double world_side = world.bounds.hi[i] - world.bounds.lo[i];
     const double s = std::min(side, world_side);
-    const double c = std::clamp(0.5 * (r.lo[i] + r.hi[i]), world.bounds.lo[i] + s / 2,
-                                world.bounds.hi[i] - s / 2);
+    const double c =
+        std::clamp(0.5 * (r.lo[i] + r.hi[i]), world.bounds.lo[i] + s / 2, world.bounds.hi[i] - s / 2);
     out.lo[i] = c - s / 2;
     out.hi[i] = c + s / 2;
   }
@@ -70,9 +70,8 @@ std::string run_to_svg(const World& world, const RunRecord& run, const std::stri
       << f.len(run.sensor_range) << "' fill='white'/>\n";
   for (const auto& o : world.obstacles) {
     const Box2 b = o.box;
-    s << "<rect x='" << f.sx(b.lo[0]) << "' y='" << f.sy(b.hi[1]) << "' width='"
-      << f.len(b.hi[0] - b.lo[0]) << "' height='" << f.len(b.hi[1] - b.lo[1])
-      << "' fill='#4a4a4a' fill-opacity='0.55'/>\n";
+    s << "<rect x='" << f.sx(b.lo[0]) << "' y='" << f.sy(b.hi[1]) << "' width='" << f.len(b.hi[0] - b.lo[0])
+      << "' height='" << f.len(b.hi[1] - b.lo[1]) << "' fill='#4a4a4a' fill-opacity='0.55'/>\n";
   }
   for (const auto& q : run.query_records)
     polyline(s, f, q.planned, "stroke='#1f77b4' stroke-opacity='0.35' stroke-width='1'");

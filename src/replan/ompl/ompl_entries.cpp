@@ -53,7 +53,9 @@ using MakeOmpl = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
 constexpr const char* kExact = "exact_motion_check";
 constexpr const char* kResolution = "discrete_resolution";
 
-ParamSpec flag(const char* name, bool def, const char* doc) { return {name, def ? 1.0 : 0.0, 0, 1, ParamType::boolean, doc}; }
+ParamSpec flag(const char* name, bool def, const char* doc) {
+  return {name, def ? 1.0 : 0.0, 0, 1, ParamType::boolean, doc};
+}
 
 std::vector<ParamSpec> common_params() {
   return {
@@ -68,22 +70,39 @@ std::vector<ParamSpec> common_params() {
 }
 
 ParamSpec range_param() {
-  return {"range", 0, 0, 1e9, ParamType::real,
+  return {"range",
+          0,
+          0,
+          1e9,
+          ParamType::real,
           "longest edge of one extension (0 = OMPL's default: 0.2 x the space's longest extent)"};
 }
-ParamSpec goal_bias_param() { return {"goal_bias", 0.05, 0, 1, ParamType::real, "probability of sampling the goal"}; }
+ParamSpec goal_bias_param() {
+  return {"goal_bias", 0.05, 0, 1, ParamType::real, "probability of sampling the goal"};
+}
 ParamSpec rewire_param(double def) {
-  return {"rewire_factor", def, 1e-6, 1e6, ParamType::real,
+  return {"rewire_factor",
+          def,
+          1e-6,
+          1e6,
+          ParamType::real,
           "scales the number (k-nearest) or radius of neighbours relative to the RGG minimum"};
 }
 ParamSpec k_nearest_param() { return flag("use_k_nearest", true, "1 = k nearest neighbours, 0 = a radius"); }
 ParamSpec attempts_param() {
-  return {"number_sampling_attempts", 100, 1, 1e9, ParamType::integer,
+  return {"number_sampling_attempts",
+          100,
+          1,
+          1e9,
+          ParamType::integer,
           "samples tried per iteration when rejecting samples (informed / rejection sampling)"};
 }
 
 std::vector<ParamSpec> rrt_star_params(bool informed) {
-  std::vector<ParamSpec> p{range_param(), goal_bias_param(), rewire_param(1.1), k_nearest_param(),
+  std::vector<ParamSpec> p{range_param(),
+                           goal_bias_param(),
+                           rewire_param(1.1),
+                           k_nearest_param(),
                            flag("delay_collision_checking", true,
                                 "check the edges of neighbours in order of cost, only until one is valid"),
                            {"prune_threshold", 0.05, 0, 1, ParamType::real,
@@ -100,14 +119,19 @@ std::vector<ParamSpec> rrt_star_params(bool informed) {
 }
 
 std::vector<ParamSpec> rrtx_params() {
-  return {range_param(), goal_bias_param(), rewire_param(1.1), k_nearest_param(),
-          {"epsilon", 0, 0, 1e9, ParamType::real, "consistency threshold: rewire when a cost improves by more"},
-          flag("update_children", true, "propagate a cost change to the children"),
-          {"rejection_variant", 0, 0, 3, ParamType::integer, "sample rejection variant (0 = none; 1-3 as in OMPL)"},
-          {"rejection_variant_alpha", 1, 0, 1e9, ParamType::real, "alpha of the rejection variant"},
-          flag("informed_sampling", false, "sample only the informed set of the solution"),
-          flag("sample_rejection", false, "reject samples that cannot improve the solution"),
-          attempts_param()};
+  return {
+      range_param(),
+      goal_bias_param(),
+      rewire_param(1.1),
+      k_nearest_param(),
+      {"epsilon", 0, 0, 1e9, ParamType::real, "consistency threshold: rewire when a cost improves by more"},
+      flag("update_children", true, "propagate a cost change to the children"),
+      {"rejection_variant", 0, 0, 3, ParamType::integer,
+       "sample rejection variant (0 = none; 1-3 as in OMPL)"},
+      {"rejection_variant_alpha", 1, 0, 1e9, ParamType::real, "alpha of the rejection variant"},
+      flag("informed_sampling", false, "sample only the informed set of the solution"),
+      flag("sample_rejection", false, "reject samples that cannot improve the solution"),
+      attempts_param()};
 }
 
 std::vector<ParamSpec> bit_star_params() {
@@ -126,8 +150,10 @@ std::vector<ParamSpec> bit_star_params() {
 std::vector<ParamSpec> abit_star_params() {
   auto p = bit_star_params();
   p.push_back({"initial_inflation_factor", 1e6, 1, 1e300, ParamType::real, "initial heuristic inflation"});
-  p.push_back({"inflation_scaling_parameter", 10, 1e-12, 1e300, ParamType::real, "how fast the inflation decays with batches"});
-  p.push_back({"truncation_scaling_parameter", 5, 1e-12, 1e300, ParamType::real, "how fast the truncation decays with batches"});
+  p.push_back({"inflation_scaling_parameter", 10, 1e-12, 1e300, ParamType::real,
+               "how fast the inflation decays with batches"});
+  p.push_back({"truncation_scaling_parameter", 5, 1e-12, 1e300, ParamType::real,
+               "how fast the truncation decays with batches"});
   return p;
 }
 
@@ -141,7 +167,7 @@ std::vector<ParamSpec> ait_star_params() {
 }
 
 struct OmplKind {
-  const char* name;     // OMPL's class name
+  const char* name;  // OMPL's class name
   const char* summary;
   MakeOmpl make;
   std::vector<ParamSpec> (*params)();
@@ -154,31 +180,31 @@ ob::PlannerPtr make_ompl(const ob::SpaceInformationPtr& si) {
 
 const std::vector<OmplKind>& kinds() {
   static const std::vector<OmplKind> k{
-      {"RRTConnect", "OMPL's RRT-Connect (bidirectional RRT), first solution",
-       make_ompl<og::RRTConnect>,
-       [] { return std::vector<ParamSpec>{range_param(),
-                                          flag("intermediate_states", false,
-                                               "add the intermediate states of each extension")}; }},
+      {"RRTConnect", "OMPL's RRT-Connect (bidirectional RRT), first solution", make_ompl<og::RRTConnect>,
+       [] {
+         return std::vector<ParamSpec>{range_param(), flag("intermediate_states", false,
+                                                           "add the intermediate states of each extension")};
+       }},
       {"RRTstar", "OMPL's RRT* (Karaman & Frazzoli 2011); anytime", make_ompl<og::RRTstar>,
        [] { return rrt_star_params(false); }},
       {"InformedRRTstar", "OMPL's Informed RRT* (Gammell et al. 2014); anytime",
        make_ompl<og::InformedRRTstar>, [] { return rrt_star_params(true); }},
       {"RRTXstatic", "OMPL's RRT^X for static worlds (Otte & Frazzoli 2016), from scratch per query; anytime",
        make_ompl<og::RRTXstatic>, rrtx_params},
-      {"BITstar", "OMPL's BIT* (Gammell et al. 2015); anytime", make_ompl<og::BITstar>,
-       bit_star_params},
-      {"ABITstar", "OMPL's Advanced BIT* (Strub & Gammell 2020); anytime",
-       make_ompl<og::ABITstar>, abit_star_params},
-      {"AITstar", "OMPL's AIT* (Strub & Gammell 2020); anytime", make_ompl<og::AITstar>,
-       ait_star_params},
+      {"BITstar", "OMPL's BIT* (Gammell et al. 2015); anytime", make_ompl<og::BITstar>, bit_star_params},
+      {"ABITstar", "OMPL's Advanced BIT* (Strub & Gammell 2020); anytime", make_ompl<og::ABITstar>,
+       abit_star_params},
+      {"AITstar", "OMPL's AIT* (Strub & Gammell 2020); anytime", make_ompl<og::AITstar>, ait_star_params},
   };
   return k;
 }
 
 std::string param_text(const ParamSpec& spec, double v) {
   char buf[64];
-  if (spec.type != ParamType::real) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.17g", v);
+  if (spec.type != ParamType::real)
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 
@@ -188,15 +214,15 @@ class OmplPlanner {
   OmplPlanner(const OmplKind& kind, ParamValues values) : kind_(kind), values_(std::move(values)) {
     // OMPL's console logging off: it would print per solve (and warn at every reseed).
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    for (const ParamSpec& p : kind_.params()) ompl_params_.emplace_back(p.name, param_text(p, values_.at(p.name)));
+    for (const ParamSpec& p : kind_.params())
+      ompl_params_.emplace_back(p.name, param_text(p, values_.at(p.name)));
     // Every parameter must be one OMPL's planner takes: fail here, not in the first query.
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(-1.0, 1.0);
     set_params(*kind_.make(std::make_shared<ob::SpaceInformation>(space)));
   }
 
-  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<2> solve(const Problem<2>& problem, const SensedView& view, const Deadline& deadline, Rng& rng) {
     const Stopwatch watch;
     PlanResult<2> r;
     if (!view.state_valid(problem.start)) {
@@ -289,8 +315,8 @@ class OmplPlanner {
   void set_params(ob::Planner& planner) const {
     for (const auto& [name, text] : ompl_params_)
       if (!planner.params().setParam(name, text))
-        throw Error("planner 'ompl:" + std::string(kind_.name) + "': OMPL rejected parameter '" +
-                    name + "' = " + text);
+        throw Error("planner 'ompl:" + std::string(kind_.name) + "': OMPL rejected parameter '" + name +
+                    "' = " + text);
   }
 
   // OMPL's goal tolerance lets a path end within machine epsilon of the goal: it then ends at
@@ -301,8 +327,7 @@ class OmplPlanner {
               distance(r.path.back(), problem.goal) <= 1e-9;
     if (ok) r.path.back() = problem.goal;
     for (std::size_t i = 0; ok && i < r.path.size(); ++i) ok = view.state_valid(r.path[i]);
-    for (std::size_t i = 1; ok && i < r.path.size(); ++i)
-      ok = view.motion_valid(r.path[i - 1], r.path[i]);
+    for (std::size_t i = 1; ok && i < r.path.size(); ++i) ok = view.motion_valid(r.path[i - 1], r.path[i]);
     r.cost = path_length(r.path);
     if (!ok) {
       r.status = PlanStatus::invalid_path;  // the path stays in r.path for inspection
@@ -330,8 +355,7 @@ PlannerEntry entry() {
   const OmplKind& k = kinds()[K];
   std::vector<ParamSpec> params = k.params();
   for (auto& p : common_params()) params.push_back(std::move(p));
-  return {{std::string("ompl:") + k.name, std::string("OMPL ") + k.name, k.summary, params},
-          make_entry<K>};
+  return {{std::string("ompl:") + k.name, std::string("OMPL ") + k.name, k.summary, params}, make_entry<K>};
 }
 
 }  // namespace

@@ -17,8 +17,7 @@ void set_state(ompl::base::State* s, const Vec2& p) {
   r->values[1] = p[1];
 }
 
-bool ViewMotionValidator::checkMotion(const ompl::base::State* s1,
-                                      const ompl::base::State* s2) const {
+bool ViewMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   // OMPL's contract: s1 is valid; the motion includes s2.
   const bool ok = view_.motion_valid(to_vec(s1), to_vec(s2));
   ok ? ++valid_ : ++invalid_;

@@ -76,17 +76,15 @@ void ObstacleSet::clear() {
   merged = true;
 }
 
-bool ObstacleSet::in_interior(std::size_t r, const Vec2& p) const {
-  return classify(r, p) > 0;
-}
+bool ObstacleSet::in_interior(std::size_t r, const Vec2& p) const { return classify(r, p) > 0; }
 
 bool ObstacleSet::touches(std::size_t r, const Vec2& p) const { return classify(r, p) >= 0; }
 
 int ObstacleSet::classify(std::size_t r, const Vec2& p) const {
   const Region& region = regions[r];
   const double tol = boundary_tolerance;
-  if (p[0] < region.box.lo[0] - tol || p[0] > region.box.hi[0] + tol ||
-      p[1] < region.box.lo[1] - tol || p[1] > region.box.hi[1] + tol)
+  if (p[0] < region.box.lo[0] - tol || p[0] > region.box.hi[0] + tol || p[1] < region.box.lo[1] - tol ||
+      p[1] > region.box.hi[1] + tol)
     return -1;
   const double tol2 = boundary_tolerance * boundary_tolerance;
   bool inside = false;
@@ -138,7 +136,7 @@ struct ObstacleSetBuilder::Cache {
     std::vector<Polygon> members;  // in union order, the frame excluded
     bool frame = false;            // the frame unioned after the members
     BgMultiPolygon united;
-    std::uint64_t used = 0;        // the build that last used or made it
+    std::uint64_t used = 0;  // the build that last used or made it
   };
   // A union unused for this many builds is dropped: one query's refinement rounds take two
   // builds each (lower and upper), and the next query's first round needs the first round's.
@@ -150,8 +148,8 @@ struct ObstacleSetBuilder::Cache {
   BgPolygon poly;
   BgMultiPolygon acc, next;
 
-  const Entry* find(std::uint64_t key, const std::vector<std::size_t>& group, std::size_t count,
-                    bool frame, const std::vector<Polygon>& polygons, const Box2& bounds) {
+  const Entry* find(std::uint64_t key, const std::vector<std::size_t>& group, std::size_t count, bool frame,
+                    const std::vector<Polygon>& polygons, const Box2& bounds) {
     const auto it = entries.find(key);
     if (it == entries.end()) return nullptr;
     Entry& e = it->second;
@@ -162,9 +160,9 @@ struct ObstacleSetBuilder::Cache {
     return &e;
   }
 
-  const BgMultiPolygon& store(std::uint64_t key, const std::vector<std::size_t>& group,
-                              std::size_t count, bool frame, const std::vector<Polygon>& polygons,
-                              const Box2& bounds, const BgMultiPolygon& united) {
+  const BgMultiPolygon& store(std::uint64_t key, const std::vector<std::size_t>& group, std::size_t count,
+                              bool frame, const std::vector<Polygon>& polygons, const Box2& bounds,
+                              const BgMultiPolygon& united) {
     Entry& e = entries[key];  // a hash collision overwrites: find checks the contents
     e.bounds = bounds;
     e.members.resize(count);
@@ -231,8 +229,8 @@ namespace {
 
 const BgMultiPolygon& unite_from_scratch(const std::vector<std::size_t>& group,
                                          const std::vector<Polygon>& polygons, std::size_t n,
-                                         const BgPolygon& frame, BgPolygon& poly,
-                                         BgMultiPolygon& acc, BgMultiPolygon& next) {
+                                         const BgPolygon& frame, BgPolygon& poly, BgMultiPolygon& acc,
+                                         BgMultiPolygon& next) {
   auto as_bg = [&](std::size_t i) -> const BgPolygon& {
     if (i == n) return frame;
     to_bg(polygons[i], poly);
@@ -267,7 +265,7 @@ void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet
   DisjointSets groups(n + 1);
   std::vector<std::vector<std::size_t>> group_members(n + 1);
   std::vector<Box2> group_box(n + 1, Box2{{kInf, kInf}, {-kInf, -kInf}});
-  std::vector<std::size_t> live;  // the groups' roots
+  std::vector<std::size_t> live;                            // the groups' roots
   std::vector<std::pair<std::size_t, std::size_t>> firsts;  // (first member met, root)
   for (std::size_t i = 0; i < n; ++i) {
     if (polygons[i].empty()) continue;
@@ -282,8 +280,8 @@ void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet
         }
     }
     std::sort(firsts.begin(), firsts.end());
-    const bool framed = b.lo[0] <= bounds.lo[0] || b.lo[1] <= bounds.lo[1] ||
-                        b.hi[0] >= bounds.hi[0] || b.hi[1] >= bounds.hi[1];
+    const bool framed = b.lo[0] <= bounds.lo[0] || b.lo[1] <= bounds.lo[1] || b.hi[0] >= bounds.hi[0] ||
+                        b.hi[1] >= bounds.hi[1];
     // The groups merged into i's: the frame's (when framed), then those met.
     std::vector<std::size_t> merged_roots;
     if (framed) {
@@ -317,8 +315,10 @@ void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet
   BgPolygon frame;
   {
     const double m = extent;
-    to_bg_ring({{bounds.lo[0] - m, bounds.lo[1] - m}, {bounds.hi[0] + m, bounds.lo[1] - m},
-                {bounds.hi[0] + m, bounds.hi[1] + m}, {bounds.lo[0] - m, bounds.hi[1] + m}},
+    to_bg_ring({{bounds.lo[0] - m, bounds.lo[1] - m},
+                {bounds.hi[0] + m, bounds.lo[1] - m},
+                {bounds.hi[0] + m, bounds.hi[1] + m},
+                {bounds.lo[0] - m, bounds.hi[1] + m}},
                frame.outer());
     frame.inners().emplace_back();
     to_bg_ring({bounds.lo, {bounds.lo[0], bounds.hi[1]}, bounds.hi, {bounds.hi[0], bounds.lo[1]}},
@@ -343,9 +343,9 @@ void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet
       continue;
     }
     try {
-      const BgMultiPolygon& united =
-          cache != nullptr ? cache->unite(group, polygons, n, bounds, frame)
-                           : unite_from_scratch(group, polygons, n, frame, poly, acc, next);
+      const BgMultiPolygon& united = cache != nullptr
+                                         ? cache->unite(group, polygons, n, bounds, frame)
+                                         : unite_from_scratch(group, polygons, n, frame, poly, acc, next);
       for (const auto& p : united) append_region(p, out);
     } catch (const std::exception&) {
       // Boost.Geometry refuses some nearly degenerate inputs; keep the polygons apart.
@@ -360,9 +360,8 @@ void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet
   // lower bound, never make it wrong.)
   if (!out.merged) return;
   std::vector<Vec2> sorted = out.pts;
-  std::sort(sorted.begin(), sorted.end(), [](const Vec2& a, const Vec2& b) {
-    return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
-  });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Vec2& a, const Vec2& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
   for (std::size_t i = 1; i < sorted.size(); ++i)
     if (sorted[i] == sorted[i - 1] && (out.pinches.empty() || out.pinches.back() != sorted[i]))
       out.pinches.push_back(sorted[i]);

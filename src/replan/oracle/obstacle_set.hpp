@@ -66,8 +66,8 @@ class ObstacleSetBuilder {
   ObstacleSetBuilder& operator=(ObstacleSetBuilder&&) noexcept;
 
   void build(const std::vector<Polygon>& polygons, const Box2& bounds, ObstacleSet& out);
-  void clear();                  // forgets every remembered union
-  std::size_t cached() const;    // remembered unions
+  void clear();                // forgets every remembered union
+  std::size_t cached() const;  // remembered unions
 
   struct Cache;  // defined in obstacle_set.cpp
 

@@ -44,8 +44,9 @@ double OracleResult::relative_gap() const {
 Oracle::Oracle(const OracleOptions& options) : options_(options) {
   if (!(options.tolerance > 0.0) || !(options.clearance > 0.0) || options.clearance >= 1e-3 ||
       options.max_refinements < 0)
-    throw Error("oracle: tolerance and clearance must be positive (clearance < 1e-3) and "
-                "max_refinements non-negative");
+    throw Error(
+        "oracle: tolerance and clearance must be positive (clearance < 1e-3) and "
+        "max_refinements non-negative");
 }
 
 OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2& goal) {
@@ -72,8 +73,10 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
 
   auto build_set = [&](const std::vector<oracle::Polygon>& polygons, const Box2& b,
                        oracle::ObstacleSet& out) {
-    if (options_.incremental) unions_.build(polygons, b, out);
-    else oracle::build_obstacle_set(polygons, b, out);
+    if (options_.incremental)
+      unions_.build(polygons, b, out);
+    else
+      oracle::build_obstacle_set(polygons, b, out);
   };
   Path<2> lower_path;
   double best_gap = std::numeric_limits<double>::infinity();
@@ -154,11 +157,11 @@ OracleResult Oracle::solve(const SensedView& view, const Vec2& start, const Vec2
           const auto& p = pieces_[i];
           if (p.whole || touched[i]) continue;
           const double r = p.disc.radius;
-          const double reach = r * (1.0 / std::cos(0.5 * std::min(step_[i], 1.5)) - 1.0) +
-                               2.0 * clearance + 1e-12 * extent;
+          const double reach =
+              r * (1.0 / std::cos(0.5 * std::min(step_[i], 1.5)) - 1.0) + 2.0 * clearance + 1e-12 * extent;
           const Box2 box = intersection(p.rect, p.disc.bounds());
-          if (v[0] >= box.lo[0] - reach && v[0] <= box.hi[0] + reach &&
-              v[1] >= box.lo[1] - reach && v[1] <= box.hi[1] + reach) {
+          if (v[0] >= box.lo[0] - reach && v[0] <= box.hi[0] + reach && v[1] >= box.lo[1] - reach &&
+              v[1] <= box.hi[1] + reach) {
             touched[i] = 1;
             ++m;
           }

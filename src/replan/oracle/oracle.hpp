@@ -31,9 +31,9 @@
 namespace replan {
 
 struct OracleOptions {
-  double tolerance = 1e-4;  // target relative gap: upper - lower <= tolerance * lower
-  double clearance = 1e-9;  // of the upper-bound path, relative to the bounds' larger side
-  int max_refinements = 16; // refinement rounds before giving up on the tolerance
+  double tolerance = 1e-4;   // target relative gap: upper - lower <= tolerance * lower
+  double clearance = 1e-9;   // of the upper-bound path, relative to the bounds' larger side
+  int max_refinements = 16;  // refinement rounds before giving up on the tolerance
   // Reuse the previous query's piece polygons and the obstacle unions of earlier rounds and
   // queries (oracle::ObstacleSetBuilder); the result is the same, bit for bit, either way.
   // False: everything from scratch (the reference the tests compare against).
@@ -53,9 +53,9 @@ struct OracleResult {
   OracleStatus status = OracleStatus::unreachable;
   double lower = std::numeric_limits<double>::infinity();  // lower bound on the optimal cost
   double upper = std::numeric_limits<double>::infinity();  // length of `path`
-  Path<2> path;             // start ... goal, collision-free in the view; empty when none
-  int refinements = 0;      // refinement rounds used
-  std::size_t vertices = 0; // visibility-graph vertices of the last upper-bound search
+  Path<2> path;              // start ... goal, collision-free in the view; empty when none
+  int refinements = 0;       // refinement rounds used
+  std::size_t vertices = 0;  // visibility-graph vertices of the last upper-bound search
 
   bool reachable() const { return !path.empty(); }
   // (upper - lower) / lower; 0 when start = goal; +inf when either bound is missing.

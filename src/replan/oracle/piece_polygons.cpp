@@ -24,9 +24,8 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
 // Convex hull (Andrew's monotone chain), counter-clockwise, collinear points dropped.
 void convex_hull(std::vector<Vec2>& pts, Polygon& out) {
   out.clear();
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return;
   out.resize(2 * pts.size());
@@ -45,8 +44,7 @@ void convex_hull(std::vector<Vec2>& pts, Polygon& out) {
 
 // Angular intervals [a0, a1] (a1 > a0, a1 - a0 <= 2 pi) of the circle (c, r) inside the
 // closed rectangle.
-void arcs_in_rect(const Box2& rect, const Vec2& c, double r,
-                  std::vector<std::pair<double, double>>& arcs) {
+void arcs_in_rect(const Box2& rect, const Vec2& c, double r, std::vector<std::pair<double, double>>& arcs) {
   arcs.clear();
   double angles[8];
   int n = 0;
@@ -84,9 +82,7 @@ void arcs_in_rect(const Box2& rect, const Vec2& c, double r,
   }
 }
 
-Vec2 on_circle(const Vec2& c, double r, double a) {
-  return {c[0] + r * std::cos(a), c[1] + r * std::sin(a)};
-}
+Vec2 on_circle(const Vec2& c, double r, double a) { return {c[0] + r * std::cos(a), c[1] + r * std::sin(a)}; }
 
 Vec2 clamp_to(const Box2& b, Vec2 p) {
   for (int i = 0; i < 2; ++i) p[i] = std::clamp(p[i], b.lo[i], b.hi[i]);
@@ -99,9 +95,7 @@ int segments_for(double sweep, double step) {
   return std::max(1, static_cast<int>(std::ceil(sweep / s - 1e-12)));
 }
 
-void rect_polygon(const Box2& b, Polygon& out) {
-  out = {b.lo, {b.hi[0], b.lo[1]}, b.hi, {b.lo[0], b.hi[1]}};
-}
+void rect_polygon(const Box2& b, Polygon& out) { out = {b.lo, {b.hi[0], b.lo[1]}, b.hi, {b.lo[0], b.hi[1]}}; }
 
 }  // namespace
 
@@ -122,8 +116,7 @@ void inner_polygon(const SensedView::Piece& piece, double step, Polygon& out) {
     if (piece.disc.contains(corner)) pts.push_back(corner);
   for (const auto& [a0, a1] : arcs) {
     const int k = segments_for(a1 - a0, step);
-    for (int j = 0; j <= k; ++j)
-      pts.push_back(clamp_to(R, on_circle(c, r, a0 + (a1 - a0) * j / k)));
+    for (int j = 0; j <= k; ++j) pts.push_back(clamp_to(R, on_circle(c, r, a0 + (a1 - a0) * j / k)));
   }
   convex_hull(pts, out);
 }

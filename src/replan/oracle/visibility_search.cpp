@@ -40,21 +40,19 @@ bool VisibilitySearch::segment_free(const Vec2& a, const Vec2& b,
 
   for (std::uint32_t r = 0; r < o.regions.size(); ++r) {
     const ObstacleSet::Region& region = o.regions[r];
-    if (region.box.hi[0] < x0 || region.box.lo[0] > x1 || region.box.hi[1] < y0 ||
-        region.box.lo[1] > y1)
+    if (region.box.hi[0] < x0 || region.box.lo[0] > x1 || region.box.hi[1] < y0 || region.box.lo[1] > y1)
       continue;
     if (std::find(skip.begin(), skip.end(), r) != skip.end()) continue;
     bool touched = false;
     ts_.clear();
     for (std::uint32_t k = region.ring_begin; k < region.ring_end; ++k) {
       const ObstacleSet::Ring& ring = o.rings[k];
-      if (ring.box.hi[0] < x0 || ring.box.lo[0] > x1 || ring.box.hi[1] < y0 || ring.box.lo[1] > y1)
-        continue;
+      if (ring.box.hi[0] < x0 || ring.box.lo[0] > x1 || ring.box.hi[1] < y0 || ring.box.lo[1] > y1) continue;
       for (std::uint32_t i = ring.begin, j = ring.end - 1; i < ring.end; j = i++) {
         const Vec2& q0 = o.pts[j];
         const Vec2& q1 = o.pts[i];
-        if (std::max(q0[0], q1[0]) < x0 || std::min(q0[0], q1[0]) > x1 ||
-            std::max(q0[1], q1[1]) < y0 || std::min(q0[1], q1[1]) > y1)
+        if (std::max(q0[0], q1[0]) < x0 || std::min(q0[0], q1[0]) > x1 || std::max(q0[1], q1[1]) < y0 ||
+            std::min(q0[1], q1[1]) > y1)
           continue;
         const int o1 = orient(a, b, q0), o2 = orient(a, b, q1);
         if (o1 * o2 > 0) continue;  // the edge lies on one side of ab's line
@@ -109,8 +107,7 @@ bool VisibilitySearch::edge_free(std::uint32_t u, std::uint32_t v) const {
 }
 
 bool VisibilitySearch::solve(const ObstacleSet& obstacles, const Box2& bounds, const Vec2& start,
-                             const Vec2& goal, const SensedView* escape, Path<2>& path,
-                             double& cost) {
+                             const Vec2& goal, const SensedView* escape, Path<2>& path, double& cost) {
   obs_ = &obstacles;
   escape_ = escape;
   stats_ = {};
@@ -141,8 +138,7 @@ bool VisibilitySearch::solve(const ObstacleSet& obstacles, const Box2& bounds, c
         const Vec2& v = pts[ring.begin + i];
         const Vec2& n = pts[ring.begin + (i + 1) % m];
         if (orient(p, v, n) <= 0 || !bounds.contains(v)) continue;
-        if (std::find(obstacles.pinches.begin(), obstacles.pinches.end(), v) !=
-            obstacles.pinches.end())
+        if (std::find(obstacles.pinches.begin(), obstacles.pinches.end(), v) != obstacles.pinches.end())
           continue;
         bool buried = false;
         if (!obstacles.merged)

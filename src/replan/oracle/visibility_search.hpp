@@ -30,10 +30,10 @@ class VisibilitySearch {
   // true obstacles; rounding can put a point in an inner one): an edge from start or goal
   // ignores the regions holding them. With `escape` (the true obstacles; for the upper bound)
   // such an edge must be valid there, and a region the point only touches is ignored too.
-  // Without (the lower bound) ignoring a region only makes the search more permissive. Returns false when no path
-  // exists; otherwise writes the path (start ... goal) and its length.
-  bool solve(const ObstacleSet& obstacles, const Box2& bounds, const Vec2& start,
-             const Vec2& goal, const SensedView* escape, Path<2>& path, double& cost);
+  // Without (the lower bound) ignoring a region only makes the search more permissive. Returns false when no
+  // path exists; otherwise writes the path (start ... goal) and its length.
+  bool solve(const ObstacleSet& obstacles, const Box2& bounds, const Vec2& start, const Vec2& goal,
+             const SensedView* escape, Path<2>& path, double& cost);
   const SearchStats& stats() const { return stats_; }
 
  private:

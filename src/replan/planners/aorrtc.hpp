@@ -29,11 +29,11 @@
 namespace replan {
 
 struct AorrtcParams {
-  double range = 0.3;               // longest edge added by one extension step
-  double balance_ratio = 2.0;       // grow the smaller tree while sizes differ by more
-  int cost_resamples = 1000;        // most cheaper-parent retries after each extension
+  double range = 0.3;                    // longest edge added by one extension step
+  double balance_ratio = 2.0;            // grow the smaller tree while sizes differ by more
+  int cost_resamples = 1000;             // most cheaper-parent retries after each extension
   SimplifierParams simplifier{2, 0.25};  // applied to every accepted solution
-  std::uint64_t max_iterations = 0; // 0 = only the deadline (counts both phases' samples)
+  std::uint64_t max_iterations = 0;      // 0 = only the deadline (counts both phases' samples)
 };
 
 // Index: the (state, cost) index of the cost-bounded phase; the first phase is RrtConnect's
@@ -42,15 +42,15 @@ template <int D, MotionValidator<D> Checker, template <int> class Index = Neighb
 class Aorrtc {
  public:
   explicit Aorrtc(AorrtcParams params = {})
-      : params_(params), connect_(RrtConnectParams{.range = params.range,
-                                                   .balance_ratio = params.balance_ratio,
-                                                   .simplify = true,
-                                                   .simplifier = params.simplifier,
-                                                   .max_iterations = params.max_iterations}) {}
+      : params_(params),
+        connect_(RrtConnectParams{.range = params.range,
+                                  .balance_ratio = params.balance_ratio,
+                                  .simplify = true,
+                                  .simplifier = params.simplifier,
+                                  .max_iterations = params.max_iterations}) {}
   const AorrtcParams& params() const { return params_; }
 
-  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result = connect_.solve(problem, checker, deadline, rng);
     if (!result.solved()) return result;
@@ -75,11 +75,13 @@ class Aorrtc {
         const Vec<D> x = sampler.sample(rng, c_best);
         const std::uint32_t v = extend(a, root_a, root_b, x, c_best, checker, termination, rng);
         if (v != Side::none) {
-          const std::uint32_t w = connect(b, root_b, a.states[v], c_best - a.costs[v], checker,
-                                          termination, rng);
+          const std::uint32_t w =
+              connect(b, root_b, a.states[v], c_best - a.costs[v], checker, termination, rng);
           if (w != Side::none) {
-            if (grow == 0) join_trees<D>(a, v, b, w, candidate_);
-            else join_trees<D>(b, w, a, v, candidate_);
+            if (grow == 0)
+              join_trees<D>(a, v, b, w, candidate_);
+            else
+              join_trees<D>(b, w, a, v, candidate_);
             simplify_path(candidate_, checker, params_.simplifier, termination.deadline(), scratch_);
             if (path_length(candidate_) < c_best) {
               std::swap(result.path, candidate_);
@@ -138,8 +140,8 @@ class Aorrtc {
   };
 
   // Extends `a` toward x under a sampled cost; returns the new vertex or none.
-  std::uint32_t extend(Side& a, const Vec<D>& root_a, const Vec<D>& root_b, const Vec<D>& x,
-                       double c_best, const Checker& checker, const Termination& termination, Rng& rng) {
+  std::uint32_t extend(Side& a, const Vec<D>& root_a, const Vec<D>& root_b, const Vec<D>& x, double c_best,
+                       const Checker& checker, const Termination& termination, Rng& rng) {
     const double lo = distance(x, root_a);
     const double hi = c_best - distance(x, root_b);
     if (lo >= hi) return Side::none;
@@ -176,17 +178,16 @@ class Aorrtc {
 
   // Greedily extends `b` toward q while the total cost stays below the bound; `budget` is
   // what b's side of a solution through q may cost. Returns the vertex at q or none.
-  std::uint32_t connect(Side& b, const Vec<D>& root_b, const Vec<D>& q, double budget,
-                        const Checker& checker, const Termination& termination, Rng& rng) {
+  std::uint32_t connect(Side& b, const Vec<D>& root_b, const Vec<D>& q, double budget, const Checker& checker,
+                        const Termination& termination, Rng& rng) {
     const double lo = distance(q, root_b);
     if (lo >= budget) return Side::none;
     std::uint32_t at = b.nearest_within(q, rng.uniform(lo, budget));
     if (at == Side::none) return Side::none;
     const auto step = [&] {
       const Vec<D> from = b.states[at];  // a copy: add() may move the states
-      return extend_step(from, q, params_.range, checker, [&](const Vec<D>& to) {
-        at = b.add(to, b.costs[at] + distance(from, to), at);
-      });
+      return extend_step(from, q, params_.range, checker,
+                         [&](const Vec<D>& to) { at = b.add(to, b.costs[at] + distance(from, to), at); });
     };
     return connect_greedily(step, termination) ? at : Side::none;
   }

@@ -8,17 +8,15 @@
 namespace replan {
 
 // Makes v the first child of `parent`.
-inline void link_child(std::vector<std::uint32_t>& first_child,
-                       std::vector<std::uint32_t>& next_sibling, std::uint32_t v,
-                       std::uint32_t parent) {
+inline void link_child(std::vector<std::uint32_t>& first_child, std::vector<std::uint32_t>& next_sibling,
+                       std::uint32_t v, std::uint32_t parent) {
   next_sibling[v] = first_child[parent];
   first_child[parent] = v;
 }
 
 // Removes v from the children of `parent` (v must be one of them).
-inline void unlink_child(std::vector<std::uint32_t>& first_child,
-                         std::vector<std::uint32_t>& next_sibling, std::uint32_t v,
-                         std::uint32_t parent, std::uint32_t none) {
+inline void unlink_child(std::vector<std::uint32_t>& first_child, std::vector<std::uint32_t>& next_sibling,
+                         std::uint32_t v, std::uint32_t parent, std::uint32_t none) {
   std::uint32_t* at = &first_child[parent];
   while (*at != v) at = &next_sibling[*at];
   *at = next_sibling[v];

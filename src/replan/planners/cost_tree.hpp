@@ -81,9 +81,7 @@ class CostTree {
     next_sibling_.push_back(none);
     return static_cast<std::uint32_t>(states_.size() - 1);
   }
-  void link(std::uint32_t v, std::uint32_t parent) {
-    link_child(first_child_, next_sibling_, v, parent);
-  }
+  void link(std::uint32_t v, std::uint32_t parent) { link_child(first_child_, next_sibling_, v, parent); }
   void unlink(std::uint32_t v) {
     if (parent_[v] != none) unlink_child(first_child_, next_sibling_, v, parent_[v], none);
   }

@@ -37,12 +37,12 @@
 namespace replan {
 
 struct EitStarParams {
-  int batch_size = 100;             // informed samples added per batch
-  double radius_factor = 1.001;     // f in k = ceil(f * (e + e/d) * ln n)
-  double repair_factor = 1.2;       // growth of the sparse check density after a repair
-  int initial_sparse_checks = 1;    // points per edge the reverse search checks at first
-  double effort_resolution = 0.01;  // length per state check, for checkers that do not count
-  std::uint64_t max_iterations = 0; // 0 = only the deadline; else a cap on samples drawn
+  int batch_size = 100;              // informed samples added per batch
+  double radius_factor = 1.001;      // f in k = ceil(f * (e + e/d) * ln n)
+  double repair_factor = 1.2;        // growth of the sparse check density after a repair
+  int initial_sparse_checks = 1;     // points per edge the reverse search checks at first
+  double effort_resolution = 0.01;   // length per state check, for checkers that do not count
+  std::uint64_t max_iterations = 0;  // 0 = only the deadline; else a cap on samples drawn
 };
 
 // The EIT*/BIT* k-nearest constant e + e/d (about 4.08 in 2D).
@@ -54,13 +54,12 @@ class EitStar {
   explicit EitStar(EitStarParams params = {}) : params_(params) {}
   const EitStarParams& params() const { return params_; }
 
-  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result;
     if (answered_without_search(problem, checker, result, clock)) return result;
-    Search s{*this, problem, checker,
-             Termination::for_problem(problem, deadline, params_.max_iterations), rng, result, clock};
+    Search s{*this, problem, checker, Termination::for_problem(problem, deadline, params_.max_iterations),
+             rng,   result,  clock};
     s.run();
     return result;
   }
@@ -82,9 +81,7 @@ class EitStar {
   static bool later_forward(const ForwardEdge& a, const ForwardEdge& b) {
     return a.key1 != b.key1 ? a.key1 > b.key1 : a.key2 > b.key2;
   }
-  static bool later_reverse(const ReverseEntry& a, const ReverseEntry& b) {
-    return a.key > b.key;
-  }
+  static bool later_reverse(const ReverseEntry& a, const ReverseEntry& b) { return a.key > b.key; }
 
   // The state of one solve(); buffers live in the planner and are reused across queries.
   struct Search {
@@ -127,8 +124,7 @@ class EitStar {
       ++batch;
       if (std::isfinite(c_best))
         for (std::uint32_t i = 2; i < p.x_.size(); ++i)
-          if (p.alive_[i] && p.vertex_[i] == none && !sampler.can_improve(p.x_[i], c_best))
-            p.alive_[i] = 0;
+          if (p.alive_[i] && p.vertex_[i] == none && !sampler.can_improve(p.x_[i], c_best)) p.alive_[i] = 0;
       for (int added = 0, attempts = 0; added < p.params_.batch_size; ++attempts) {
         // A sample and its state check cost little more than a clock read: poll every 16.
         if (termination.expired_every(static_cast<std::uint64_t>(attempts), 16)) {
@@ -218,8 +214,7 @@ class EitStar {
           if (h >= p.h_[j]) continue;
           if (distance(p.x_[j], problem.start) + h >= c_best) continue;  // cannot improve
           if (p.invalid_.contains(i, j)) continue;
-          if (!p.valid_.contains(i, j) &&
-              !sparse_motion_valid(checker, p.x_[j], p.x_[i], sparse)) {
+          if (!p.valid_.contains(i, j) && !sparse_motion_valid(checker, p.x_[j], p.x_[i], sparse)) {
             p.invalid_.insert(i, j);
             continue;
           }
@@ -249,8 +244,10 @@ class EitStar {
         if (p.invalid_.contains(s, t)) continue;
         const double cost_key = g + p.h_[t];
         const double effort_key = p.e_[t] + remaining_effort(s, t);
-        if (std::isfinite(c_best)) p.forward_queue_.push_back({cost_key, effort_key, s, t});
-        else p.forward_queue_.push_back({effort_key, cost_key, s, t});
+        if (std::isfinite(c_best))
+          p.forward_queue_.push_back({cost_key, effort_key, s, t});
+        else
+          p.forward_queue_.push_back({effort_key, cost_key, s, t});
         std::push_heap(p.forward_queue_.begin(), p.forward_queue_.end(), later_forward);
       }
     }
@@ -289,8 +286,10 @@ class EitStar {
           }
           p.valid_.insert(s, t);
         }
-        if (p.vertex_[t] == none) p.add_vertex(t, s);
-        else p.tree_.rewire(p.vertex_[t], p.vertex_[s]);
+        if (p.vertex_[t] == none)
+          p.add_vertex(t, s);
+        else
+          p.tree_.rewire(p.vertex_[t], p.vertex_[s]);
         if (p.vertex_[goal_id] != none && p.tree_.cost(p.vertex_[goal_id]) < c_best) {
           const bool first = !std::isfinite(c_best);
           c_best = p.tree_.cost(p.vertex_[goal_id]);
@@ -349,8 +348,8 @@ class EitStar {
   }
 
   void add_vertex(std::uint32_t state, std::uint32_t parent_state) {
-    vertex_[state] = parent_state == none ? tree_.add_root(x_[state])
-                                          : tree_.add(x_[state], vertex_[parent_state]);
+    vertex_[state] =
+        parent_state == none ? tree_.add_root(x_[state]) : tree_.add(x_[state], vertex_[parent_state]);
     tree_state_.push_back(state);
   }
 

@@ -99,9 +99,12 @@ class KdTree {
       for (int i = 0; i < b.count; ++i) {
         const double d = squared_distance(b.point[i], q);
         if (d >= bound) continue;
-        if (out.size() < k) out.push_back({d, b.id[i]});
-        else out.back() = {d, b.id[i]};
-        for (std::size_t j = out.size() - 1; j > 0 && out[j].squared_distance < out[j - 1].squared_distance; --j)
+        if (out.size() < k)
+          out.push_back({d, b.id[i]});
+        else
+          out.back() = {d, b.id[i]};
+        for (std::size_t j = out.size() - 1; j > 0 && out[j].squared_distance < out[j - 1].squared_distance;
+             --j)
           std::swap(out[j], out[j - 1]);
         if (out.size() == k) bound = out.back().squared_distance;
       }
@@ -163,8 +166,7 @@ class KdTree {
       const std::uint32_t near = diff < 0.0 ? n.left : n.right;
       const std::uint32_t far = diff < 0.0 ? n.right : n.left;
       const double lower = std::max(e.lower, diff * diff);
-      const double lower_space =
-          n.axis == K - 1 ? e.lower_space : std::max(e.lower_space, diff * diff);
+      const double lower_space = n.axis == K - 1 ? e.lower_space : std::max(e.lower_space, diff * diff);
       if (lower < best_d) cone_stack_.push_back({lower, lower_space, far});
       cone_stack_.push_back({e.lower, e.lower_space, near});
     }

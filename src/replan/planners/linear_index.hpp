@@ -71,9 +71,12 @@ class LinearIndex {
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const double d = squared_distance(points_[i], q);
       if (d >= bound) continue;
-      if (out.size() < k) out.push_back({d, ids_[i]});
-      else out.back() = {d, ids_[i]};
-      for (std::size_t j = out.size() - 1; j > 0 && out[j].squared_distance < out[j - 1].squared_distance; --j)
+      if (out.size() < k)
+        out.push_back({d, ids_[i]});
+      else
+        out.back() = {d, ids_[i]};
+      for (std::size_t j = out.size() - 1; j > 0 && out[j].squared_distance < out[j - 1].squared_distance;
+           --j)
         std::swap(out[j], out[j - 1]);
       if (out.size() == k) bound = out.back().squared_distance;
     }

@@ -42,7 +42,7 @@ class ParamValue {
  public:
   constexpr ParamValue() = default;
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   constexpr ParamValue(T v) {  // implicit: any number is a value
     if constexpr (std::same_as<T, bool>) {
       type_ = ParamType::boolean;
@@ -57,9 +57,12 @@ class ParamValue {
   // `value` (checked by check_param_value for `type`) as a value of that type.
   static ParamValue of_type(ParamType type, double value) {
     switch (type) {
-      case ParamType::boolean: return ParamValue(value != 0.0);
-      case ParamType::integer: return ParamValue(static_cast<std::int64_t>(value));
-      case ParamType::real: break;
+      case ParamType::boolean:
+        return ParamValue(value != 0.0);
+      case ParamType::integer:
+        return ParamValue(static_cast<std::int64_t>(value));
+      case ParamType::real:
+        break;
     }
     return ParamValue(value);
   }
@@ -106,8 +109,8 @@ inline void check_param_value(const std::string& planner, const ParamSpec& spec,
     return;
   std::ostringstream ss;
   ss << "planner '" << planner << "': parameter '" << spec.name << "' = " << value
-     << " is out of range: must be " << (whole ? "an integer " : "") << "in [" << spec.min_value
-     << ", " << spec.max_value << "]";
+     << " is out of range: must be " << (whole ? "an integer " : "") << "in [" << spec.min_value << ", "
+     << spec.max_value << "]";
   throw Error(ss.str());
 }
 
@@ -120,12 +123,13 @@ class ParamTable {
   // Its type (int, std::uint64_t, double, bool, ...) is the member's own.
   template <auto... Path>
   ParamTable& add(const char* name, double lo, double hi, const char* doc) {
-    using T = std::remove_cvref_t<decltype((std::declval<P&>() .* ... .* Path))>;
+    using T = std::remove_cvref_t<decltype((std::declval<P&>().*....*Path))>;
     static_assert(std::is_arithmetic_v<T>, "a parameter is a number or a bool");
     ParamType type = ParamType::real;
     if constexpr (std::same_as<T, bool>) {
       type = ParamType::boolean;
-      if (lo != 0 || hi != 1) throw std::logic_error(std::string("parameter '") + name + "': a bool is in [0, 1]");
+      if (lo != 0 || hi != 1)
+        throw std::logic_error(std::string("parameter '") + name + "': a bool is in [0, 1]");
     } else if constexpr (std::integral<T>) {
       type = ParamType::integer;
       // Values of the range then fit T and are exact in a double.
@@ -137,11 +141,14 @@ class ParamTable {
     }
     fields_.push_back({{name, 0.0, lo, hi, type, doc},
                        [](P& p, const ParamValue& v) {
-                         if constexpr (std::same_as<T, bool>) (p .* ... .* Path) = v.boolean();
-                         else if constexpr (std::integral<T>) (p .* ... .* Path) = static_cast<T>(v.integer());
-                         else (p .* ... .* Path) = static_cast<T>(v.real());
+                         if constexpr (std::same_as<T, bool>)
+                           (p.*....*Path) = v.boolean();
+                         else if constexpr (std::integral<T>)
+                           (p.*....*Path) = static_cast<T>(v.integer());
+                         else
+                           (p.*....*Path) = static_cast<T>(v.real());
                        },
-                       [](const P& p) { return ParamValue((p .* ... .* Path)); }});
+                       [](const P& p) { return ParamValue((p.*....*Path)); }});
     return *this;
   }
 

@@ -15,8 +15,9 @@ template <class P>
 ParamTable<P> connect_table(P defaults = {}) {
   ParamTable<P> t(defaults);
   t.template add<&P::range>("range", 1e-9, 1e9, "longest edge added by one extension step");
-  t.template add<&P::balance_ratio>("balance_ratio", 1.0, 1e9,
-                                    "grow the smaller tree while the tree sizes differ by more than this factor");
+  t.template add<&P::balance_ratio>(
+      "balance_ratio", 1.0, 1e9,
+      "grow the smaller tree while the tree sizes differ by more than this factor");
   return t;
 }
 
@@ -61,8 +62,8 @@ inline const ParamTable<EitStarParams>& eit_star_table() {
               "repair_factor", 1.0, 100,
               "after the forward search finds a reverse-tree edge invalid, the sparse checks per "
               "edge grow from n to max(n + 1, ceil(repair_factor * n)) and the reverse search reruns")
-          .add<&EitStarParams::initial_sparse_checks>("initial_sparse_checks", 1, 1e6,
-                                                      "points per edge the reverse search checks before any repair")
+          .add<&EitStarParams::initial_sparse_checks>(
+              "initial_sparse_checks", 1, 1e6, "points per edge the reverse search checks before any repair")
           .add<&EitStarParams::effort_resolution>(
               "effort_resolution", 1e-9, 1e9,
               "edge length per unit of collision-checking effort (effort-to-go heuristic)")
@@ -73,8 +74,8 @@ inline const ParamTable<EitStarParams>& eit_star_table() {
 inline const ParamTable<AorrtcParams>& aorrtc_table() {
   static const ParamTable<AorrtcParams> t =
       connect_table<AorrtcParams>()
-          .add<&AorrtcParams::cost_resamples>("cost_resamples", 0, 1e7,
-                                              "most cheaper-parent retries (cost resampling) after each extension")
+          .add<&AorrtcParams::cost_resamples>(
+              "cost_resamples", 0, 1e7, "most cheaper-parent retries (cost resampling) after each extension")
           .simplifier("corner-cutting passes after shortcutting each accepted solution")
           .max_iterations();
   return t;
@@ -83,15 +84,18 @@ inline const ParamTable<AorrtcParams>& aorrtc_table() {
 inline const ParamTable<RrtXParams>& rrtx_table() {
   static const ParamTable<RrtXParams> t =
       ParamTable<RrtXParams>()
-          .add<&RrtXParams::range>("range", 1e-9, 1e9,
-                                   "delta: longest edge; samples are steered to at most this far from the nearest vertex")
+          .add<&RrtXParams::range>(
+              "range", 1e-9, 1e9,
+              "delta: longest edge; samples are steered to at most this far from the nearest vertex")
           .add<&RrtXParams::rewire_factor>(
               "rewire_factor", 1e-3, 1e3,
               "f in k = ceil(f * 2^(d+1) e (1 + 1/d) * ln n) neighbours (within range) of a new vertex")
-          .add<&RrtXParams::epsilon>("epsilon", 0, 1e9,
-                                     "consistency threshold: a vertex is queued for rewiring when g - lmc exceeds it")
-          .add<&RrtXParams::goal_bias>("goal_bias", 0, 1,
-                                       "probability that a sample is the robot's state (the graph is rooted at the goal)")
+          .add<&RrtXParams::epsilon>(
+              "epsilon", 0, 1e9,
+              "consistency threshold: a vertex is queued for rewiring when g - lmc exceeds it")
+          .add<&RrtXParams::goal_bias>(
+              "goal_bias", 0, 1,
+              "probability that a sample is the robot's state (the graph is rooted at the goal)")
           .add<&RrtXParams::count_change_detection>(
               "count_change_detection", 0, 1,
               "1 = the time spent finding the edges that obstacle changes invalidate counts against the "

@@ -31,8 +31,10 @@ struct CatalogEntry {
 
 template <class Entry>
 const PlannerSpec& spec_of(const Entry& e) {
-  if constexpr (std::same_as<Entry, PlannerSpec>) return e;
-  else return e.spec;
+  if constexpr (std::same_as<Entry, PlannerSpec>)
+    return e;
+  else
+    return e.spec;
 }
 
 // The specs of a catalog's entries, in order.
@@ -54,8 +56,8 @@ const Entry* find_named(const std::vector<Entry>& entries, std::string_view name
 
 // The entry named `name`; throws replan::Error "unknown <what> 'name' (known: a<sep>b...)".
 template <class Entry>
-const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& name,
-                          const std::string& what, std::string_view separator) {
+const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& name, const std::string& what,
+                          std::string_view separator) {
   if (const Entry* e = find_named(entries, name)) return *e;
   std::string known;
   for (const Entry& e : entries) {
@@ -77,8 +79,8 @@ inline ParamValues resolve_params(const PlannerSpec& spec, const ParamValues& ov
     if (found == nullptr) {
       std::ostringstream known;
       for (const auto& p : spec.params) known << " " << p.name;
-      throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" +
-                  known.str() + ")");
+      throw Error("planner '" + spec.name + "': unknown parameter '" + name + "' (known:" + known.str() +
+                  ")");
     }
     check_param_value(spec.name, *found, value.real());
     values[name] = ParamValue::of_type(found->type, value.real());

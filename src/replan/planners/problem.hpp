@@ -28,7 +28,9 @@ concept MotionValidator = requires(const C& c, const Vec<D>& a, const Vec<D>& b)
 // A discretised checker (the arm's) offers both at its own resolution.
 template <int D, MotionValidator<D> Checker>
 bool sparse_motion_valid(const Checker& c, const Vec<D>& a, const Vec<D>& b, int k) {
-  if constexpr (requires { { c.motion_valid_at(a, b, k) } -> std::convertible_to<bool>; }) {
+  if constexpr (requires {
+                  { c.motion_valid_at(a, b, k) } -> std::convertible_to<bool>;
+                }) {
     return c.motion_valid_at(a, b, k);
   } else {
     const double step = 1.0 / (k + 1);
@@ -40,7 +42,9 @@ bool sparse_motion_valid(const Checker& c, const Vec<D>& a, const Vec<D>& b, int
 
 template <int D, MotionValidator<D> Checker>
 double motion_effort(const Checker& c, const Vec<D>& a, const Vec<D>& b, double resolution) {
-  if constexpr (requires { { c.motion_effort(a, b) } -> std::convertible_to<double>; }) {
+  if constexpr (requires {
+                  { c.motion_effort(a, b) } -> std::convertible_to<double>;
+                }) {
     return c.motion_effort(a, b);
   } else {
     return std::ceil(distance(a, b) / resolution);
@@ -76,13 +80,20 @@ enum class PlanStatus {
 
 constexpr std::string_view to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::solved: return "solved";
-    case PlanStatus::timeout: return "timeout";
-    case PlanStatus::iteration_cap: return "iteration_cap";
-    case PlanStatus::invalid_start: return "invalid_start";
-    case PlanStatus::invalid_goal: return "invalid_goal";
-    case PlanStatus::unreachable: return "unreachable";
-    case PlanStatus::invalid_path: return "invalid_path";
+    case PlanStatus::solved:
+      return "solved";
+    case PlanStatus::timeout:
+      return "timeout";
+    case PlanStatus::iteration_cap:
+      return "iteration_cap";
+    case PlanStatus::invalid_start:
+      return "invalid_start";
+    case PlanStatus::invalid_goal:
+      return "invalid_goal";
+    case PlanStatus::unreachable:
+      return "unreachable";
+    case PlanStatus::invalid_path:
+      return "invalid_path";
   }
   return "unknown";
 }
@@ -98,9 +109,9 @@ template <int D>
 struct PlanResult {
   PlanStatus status = PlanStatus::timeout;
   std::vector<Improvement> improvements;  // every better solution, in order (anytime planners)
-  Path<D> path;                  // start ... goal when solved
-  double cost = 0.0;             // path length of `path`
-  std::uint64_t iterations = 0;  // samples drawn
+  Path<D> path;                           // start ... goal when solved
+  double cost = 0.0;                      // path length of `path`
+  std::uint64_t iterations = 0;           // samples drawn
   // Wall time the planner spent that the budget does not count (RRT^X's change detection,
   // by default); the simulator subtracts it from the query's planning time.
   double uncounted_seconds = 0.0;

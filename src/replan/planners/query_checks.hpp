@@ -23,8 +23,8 @@ bool endpoints_valid(const Problem<D>& problem, const Checker& checker, PlanResu
 // is invalid (status set) or because the straight start-goal motion is free (the optimum:
 // path and improvement recorded).
 template <int D, MotionValidator<D> Checker>
-bool answered_without_search(const Problem<D>& problem, const Checker& checker,
-                             PlanResult<D>& result, const Stopwatch& clock);
+bool answered_without_search(const Problem<D>& problem, const Checker& checker, PlanResult<D>& result,
+                             const Stopwatch& clock);
 
 // Records the path of a new best solution. A tree's bookkept cost can fall by a rounding
 // error while the path's length does not: only a strictly shorter path is an improvement.
@@ -37,8 +37,8 @@ void record_improvement(PlanResult<D>& result, const Stopwatch& clock) {
 }
 
 template <int D, MotionValidator<D> Checker>
-bool answered_without_search(const Problem<D>& problem, const Checker& checker,
-                             PlanResult<D>& result, const Stopwatch& clock) {
+bool answered_without_search(const Problem<D>& problem, const Checker& checker, PlanResult<D>& result,
+                             const Stopwatch& clock) {
   if (!endpoints_valid(problem, checker, result)) return true;
   if (!checker.motion_valid(problem.start, problem.goal)) return false;
   result.path = {problem.start, problem.goal};

@@ -25,11 +25,11 @@
 namespace replan {
 
 struct RrtConnectParams {
-  double range = 0.3;               // longest edge added by one extension step
-  double balance_ratio = 2.0;       // grow the smaller tree while sizes differ by more
-  bool simplify = false;            // shortcut the path (the "smoothed" variant)
-  SimplifierParams simplifier{};    // corner-smoothing passes after shortcutting
-  std::uint64_t max_iterations = 0; // 0 = no limit; a limit makes runs exactly repeatable
+  double range = 0.3;                // longest edge added by one extension step
+  double balance_ratio = 2.0;        // grow the smaller tree while sizes differ by more
+  bool simplify = false;             // shortcut the path (the "smoothed" variant)
+  SimplifierParams simplifier{};     // corner-smoothing passes after shortcutting
+  std::uint64_t max_iterations = 0;  // 0 = no limit; a limit makes runs exactly repeatable
 };
 
 template <int D, MotionValidator<D> Checker, template <int> class Index = NearestOnlyIndex>
@@ -43,8 +43,7 @@ class RrtConnect {
   }
   const RrtConnectParams& params() const { return params_; }
 
-  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const Stopwatch clock;
     const Termination termination(deadline, params_.max_iterations);
     PlanResult<D> result;
@@ -68,8 +67,10 @@ class RrtConnect {
         std::uint32_t reached = 0;
         if (connect_greedily([&] { return extend(b, a.state(added), checker, reached); }, termination)) {
           // Tree 0 is rooted at the start.
-          if (grow == 0) join_trees<D>(a, added, b, reached, result.path);
-          else join_trees<D>(b, reached, a, added, result.path);
+          if (grow == 0)
+            join_trees<D>(a, added, b, reached, result.path);
+          else
+            join_trees<D>(b, reached, a, added, result.path);
           return finish(result, checker, termination, clock);
         }
       }
@@ -85,8 +86,8 @@ class RrtConnect {
                        [&](const Vec<D>& to) { added = tree.add(to, near); });
   }
 
-  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker,
-                        const Termination& termination, const Stopwatch& clock) {
+  PlanResult<D>& finish(PlanResult<D>& result, const Checker& checker, const Termination& termination,
+                        const Stopwatch& clock) {
     if (params_.simplify)
       simplify_path(result.path, checker, params_.simplifier, termination.deadline(), scratch_);
     record_improvement(result, clock);

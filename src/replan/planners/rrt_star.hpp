@@ -25,11 +25,11 @@
 namespace replan {
 
 struct RrtStarParams {
-  double range = 0.3;               // longest edge added by one extension
-  double rewire_factor = 1.001;     // f in k = ceil(f * k_rrt * ln n)
-  double goal_bias = 0.05;          // probability that a sample is the goal
-  bool informed = false;            // informed sampling once a solution exists
-  std::uint64_t max_iterations = 0; // 0 = only the deadline
+  double range = 0.3;                // longest edge added by one extension
+  double rewire_factor = 1.001;      // f in k = ceil(f * k_rrt * ln n)
+  double goal_bias = 0.05;           // probability that a sample is the goal
+  bool informed = false;             // informed sampling once a solution exists
+  std::uint64_t max_iterations = 0;  // 0 = only the deadline
 };
 
 // k_rrt = 2^(d+1) e (1 + 1/d): the RRT* k-nearest constant.
@@ -46,8 +46,7 @@ class RrtStar {
   }
   const RrtStarParams& params() const { return params_; }
 
-  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const Stopwatch clock;
     const Termination termination = Termination::for_problem(problem, deadline, params_.max_iterations);
     PlanResult<D> result;

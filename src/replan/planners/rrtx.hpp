@@ -65,13 +65,13 @@
 namespace replan {
 
 struct RrtXParams {
-  double range = 0.3;                 // delta: longest edge, steering distance
-  double rewire_factor = 1.1;         // f in k = ceil(f * k_rrt * ln n) (OMPL's RRTXstatic default)
-  double epsilon = 0.0;               // consistency threshold (Sabbadini et al.: 0)
-  double goal_bias = 0.05;            // probability that a sample is the robot's state
+  double range = 0.3;                   // delta: longest edge, steering distance
+  double rewire_factor = 1.1;           // f in k = ceil(f * k_rrt * ln n) (OMPL's RRTXstatic default)
+  double epsilon = 0.0;                 // consistency threshold (Sabbadini et al.: 0)
+  double goal_bias = 0.05;              // probability that a sample is the robot's state
   bool stop_at_first_solution = false;  // "RRT^X (initial)"
   bool count_change_detection = false;  // count the edge rechecks against the budget
-  std::uint64_t max_iterations = 0;   // samples per query; 0 = only the deadline
+  std::uint64_t max_iterations = 0;     // samples per query; 0 = only the deadline
 };
 
 // A checker that lists its known obstacles as (rectangle ∩ disc) pieces, like SensedView:
@@ -98,13 +98,11 @@ class RrtX {
   // Forget the graph: the next solve() starts a new run (from a graph holding only the goal).
   void begin_run() { fresh_ = true; }
 
-  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline,
-                      Rng& rng) {
+  PlanResult<D> solve(const Problem<D>& problem, const Checker& checker, const Deadline& deadline, Rng& rng) {
     const Stopwatch clock;
     PlanResult<D> result;
     if (!endpoints_valid(problem, checker, result)) return result;
-    if (fresh_ || !(problem.goal == goal_state_) || !(problem.space.bounds() == bounds_))
-      reset(problem);
+    if (fresh_ || !(problem.goal == goal_state_) || !(problem.space.bounds() == bounds_)) reset(problem);
 
     const Stopwatch detect;
     find_changes(checker);
@@ -131,8 +129,9 @@ class RrtX {
       ++result.iterations;
       const auto n = static_cast<double>(size() + 1);
       k_ = static_cast<std::size_t>(std::ceil(k_constant * std::log(n)));
-      cull_radius_ = std::min(params_.range, std::pow(static_cast<double>(k_) * space_measure_ /
-                                                          (unit_ball_volume() * n), 1.0 / D));
+      cull_radius_ =
+          std::min(params_.range,
+                   std::pow(static_cast<double>(k_) * space_measure_ / (unit_ball_volume() * n), 1.0 / D));
 
       Vec<D> sample;
       std::uint32_t from;
@@ -157,11 +156,10 @@ class RrtX {
     }
     if (best < inf) {
       if (extract_path(final_path_)) std::swap(result.path, final_path_);  // rewiring since
-      result.cost = path_length(result.path);                             // the last record
+      result.cost = path_length(result.path);                              // the last record
       result.status = PlanStatus::solved;
     } else {
-      result.status = termination.capped(result.iterations) ? PlanStatus::iteration_cap
-                                                            : PlanStatus::timeout;
+      result.status = termination.capped(result.iterations) ? PlanStatus::iteration_cap : PlanStatus::timeout;
     }
     return result;
   }
@@ -228,8 +226,8 @@ class RrtX {
     space_measure_ = 1.0;
     for (int i = 0; i < D; ++i) space_measure_ *= bounds_.hi[i] - bounds_.lo[i];
     for (auto* a : {&g_, &lmc_, &orig_reach_}) a->clear();
-    for (auto* a : {&parent_, &parent_edge_, &first_child_, &next_sibling_, &orig_begin_,
-                    &orig_end_, &run_head_, &run_tail_})
+    for (auto* a : {&parent_, &parent_edge_, &first_child_, &next_sibling_, &orig_begin_, &orig_end_,
+                    &run_head_, &run_tail_})
       a->clear();
     state_.clear();
     orphan_.clear();
@@ -272,8 +270,10 @@ class RrtX {
     if (t == none || pool_[t].count == kRunBlock) {
       const auto b = static_cast<std::uint32_t>(pool_.size());
       pool_.push_back(RunBlock{{}, 0, none});
-      if (t == none) run_head_[v] = b;
-      else pool_[t].next = b;
+      if (t == none)
+        run_head_[v] = b;
+      else
+        pool_[t].next = b;
       run_tail_[v] = t = b;
     }
     pool_[t].edge[pool_[t].count++] = e;

@@ -11,8 +11,8 @@
 namespace replan {
 
 struct SimplifierParams {
-  int smoothing_passes = 0;     // corner-cutting passes after shortcutting (0 = none)
-  double cut_fraction = 0.25;   // each corner is cut this fraction along its two segments
+  int smoothing_passes = 0;    // corner-cutting passes after shortcutting (0 = none)
+  double cut_fraction = 0.25;  // each corner is cut this fraction along its two segments
 };
 
 // Greedy shortcutting: from each kept vertex jump to the farthest later vertex it can reach
@@ -59,8 +59,8 @@ void smooth_corners(Path<D>& path, const Checker& checker, const SimplifierParam
 }
 
 template <int D, MotionValidator<D> Checker>
-void simplify_path(Path<D>& path, const Checker& checker, const SimplifierParams& p,
-                   const Deadline& deadline, Path<D>& scratch) {
+void simplify_path(Path<D>& path, const Checker& checker, const SimplifierParams& p, const Deadline& deadline,
+                   Path<D>& scratch) {
   shortcut_path(path, checker, deadline);
   smooth_corners(path, checker, p, deadline, scratch);
 }

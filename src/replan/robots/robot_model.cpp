@@ -97,7 +97,8 @@ const char* required_link_attribute(const Where& w, const XMLElement* joint, con
   const XMLElement* e = joint->FirstChildElement(child);
   if (e == nullptr) w.fail(joint, element_name(joint) + ": missing <" + child + "> element");
   const char* link = e->Attribute("link");
-  if (link == nullptr || *link == '\0') w.fail(e, element_name(joint) + ": <" + child + "> has no 'link' attribute");
+  if (link == nullptr || *link == '\0')
+    w.fail(e, element_name(joint) + ": <" + child + "> has no 'link' attribute");
   return link;
 }
 
@@ -176,7 +177,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     uj.child = required_link_attribute(w, j, "child");
     if (!link_elements.count(uj.parent))
       w.fail(j, element_name(j) + ": parent link '" + uj.parent + "' is not defined");
-    if (!link_elements.count(uj.child)) w.fail(j, element_name(j) + ": child link '" + uj.child + "' is not defined");
+    if (!link_elements.count(uj.child))
+      w.fail(j, element_name(j) + ": child link '" + uj.child + "' is not defined");
     if (joint_of_child.count(uj.child))
       w.fail(j, element_name(j) + ": link '" + uj.child + "' has two parent joints (not a tree)");
     joint_of_child[uj.child] = joints.size();
@@ -212,7 +214,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     // Collision spheres of this link.
     const XMLElement* le = link_elements.at(cur.link);
     link.first_sphere = static_cast<int>(model.spheres.size());
-    for (const XMLElement* c = le->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+    for (const XMLElement* c = le->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision")) {
       const XMLElement* g = c->FirstChildElement("geometry");
       if (g == nullptr) w.fail(c, "link '" + cur.link + "': <collision> without <geometry>");
       const XMLElement* shape = g->FirstChildElement();
@@ -292,7 +295,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
         joint.lower = number_attribute(w, lim, "lower", 0.0, false);
         joint.upper = number_attribute(w, lim, "upper", 0.0, false);
         joint.velocity = number_attribute(w, lim, "velocity", 0.0, false);
-        if (!(joint.velocity >= 0.0)) w.fail(lim, element_name(uj.element) + ": <limit> velocity must not be negative");
+        if (!(joint.velocity >= 0.0))
+          w.fail(lim, element_name(uj.element) + ": <limit> velocity must not be negative");
         if (!(joint.lower < joint.upper))
           w.fail(lim, element_name(uj.element) + ": <limit> lower must be below upper");
       }
@@ -344,7 +348,9 @@ void apply_srdf_text(RobotModel& model, const std::string& xml, const std::strin
   std::erase_if(model.self_pairs, [&](const std::pair<int, int>& p) { return disabled.count(p) > 0; });
 }
 
-void apply_srdf(RobotModel& model, const std::string& path) { apply_srdf_text(model, read_text(path, "srdf"), path); }
+void apply_srdf(RobotModel& model, const std::string& path) {
+  apply_srdf_text(model, read_text(path, "srdf"), path);
+}
 
 RobotModel load_robot(const std::string& urdf_path, const std::string& srdf_path) {
   RobotModel m = load_urdf(urdf_path);

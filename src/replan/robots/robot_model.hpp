@@ -31,7 +31,7 @@ struct RobotLink {
   RigidTransform pose;   // link frame in the body frame
   int first_sphere = 0;  // spheres [first_sphere, first_sphere + sphere_count)
   int sphere_count = 0;
-  Vec3 bound_centre{};   // a sphere holding all the link's spheres, body frame
+  Vec3 bound_centre{};  // a sphere holding all the link's spheres, body frame
   double bound_radius = 0.0;
 };
 
@@ -43,10 +43,10 @@ struct RobotSphere {
 
 struct RobotModel {
   std::string name;
-  std::string urdf_file;              // where it was read from, for messages
-  std::vector<RobotJoint> joints;     // movable joints, base to tip
-  std::vector<RobotLink> links;       // every URDF link, in tree order
-  std::vector<RobotSphere> spheres;   // grouped by link
+  std::string urdf_file;                        // where it was read from, for messages
+  std::vector<RobotJoint> joints;               // movable joints, base to tip
+  std::vector<RobotLink> links;                 // every URDF link, in tree order
+  std::vector<RobotSphere> spheres;             // grouped by link
   std::vector<std::pair<int, int>> self_pairs;  // link pairs checked against each other
 
   int dof() const { return static_cast<int>(joints.size()); }

@@ -128,7 +128,9 @@ inline F<W> max(F<W> a, F<W> b) {
 template <int W>
 inline F<W> sqrt(F<W> v) {
 #if REPLAN_SIMD_LEVEL == 4
-  if constexpr (W == 16) return reinterpret_cast<F<W>>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));  // (maskz: no gcc 12 false warning)
+  if constexpr (W == 16)
+    return reinterpret_cast<F<W>>(
+        _mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));  // (maskz: no gcc 12 false warning)
 #endif
 #if REPLAN_SIMD_LEVEL >= 2 && REPLAN_SIMD_LEVEL <= 4
   if constexpr (W == 8) return reinterpret_cast<F<W>>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));

@@ -11,7 +11,8 @@ namespace replan {
 SphereRobot::SphereRobot(const RobotModel& model, double margin) : dof(model.dof()) {
   const std::string where = "robot '" + model.name + "' (" + model.urdf_file + ")";
   if (dof > kMaxArmJoints)
-    throw Error(where + ": " + std::to_string(dof) + " movable joints; at most " + std::to_string(kMaxArmJoints));
+    throw Error(where + ": " + std::to_string(dof) + " movable joints; at most " +
+                std::to_string(kMaxArmJoints));
   if (model.spheres.size() > static_cast<std::size_t>(kMaxArmSpheres))
     throw Error(where + ": " + std::to_string(model.spheres.size()) + " spheres; at most " +
                 std::to_string(kMaxArmSpheres));

@@ -41,7 +41,7 @@ struct SphereRobot {
 
   int dof = 0;
   std::vector<Joint> joints;
-  std::vector<Link> links;    // only links with spheres
+  std::vector<Link> links;  // only links with spheres
   std::vector<Sphere> spheres;
   std::vector<std::pair<int, int>> self_pairs;  // indices into links
   std::vector<double> lower, upper;             // joint limits

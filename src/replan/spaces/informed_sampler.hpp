@@ -19,13 +19,18 @@ template <int D>
 class InformedSampler {
  public:
   InformedSampler(const EuclideanSpace<D>& space, const Vec<D>& start, const Vec<D>& goal)
-      : space_(space), start_(start), goal_(goal), centre_(lerp(start, goal, 0.5)),
+      : space_(space),
+        start_(start),
+        goal_(goal),
+        centre_(lerp(start, goal, 0.5)),
         focal_(distance(start, goal)) {
     // Householder reflection H taking e1 to the unit start-goal direction a: H = I - 2vv^T/v^Tv
     // with v = e1 - a. A reflection is orthogonal, so it maps the uniform ball to itself.
     Vec<D> a{};
-    if (focal_ > 0.0) a = (goal - start) * (1.0 / focal_);
-    else a[0] = 1.0;
+    if (focal_ > 0.0)
+      a = (goal - start) * (1.0 / focal_);
+    else
+      a[0] = 1.0;
     v_ = a * -1.0;
     v_[0] += 1.0;
     const double vv = squared_norm(v_);
@@ -67,8 +72,10 @@ class InformedSampler {
   void choose_method(double cost, double r1, double rk) const {
     cached_cost_ = cost;
     Vec<D> a{};
-    if (focal_ > 0.0) a = (goal_ - start_) * (1.0 / focal_);
-    else a[0] = 1.0;
+    if (focal_ > 0.0)
+      a = (goal_ - start_) * (1.0 / focal_);
+    else
+      a[0] = 1.0;
     double volume = 1.0;
     for (int i = 0; i < D; ++i) {
       const double h = std::sqrt(r1 * r1 * a[i] * a[i] + rk * rk * (1.0 - a[i] * a[i]));

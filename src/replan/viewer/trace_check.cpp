@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "replan/viewer/trace_check.hpp"
 #include "replan/core/error.hpp"
+#include "replan/viewer/trace_check.hpp"
 
 namespace replan {
 namespace {
@@ -98,7 +98,8 @@ void validate_arm_trace(const json& trace, const std::string& file) {
   const auto robot = trace.find("robot");
   if (robot == trace.end() || !robot->is_object()) c.fail("robot", "missing or not an object");
   const std::size_t spheres =
-      c.numbers(robot->contains("sphere_radii") ? robot->at("sphere_radii") : json(), "robot.sphere_radii").size();
+      c.numbers(robot->contains("sphere_radii") ? robot->at("sphere_radii") : json(), "robot.sphere_radii")
+          .size();
   if (robot->contains("sphere_links"))
     c.numbers(robot->at("sphere_links"), "robot.sphere_links", static_cast<long>(spheres));
 
@@ -121,11 +122,13 @@ void validate_arm_trace(const json& trace, const std::string& file) {
   for (std::size_t k = 0; k < frames->size(); ++k) {
     const json& f = (*frames)[k];
     const std::string name = "frames[" + std::to_string(k) + "]";
-    if (!f.is_object() || !f.contains("t") || !f.at("t").is_number() || !std::isfinite(f.at("t").get<double>()))
+    if (!f.is_object() || !f.contains("t") || !f.at("t").is_number() ||
+        !std::isfinite(f.at("t").get<double>()))
       c.fail(name + ".t", "missing or not a finite number");
     const double t = f.at("t").get<double>();
     if (k > 0 && !(t >= last_t))
-      c.fail(name + ".t", "times must ascend (" + std::to_string(t) + " after " + std::to_string(last_t) + ")");
+      c.fail(name + ".t",
+             "times must ascend (" + std::to_string(t) + " after " + std::to_string(last_t) + ")");
     last_t = t;
     check_frame(c, f, name, spheres, moving.size());
   }

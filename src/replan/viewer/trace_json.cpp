@@ -23,8 +23,12 @@ nlohmann::json rotation(const Mat3& m) {
 nlohmann::json shape(const MovingObstacle& o) {
   nlohmann::json j{{"name", o.name}};
   switch (o.shape) {
-    case ObstacleShape::box: j["shape"] = "box", j["half_extents"] = vec(o.half_extents); break;
-    case ObstacleShape::sphere: j["shape"] = "sphere", j["radius"] = r4(o.radius); break;
+    case ObstacleShape::box:
+      j["shape"] = "box", j["half_extents"] = vec(o.half_extents);
+      break;
+    case ObstacleShape::sphere:
+      j["shape"] = "sphere", j["radius"] = r4(o.radius);
+      break;
     case ObstacleShape::cylinder:
       j["shape"] = "cylinder", j["radius"] = r4(o.radius), j["half_height"] = r4(o.half_height);
       break;
@@ -38,15 +42,19 @@ nlohmann::json scenario_spec_json(const ScenarioSpec& spec) {
   const ArmScenario& s = spec.nominal;
   nlohmann::json statics = nlohmann::json::array(), obstacles = nlohmann::json::array();
   for (const StaticObstacle& o : s.statics)
-    statics.push_back({{"centre", vec(o.box.centre)}, {"half", vec(o.box.half_extents)}, {"rotation", rotation(o.box.rotation)}});
+    statics.push_back({{"centre", vec(o.box.centre)},
+                       {"half", vec(o.box.half_extents)},
+                       {"rotation", rotation(o.box.rotation)}});
   for (const MovingObstacle& o : s.obstacles) {
     nlohmann::json j = shape(o);
     j["rotation"] = rotation(o.rotation);
     if (o.swings) {
-      j["swing"] = {vec(o.swing.pivot), vec(o.swing.axis), o.swing.length, o.swing.amplitude, o.swing.period, o.swing.phase};
+      j["swing"] = {vec(o.swing.pivot), vec(o.swing.axis), o.swing.length,
+                    o.swing.amplitude,  o.swing.period,    o.swing.phase};
     } else {
       nlohmann::json w = nlohmann::json::array();
-      for (std::size_t i = 0; i < o.waypoints.times.size(); ++i) w.push_back({o.waypoints.times[i], vec(o.waypoints.centres[i])});
+      for (std::size_t i = 0; i < o.waypoints.times.size(); ++i)
+        w.push_back({o.waypoints.times[i], vec(o.waypoints.centres[i])});
       j["waypoints"] = w;
     }
     obstacles.push_back(j);
@@ -58,8 +66,9 @@ nlohmann::json scenario_spec_json(const ScenarioSpec& spec) {
           {"duration", s.duration},
           {"statics", statics},
           {"obstacles", obstacles},
-          {"camera", {vec(c.position), vec(c.target), vec(c.up), c.fov_y, c.width, c.height, c.min_range, c.max_range,
-                      c.noise_stddev, c.noise_clamp}},
+          {"camera",
+           {vec(c.position), vec(c.target), vec(c.up), c.fov_y, c.width, c.height, c.min_range, c.max_range,
+            c.noise_stddev, c.noise_clamp}},
           {"variation", {v.time_shift, v.offset, v.speed_scale, v.size_scale, v.joints}}};
 }
 
@@ -71,9 +80,12 @@ nlohmann::json arm_params_json(const ArmReplanningParams& p) {
   const ParamValues values = replanning_param_values(p);
   for (const ParamSpec& spec : replanning_param_specs()) {
     const double v = values.at(spec.name);
-    if (spec.type == ParamType::boolean) j[spec.name] = v != 0.0;
-    else if (spec.type == ParamType::integer) j[spec.name] = static_cast<std::int64_t>(v);
-    else j[spec.name] = v;
+    if (spec.type == ParamType::boolean)
+      j[spec.name] = v != 0.0;
+    else if (spec.type == ParamType::integer)
+      j[spec.name] = static_cast<std::int64_t>(v);
+    else
+      j[spec.name] = v;
   }
   j["resolution"] = p.checker.resolution;
   j["motion_padding"] = p.checker.motion_padding;
@@ -144,8 +156,12 @@ nlohmann::json arm_trace_json(const ArmRunResult& r, const ArmScenario& scenario
       poses.push_back(pose);
     }
     for (const Vec3& p : f.plan_ee) ee.push_back(vec(p));
-    nlohmann::json frame{{"t", r4(f.t)}, {"q", q},       {"spheres", spheres},
-                         {"obstacles", poses}, {"status", std::string(to_string(f.status))}, {"plan_ee", ee}};
+    nlohmann::json frame{{"t", r4(f.t)},
+                         {"q", q},
+                         {"spheres", spheres},
+                         {"obstacles", poses},
+                         {"status", std::string(to_string(f.status))},
+                         {"plan_ee", ee}};
     if (!f.cloud.empty()) {
       nlohmann::json cloud = nlohmann::json::array();
       for (const Vec3& p : f.cloud)
@@ -161,7 +177,8 @@ nlohmann::json arm_trace_json(const ArmRunResult& r, const ArmScenario& scenario
           {"planner", r.planner},
           {"seed", r.seed},
           {"control_period", params.control_period},
-          {"robot", {{"name", robot.name}, {"sphere_radii", radii}, {"sphere_links", links}, {"link_names", names}}},
+          {"robot",
+           {{"name", robot.name}, {"sphere_radii", radii}, {"sphere_links", links}, {"link_names", names}}},
           {"static_obstacles", statics},
           {"obstacles", obstacles},
           {"frames", frames},

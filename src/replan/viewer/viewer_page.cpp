@@ -26,12 +26,23 @@ void append_segment(std::string& out, int k) {
 void append_html_escaped(std::string& out, std::string_view text) {
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
 }
@@ -39,8 +50,10 @@ void append_html_escaped(std::string& out, std::string_view text) {
 // JSON text safe inside <script>: '<' only occurs in JSON strings, where \u003c means the same.
 void append_script_safe_json(std::string& out, std::string_view json) {
   for (const char c : json) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
 }
 #endif  // only the page needs these
@@ -68,8 +81,9 @@ std::string viewer_html(const std::string& trace_json, const std::string& title)
 #else
   (void)trace_json;
   (void)title;
-  throw Error("replan was built without the viewer (it needs node and npm, which scripts/install-deps.sh "
-              "installs): reconfigure with -DREPLAN_WITH_VIEWER=AUTO or ON and rebuild");
+  throw Error(
+      "replan was built without the viewer (it needs node and npm, which scripts/install-deps.sh "
+      "installs): reconfigure with -DREPLAN_WITH_VIEWER=AUTO or ON and rebuild");
 #endif
 }
 

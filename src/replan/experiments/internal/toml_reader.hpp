@@ -55,8 +55,7 @@ struct TomlReader {
     if (!(v > 0.0) || !std::isfinite(v)) fail(n, key, "must be a positive number");
     return v;
   }
-  std::int64_t integer(const toml::node& n, const std::string& key, std::int64_t lo,
-                       std::int64_t hi) const {
+  std::int64_t integer(const toml::node& n, const std::string& key, std::int64_t lo, std::int64_t hi) const {
     const auto v = n.value_exact<std::int64_t>();
     if (!v) fail(n, key, "must be an integer");
     if (*v < lo || *v > hi)
@@ -94,7 +93,8 @@ struct TomlReader {
     return overrides;
   }
   // A non-empty array of distinct positive numbers (planning budgets).
-  std::vector<double> distinct_positives(const toml::node& n, const std::string& key, const std::string& what) const {
+  std::vector<double> distinct_positives(const toml::node& n, const std::string& key,
+                                         const std::string& what) const {
     const toml::array& a = array(n, key);
     if (a.empty()) fail(n, key, "must list at least one " + what);
     std::vector<double> out;
