@@ -3,6 +3,8 @@
 // Panda model and MBM scenes (../shared, REPLAN_SHARED_DIR); skips when they are absent.
 #include <benchmark/benchmark.h>
 
+#include "shared_data.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -16,18 +18,7 @@
 namespace replan {
 namespace {
 
-std::string shared(const std::string& rel) {
-  namespace fs = std::filesystem;
-  std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
-    dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
-    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else
-    dir = "/work/shared";
-  const std::string p = dir + "/" + rel;
-  return fs::exists(p) ? p : "";
-}
+std::string shared(const std::string& rel) { return bench::shared_data_path(rel); }
 
 struct PandaScene {
   RobotModel model;

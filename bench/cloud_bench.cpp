@@ -3,6 +3,8 @@
 // absent (../shared, REPLAN_SHARED_DIR).
 #include <benchmark/benchmark.h>
 
+#include "shared_data.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -19,16 +21,7 @@ const char* const kFamilies[] = {"bookshelf_small", "bookshelf_tall",  "bookshel
                                  "table_pick",      "table_under_pick"};
 
 std::string mbm_scene(int family) {
-  namespace fs = std::filesystem;
-  std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
-    dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
-    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else
-    dir = "/work/shared";
-  const std::string p = dir + "/mbm/panda/" + kFamilies[family] + "/scene0001.yaml";
-  return fs::exists(p) ? p : "";
+  return bench::shared_data_path(std::string("mbm/panda/") + kFamilies[family] + "/scene0001.yaml");
 }
 
 CloudSceneParams config(int k) {

@@ -9,6 +9,8 @@
 //   the shared Panda files are absent, as in arm_bench.cpp).
 #include <benchmark/benchmark.h>
 
+#include "shared_data.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -139,18 +141,7 @@ BENCHMARK_TEMPLATE(BM_RrtConnect2D, LinearIndex)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_RrtConnect2D, KdTree)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
-std::string shared(const std::string& rel) {
-  namespace fs = std::filesystem;
-  std::string dir;
-  if (const char* e = std::getenv("REPLAN_SHARED_DIR"))
-    dir = e;
-  else if (fs::is_directory(std::string(REPLAN_SOURCE_DIR) + "/../shared"))
-    dir = std::string(REPLAN_SOURCE_DIR) + "/../shared";
-  else
-    dir = "/work/shared";
-  const std::string p = dir + "/" + rel;
-  return fs::exists(p) ? p : "";
-}
+std::string shared(const std::string& rel) { return bench::shared_data_path(rel); }
 
 template <template <int> class Index>
 void BM_RrtConnectArm(benchmark::State& state) {

@@ -11,6 +11,7 @@
 
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/internal/toml_parse.hpp"
 #include "replan/environments/free_space.hpp"
 
 namespace replan {
@@ -124,14 +125,7 @@ void validate_world(const World& w, const std::string& context) {
 
 World parse_world_toml(const std::string& text, const std::string& source) {
   Reader r{source};
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream ss;
-    ss << "world file '" << source << "': line " << e.source().begin.line << ": " << e.description();
-    throw Error(ss.str());
-  }
+  const toml::table root = detail::parse_toml(text, source, "world file");
   r.only_keys(root, {"name", "bounds", "start", "goal", "sensor_range", "rectangles"}, "");
   World w;
   w.name = std::filesystem::path(source).stem().string();

@@ -10,6 +10,7 @@
 
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/internal/toml_parse.hpp"
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/database.hpp"
 #include "replan/experiments/internal/toml_reader.hpp"
@@ -60,14 +61,7 @@ void parse_planner(const TomlReader& r, const toml::table& t, const std::string&
 ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std::string& source,
                                               const std::string& base_dir) {
   const TomlReader r{source};
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << "experiment file '" << source << "': line " << e.source().begin.line << ": " << e.description();
-    throw Error(s.str());
-  }
+  const toml::table root = detail::parse_toml(text, source, "experiment file");
   r.only_keys(root, {"name", "description", "scenarios", "seeds", "budgets", "planners", "replanning"}, "");
   ArmExperimentConfig c;
   c.file_path = source;

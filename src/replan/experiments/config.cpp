@@ -11,6 +11,7 @@
 
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/internal/toml_parse.hpp"
 #include "replan/core/random.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
@@ -180,14 +181,7 @@ const PlannerSpec& find_planner_by_any_name(const std::string& name) {
 ExperimentConfig parse_experiment_toml(const std::string& text, const std::string& source,
                                        const std::string& base_dir) {
   Reader r{source};
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << "experiment file '" << source << "': line " << e.source().begin.line << ": " << e.description();
-    throw Error(s.str());
-  }
+  const toml::table root = detail::parse_toml(text, source, "experiment file");
   r.only_keys(root,
               {"name", "description", "seed", "runs", "budgets", "max_queries", "sensor_range", "tau",
                "robot_speed", "planners", "worlds", "report"},
