@@ -80,18 +80,7 @@ Vec<7> vec7(std::initializer_list<double> v) {
 
 std::vector<std::string> fingerprints_arm() {
   const RobotModel model = load_robot(test::fr3_urdf(), test::fr3_srdf());
-  Scene scene;
-  BoxObstacle table;
-  table.centre = Vec3{{0.55, 0.0, -0.02}};
-  table.half_extents = Vec3{{0.3, 0.6, 0.02}};
-  scene.boxes.push_back(table);
-  CylinderObstacle post;
-  post.centre = Vec3{{0.55, 0.0, 0.35}};
-  post.half_height = 0.35;
-  post.radius = 0.05;
-  scene.cylinders.push_back(post);
-  scene.spheres.push_back({Vec3{{0.35, 0.35, 0.75}}, 0.08});
-  const ArmChecker7 checker(model, scene, arm_planning_checker_params());
+  const ArmChecker7 checker(model, test::table_post_ball_scene(), arm_planning_checker_params());
   const Vec<7> start = vec7({-1.2, 0.5, 0.0, -1.6, 0.0, 2.2, 0.8});
   const Vec<7> goal = vec7({1.2, 0.5, 0.0, -1.6, 0.0, 2.2, 0.8});
   const Problem<7> problem =

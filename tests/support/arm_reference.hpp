@@ -54,6 +54,22 @@ inline std::string shared_file(const std::string& rel) {
 inline std::string fr3_urdf() { return std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.urdf"; }
 inline std::string fr3_srdf() { return std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.srdf"; }
 
+// The arm tests' small scene in front of the FR3: a table, a post on it and a ball beside it.
+inline Scene table_post_ball_scene() {
+  Scene scene;
+  BoxObstacle table;
+  table.centre = Vec3{{0.55, 0.0, -0.02}};
+  table.half_extents = Vec3{{0.3, 0.6, 0.02}};
+  scene.boxes.push_back(table);
+  CylinderObstacle post;
+  post.centre = Vec3{{0.55, 0.0, 0.35}};
+  post.half_height = 0.35;
+  post.radius = 0.05;
+  scene.cylinders.push_back(post);
+  scene.spheres.push_back({Vec3{{0.35, 0.35, 0.75}}, 0.08});
+  return scene;
+}
+
 struct RefSphere {
   std::string link;
   Eigen::Vector3d centre;  // in the link frame
