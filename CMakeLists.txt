@@ -66,6 +66,9 @@ if(REPLAN_PORTABLE AND CMAKE_CXX_FLAGS MATCHES "-march=native")
                       "CMAKE_CXX_FLAGS ('${CMAKE_CXX_FLAGS}'); use the 'portable' preset")
 endif()
 
+# Position-independent code everywhere: the Python module (a shared object) links the same
+# static libraries, and so may a user's own shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(cmake/replan_library.cmake)
 # The libraries, one per concept, each depending only on those before it (docs/architecture.md):
 #   planning (header-only) <- collision <- arm <- viewer
@@ -129,6 +132,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3/fr3.srdf REPLAN_FR3_SRDF)
 configure_file(cmake/fr3_model_data.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fr3_model_data.inc @ONLY)
 target_include_directories(replan_collision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 include(cmake/viewer.cmake)          # the arm-trace viewer page (REPLAN_WITH_VIEWER)
+include(cmake/python.cmake)          # the Python module `replan` (REPLAN_WITH_PYTHON)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
 add_executable(replan_cli ${REPLAN_CLI_SOURCES})

@@ -15,6 +15,11 @@ packages=(
   libsqlite3-dev         # experiment results databases
   sqlite3                # the sqlite3 shell, to query results databases by hand
   python3-matplotlib     # experiment figures (scripts/figures.py, run with /usr/bin/python3)
+  python3-dev            # the Python module (python/): headers of Debian's /usr/bin/python3
+  pybind11-dev           # the Python module's bindings
+  python3-numpy          # the Python module's arrays
+  python3-pytest         # the Python module's tests
+  python3-pandas         # results as DataFrames (replan.Results.runs_frame), tested
   libtinyxml2-dev        # robot models (URDF, SRDF)
   libyaml-cpp-dev        # MoveIt planning scenes (YAML)
   libeigen3-dev          # independent forward-kinematics reference in the arm tests

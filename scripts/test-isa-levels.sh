@@ -9,7 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${1:-$(nproc)}"
-common=(-DCMAKE_BUILD_TYPE=Release -DREPLAN_BUILD_BENCHMARKS=OFF -DREPLAN_WITH_OMPL=OFF -DREPLAN_WITH_VIEWER=OFF)
+common=(-DCMAKE_BUILD_TYPE=Release -DREPLAN_BUILD_BENCHMARKS=OFF -DREPLAN_WITH_OMPL=OFF -DREPLAN_WITH_VIEWER=OFF
+        -DREPLAN_WITH_PYTHON=OFF)
 
 cpu_has() {  # every flag named is in /proc/cpuinfo
   local f

@@ -94,6 +94,42 @@ elseif(REPLAN_VIEWER_ENABLED)
   message(STATUS "chromium not found: the viewer's headless browser test is not registered")
 endif()
 
+# The Python module: pytest files under python/tests (one test each, so they run in parallel;
+# the thread-scaling one alone, since it measures throughput) and the examples, against the
+# build tree's package. replan_exact is the tests' exact checker (support/exact_checker.hpp) as
+# a module, to re-check paths from Python independently. Only where the module is built and
+# Debian's python3-pytest is installed.
+if(REPLAN_PYTHON_ENABLED)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(_no_pytest EQUAL 0)
+    pybind11_add_module(replan_exact MODULE ${CMAKE_CURRENT_SOURCE_DIR}/support/python/exact_module.cpp)
+    target_include_directories(replan_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_link_libraries(replan_exact PRIVATE replan::planning replan_warnings)
+    set_target_properties(replan_exact PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+    add_dependencies(replan_tests replan_exact replan_python)
+    set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_BINARY_DIR}/python"
+                "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg" "REPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    file(GLOB _py_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/tests/test_*.py)
+    foreach(t IN LISTS _py_tests)
+      get_filename_component(_stem ${t} NAME_WE)
+      add_test(NAME python.${_stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(python.${_stem} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 600)
+      if(_stem STREQUAL "test_threads")
+        set_tests_properties(python.${_stem} PROPERTIES RUN_SERIAL TRUE)
+      endif()
+    endforeach()
+    foreach(example IN ITEMS incremental_2d plan_panda experiment)
+      add_test(NAME python.example_${example}
+               COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
+                       --out ${CMAKE_CURRENT_BINARY_DIR}/python_examples/${example})
+      set_tests_properties(python.example_${example} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 600)
+    endforeach()
+  else()
+    message(STATUS "python3-pytest missing: the Python module's tests are not registered")
+  endif()
+endif()
+
 # The sources follow .clang-format (clang-format 14, which scripts/install-deps.sh installs);
 # only in a git checkout, since the check lists the files git tracks.
 find_program(REPLAN_CLANG_FORMAT NAMES clang-format-14)

@@ -4,7 +4,7 @@
 # replan's planners run while `ompl:RRTConnect` and `arm view` say what replan was built without.
 include(${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake)
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR} -DCMAKE_BUILD_TYPE=Debug
-     -DREPLAN_WITH_OMPL=OFF -DREPLAN_WITH_VIEWER=OFF -DREPLAN_BUILD_TESTS=OFF -DREPLAN_BUILD_BENCHMARKS=OFF)
+     -DREPLAN_WITH_OMPL=OFF -DREPLAN_WITH_VIEWER=OFF -DREPLAN_WITH_PYTHON=OFF -DREPLAN_BUILD_TESTS=OFF -DREPLAN_BUILD_BENCHMARKS=OFF)
 if(step_out MATCHES "building the OMPL bridge")
   message(FATAL_ERROR "REPLAN_WITH_OMPL=OFF still builds the OMPL bridge")
 endif()

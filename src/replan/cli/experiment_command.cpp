@@ -15,10 +15,10 @@
 #include "replan/experiments/csv_export.hpp"
 #include "replan/experiments/database.hpp"
 #include "replan/experiments/optimal_cost.hpp"
+#include "replan/experiments/oracle_provider.hpp"
 #include "replan/experiments/report.hpp"
 #include "replan/experiments/results.hpp"
 #include "replan/experiments/runner.hpp"
-#include "replan/oracle/oracle.hpp"
 
 namespace replan::cli {
 
@@ -79,19 +79,8 @@ int run(const std::vector<std::string>& argv) {
               << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with "
                  "every run)\n";
   // Suboptimality: with --oracle the visibility-graph oracle fills the optimal-cost columns
-  // (experiments/optimal_cost.hpp). One Oracle per worker thread (thread-safe): it keeps the
-  // obstacle unions of a run's earlier queries, which the next query's view mostly repeats.
-  if (a.has("oracle"))
-    ex::set_optimal_cost_provider(
-        {[](const SensedView& v, const Vec2& s, const Vec2& g) -> std::optional<ex::OptimalCost> {
-           thread_local Oracle oracle;
-           const OracleResult r = oracle.solve(v, s, g);
-           return ex::OptimalCost{r.lower, r.upper};
-         },
-         [](const World& w) -> std::optional<ex::OptimalCost> {
-           const OracleResult r = optimal_world_cost(w);
-           return ex::OptimalCost{r.lower, r.upper};
-         }});
+  // (experiments/optimal_cost.hpp), after each run and outside its timed planning.
+  if (a.has("oracle")) ex::set_optimal_cost_provider(ex::oracle_cost_provider());
   const ex::RunnerResult r = ex::run_experiment(config, db, o);
   std::cout << config.name << ": " << r.ran << " runs done now, " << r.already_done << " found finished, "
             << r.runs_in_shard << " in "

@@ -21,6 +21,7 @@
 // the clearance (then the status is `unresolved`: the lower bound is finite, no upper path).
 #include <cstddef>
 #include <limits>
+#include <string_view>
 
 #include "replan/environments/sensed_view.hpp"
 #include "replan/environments/world.hpp"
@@ -48,6 +49,24 @@ enum class OracleStatus {
   invalid_start,  // the start is out of bounds or in an obstacle (obstacles are closed)
   invalid_goal,   // the goal is out of bounds or in an obstacle
 };
+
+constexpr std::string_view to_string(OracleStatus s) {
+  switch (s) {
+    case OracleStatus::solved:
+      return "solved";
+    case OracleStatus::gap_not_met:
+      return "gap_not_met";
+    case OracleStatus::unresolved:
+      return "unresolved";
+    case OracleStatus::unreachable:
+      return "unreachable";
+    case OracleStatus::invalid_start:
+      return "invalid_start";
+    case OracleStatus::invalid_goal:
+      return "invalid_goal";
+  }
+  return "unknown";
+}
 
 struct OracleResult {
   OracleStatus status = OracleStatus::unreachable;

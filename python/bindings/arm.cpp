@@ -1,0 +1,566 @@
+// The arm: robots from URDF/SRDF, environments of primitives, MoveIt scenes and point clouds,
+// the SIMD checker (single, batched, motions), the arm planners, simplification, the
+// MotionBenchMaker loader and the replanning demo. The GIL is released around every check and
+// plan; a Checker is read-only while checking, so threads may share one.
+#include <algorithm>
+#include <cmath>
+
+#include "bindings.hpp"
+#include "common.hpp"
+#include "replan/arm/arm_planners.hpp"
+#include "replan/arm/replanning.hpp"
+#include "replan/benchmarks/motion_request.hpp"
+#include "replan/collision/cloud_scene.hpp"
+#include "replan/collision/scene_yaml.hpp"
+#include "replan/planners/simplifier.hpp"
+#include "replan/robots/fr3_model.hpp"
+
+namespace replan::python {
+
+namespace {
+
+constexpr int kDof = kArmDof;
+
+struct PyArmPlanner {
+  std::string name;
+  ParamValues params;
+  std::unique_ptr<ArmPlanner> planner;
+  PyArmPlanner(const std::string& n, const ParamValues& overrides)
+      : name(find_arm_planner(n).name), params(resolve_params(find_arm_planner(n), overrides)),
+        planner(make_arm_planner(n, overrides)) {}
+};
+
+Vec3 vec3(const py::handle& obj, const char* what) { return point<3>(obj, what); }
+
+double non_negative(double v, const char* what) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw py::value_error(std::string("argument '") + what + "': must be a finite number >= 0");
+  return v;
+}
+
+// A rotation from a 3x3 matrix (columns: the body axes in the world) or a quaternion (x, y, z, w).
+Mat3 rotation_of(const py::handle& obj, const char* what) {
+  Mat3 r;  // identity
+  if (obj.is_none()) return r;
+  Array a = to_array(obj, what);
+  if (a.ndim() == 1 && a.shape(0) == 4) {
+    double x = a.data()[0], y = a.data()[1], z = a.data()[2], w = a.data()[3];
+    const double n = std::sqrt(x * x + y * y + z * z + w * w);
+    if (!(n > 0.0) || !std::isfinite(n))
+      throw py::value_error(std::string("argument '") + what + "': a quaternion (x, y, z, w) of non-zero norm");
+    x /= n, y /= n, z /= n, w /= n;
+    const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                            {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                            {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+    return r;
+  }
+  if (a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = a.data()[3 * i + j];
+    return r;
+  }
+  throw py::value_error(std::string("argument '") + what + "': expected a (3, 3) rotation matrix or a quaternion (x, y, z, w)");
+}
+
+ArmCheckerParams checker_params(double resolution, double padding, double motion_padding, double cloud_padding,
+                                bool self_collision) {
+  ArmCheckerParams p = arm_planning_checker_params();
+  p.resolution = resolution;
+  p.padding = padding;
+  p.motion_padding = motion_padding;
+  p.cloud_padding = cloud_padding;
+  p.self_collision = self_collision;
+  return p;
+}
+
+ArmChecker7 make_checker(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p) {
+  if (robot.dof() != kDof)
+    throw py::value_error("robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
+                          " movable joints; the checker and planners are compiled for " + std::to_string(kDof));
+  return ArmChecker7(robot, scene, p);
+}
+
+Vec<kDof> config(const py::handle& obj, const char* what) { return point<kDof>(obj, what); }
+
+py::object arm_result(const PlanResult<kDof>& r, double seconds) {
+  py::dict d;
+  d["status"] = std::string(to_string(r.status));
+  d["solved"] = r.solved();
+  d["path"] = path_array<kDof>(r.path);
+  d["cost"] = r.solved() ? r.cost : INFINITY;
+  d["iterations"] = r.iterations;
+  d["improvements"] = improvements_array(r.improvements);
+  d["seconds"] = seconds;
+  return py::module_::import("types").attr("SimpleNamespace")(**d);
+}
+
+Path<kDof> path_of(const py::handle& obj) {
+  Array a = rows(obj, "path", kDof);
+  Path<kDof> p(static_cast<std::size_t>(a.shape(0)));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int j = 0; j < kDof; ++j) p[i][j] = a.data()[i * kDof + static_cast<std::size_t>(j)];
+  return p;
+}
+
+py::dict summary_dict(const ArmRunResult& r) {
+  py::dict d;
+  d["reached_goal"] = r.reached_goal;
+  d["time_to_goal"] = r.time_to_goal;
+  d["stopped_time"] = r.stopped_time;
+  d["path_length"] = r.path_length;
+  d["cycles"] = r.cycles;
+  d["failed_plans"] = r.failed_plans;
+  d["evasions"] = r.evasions;
+  d["overruns"] = r.overruns;
+  d["planning_p50"] = r.planning_p50;
+  d["planning_p99"] = r.planning_p99;
+  d["cycle_p50"] = r.cycle_p50;
+  d["cycle_p99"] = r.cycle_p99;
+  d["cycle_max"] = r.cycle_max;
+  d["capt_p50"] = r.capt_p50;
+  d["filter_p50"] = r.filter_p50;
+  d["points_p50"] = r.points_p50;
+  d["audit_collisions"] = r.audit.collisions;
+  d["audit_min_clearance"] = r.audit.min_clearance;
+  d["audit_samples"] = r.audit.samples;
+  d["first_collision"] = r.audit.first_collision;
+  d["sensor_padding"] = r.sensor_padding;
+  d["speed_padding"] = r.speed_padding;
+  return d;
+}
+
+py::dict cycle_arrays(const ArmRunResult& r) {
+  std::vector<double> t, filter, capt, plan, cycle, cost, points;
+  py::list status;
+  for (const ArmCycle& c : r.cycle_log) {
+    t.push_back(c.t);
+    filter.push_back(c.filter_seconds);
+    capt.push_back(c.capt_seconds);
+    plan.push_back(c.plan_seconds);
+    cycle.push_back(c.cycle_seconds);
+    cost.push_back(c.plan_cost);
+    points.push_back(static_cast<double>(c.points));
+    status.append(!c.planned ? "not_planned" : c.evaded ? "evaded" : std::string(to_string(c.status)));
+  }
+  py::dict d;
+  d["t"] = vector_array(t);
+  d["filter_seconds"] = vector_array(filter);
+  d["capt_seconds"] = vector_array(capt);
+  d["plan_seconds"] = vector_array(plan);
+  d["cycle_seconds"] = vector_array(cycle);
+  d["plan_cost"] = vector_array(cost);
+  d["points"] = vector_array(points);
+  d["status"] = status;
+  return d;
+}
+
+}  // namespace
+
+void bind_arm(py::module_& m) {
+  py::class_<RobotModel>(m, "Robot", R"(A serial robot made of collision spheres, from a spherized URDF (and an
+SRDF for the allowed self-collision pairs). Lengths in metres, joint values in rad (or m).)")
+      .def_static(
+          "from_urdf", [](const std::string& urdf, const std::string& srdf) { return load_robot(urdf, srdf); },
+          py::arg("urdf"), py::arg("srdf") = "", "A robot from a URDF file and optionally an SRDF file.")
+      .def_static(
+          "from_urdf_text",
+          [](const std::string& urdf, const std::string& srdf, const std::string& source) {
+            RobotModel r = parse_urdf(urdf, source);
+            if (!srdf.empty()) apply_srdf_text(r, srdf, source + " (srdf)");
+            return r;
+          },
+          py::arg("urdf"), py::arg("srdf") = "", py::arg("source") = "<string>")
+      .def_static("fr3", &builtin_fr3, "replan's built-in Franka Research 3 model (7 joints).")
+      .def_readonly("name", &RobotModel::name)
+      .def_property_readonly("dof", &RobotModel::dof)
+      .def_property_readonly("joint_names",
+                             [](const RobotModel& r) {
+                               std::vector<std::string> n;
+                               for (const auto& j : r.joints) n.push_back(j.name);
+                               return n;
+                             })
+      .def_property_readonly("lower",
+                             [](const RobotModel& r) {
+                               std::vector<double> v;
+                               for (const auto& j : r.joints) v.push_back(j.lower);
+                               return vector_array(v);
+                             })
+      .def_property_readonly("upper",
+                             [](const RobotModel& r) {
+                               std::vector<double> v;
+                               for (const auto& j : r.joints) v.push_back(j.upper);
+                               return vector_array(v);
+                             })
+      .def_property_readonly("velocity_limits",
+                             [](const RobotModel& r) {
+                               std::vector<double> v;
+                               for (const auto& j : r.joints) v.push_back(j.velocity);
+                               return vector_array(v);
+                             })
+      .def_property_readonly("link_names",
+                             [](const RobotModel& r) {
+                               std::vector<std::string> n;
+                               for (const auto& l : r.links) n.push_back(l.name);
+                               return n;
+                             })
+      .def_property_readonly("sphere_radii",
+                             [](const RobotModel& r) {
+                               std::vector<double> v;
+                               for (const auto& s : r.spheres) v.push_back(s.radius);
+                               return vector_array(v);
+                             })
+      .def_property_readonly("sphere_links",
+                             [](const RobotModel& r) {
+                               std::vector<std::string> n;
+                               for (const auto& s : r.spheres) n.push_back(r.links[static_cast<std::size_t>(s.link)].name);
+                               return n;
+                             })
+      .def(
+          "sphere_centres",
+          [](const RobotModel& r, const py::handle& q) {
+            const std::vector<double> v = values(q, "q", r.dof());
+            std::vector<Vec3> c(r.spheres.size());
+            r.sphere_centres(v.data(), c.data());
+            return path_array<3>(c);
+          },
+          py::arg("q"), "Forward kinematics: the world centre of every collision sphere, (s, 3).")
+      .def("__repr__", [](const RobotModel& r) {
+        return "<replan.Robot '" + r.name + "': " + std::to_string(r.dof()) + " joints, " +
+               std::to_string(r.spheres.size()) + " spheres>";
+      });
+
+  py::class_<Scene>(m, "Environment", R"(Obstacles for the arm, in the robot's base frame: spheres, capsules,
+cylinders and oriented boxes, and a point cloud (points of radius point_radius). Obstacles are
+closed: touching is a collision.)")
+      .def(py::init<>())
+      .def_static("from_moveit", &load_moveit_scene, py::arg("path"),
+                  "A MoveIt planning-scene YAML file (as in MotionBenchMaker): boxes, cylinders, spheres.")
+      .def_static("from_moveit_text", &parse_moveit_scene, py::arg("yaml"), py::arg("source") = "<string>")
+      .def(
+          "add_sphere",
+          [](Scene& s, const py::handle& centre, double radius) {
+            s.spheres.push_back({vec3(centre, "centre"), non_negative(radius, "radius")});
+          },
+          py::arg("centre"), py::arg("radius"))
+      .def(
+          "add_capsule",
+          [](Scene& s, const py::handle& a, const py::handle& b, double radius) {
+            s.capsules.push_back({vec3(a, "a"), vec3(b, "b"), non_negative(radius, "radius")});
+          },
+          py::arg("a"), py::arg("b"), py::arg("radius"), "Every point within `radius` of the segment a-b.")
+      .def(
+          "add_cylinder",
+          [](Scene& s, const py::handle& centre, double radius, double height, const py::handle& rotation) {
+            CylinderObstacle c;
+            c.centre = vec3(centre, "centre");
+            c.radius = non_negative(radius, "radius");
+            c.half_height = 0.5 * non_negative(height, "height");
+            const Mat3 r = rotation_of(rotation, "rotation");
+            c.axis = {r(0, 2), r(1, 2), r(2, 2)};
+            s.cylinders.push_back(c);
+          },
+          py::arg("centre"), py::arg("radius"), py::arg("height"), py::arg("rotation") = py::none(),
+          "A solid cylinder along its local z axis (rotation: 3x3 matrix or quaternion x, y, z, w).")
+      .def(
+          "add_box",
+          [](Scene& s, const py::handle& centre, const py::handle& size, const py::handle& rotation) {
+            BoxObstacle b;
+            b.centre = vec3(centre, "centre");
+            const Vec3 full = vec3(size, "size");
+            for (int i = 0; i < 3; ++i) b.half_extents[i] = 0.5 * non_negative(full[i], "size");
+            b.rotation = rotation_of(rotation, "rotation");
+            s.boxes.push_back(b);
+          },
+          py::arg("centre"), py::arg("size"), py::arg("rotation") = py::none(),
+          "An oriented box of full side lengths `size` (rotation: 3x3 matrix or quaternion x, y, z, w).")
+      .def(
+          "set_points",
+          [](Scene& s, const py::handle& points, double radius) {
+            Array a = rows(points, "points", 3);
+            const double* d = a.data();
+            std::vector<Vec3> p(static_cast<std::size_t>(a.shape(0)));
+            for (std::size_t i = 0; i < p.size(); ++i) {
+              p[i] = {d[3 * i], d[3 * i + 1], d[3 * i + 2]};
+              if (!std::isfinite(d[3 * i]) || !std::isfinite(d[3 * i + 1]) || !std::isfinite(d[3 * i + 2]))
+                throw py::value_error("argument 'points': row " + std::to_string(i) + " is not finite");
+            }
+            s.points = std::move(p);
+            s.point_radius = non_negative(radius, "radius");
+          },
+          py::arg("points"), py::arg("radius") = 0.0,
+          R"(The point cloud, an (n, 3) array (replacing any earlier one); each point is a ball of
+`radius`. A Checker answers for it with a CAPT, exactly for every robot sphere radius in its
+range: "free" means no point is within the sphere's radius (plus paddings) of its centre.)")
+      .def_property_readonly("points", [](const Scene& s) { return path_array<3>(s.points); })
+      .def_readonly("point_radius", &Scene::point_radius)
+      .def_property_readonly("primitive_count", &Scene::primitive_count)
+      .def(
+          "sphere_collides",
+          [](const Scene& s, const py::handle& centre, double radius) {
+            return sphere_collides(vec3(centre, "centre"), radius, s);
+          },
+          py::arg("centre"), py::arg("radius"), "Exact, brute force: does the sphere touch anything?")
+      .def(
+          "as_point_cloud",
+          [](const Scene& s, double spacing, double filter_spacing, double fill_radius) {
+            CloudSceneParams p;
+            p.spacing = spacing;
+            p.filter_spacing = filter_spacing;
+            p.fill_radius = fill_radius;
+            CloudScene c;
+            {
+              py::gil_scoped_release release;
+              c = make_cloud_scene(s, p);
+            }
+            return py::make_tuple(c.scene, c.padding);
+          },
+          py::arg("spacing") = 0.02, py::arg("filter_spacing") = 0.0, py::arg("fill_radius") = 0.0,
+          R"(The primitives' surfaces covered by points: (cloud Environment, padding). A Checker with
+cloud_padding = padding that finds a configuration free of the cloud finds it free of the primitives.)")
+      .def("__repr__", [](const Scene& s) {
+        return "<replan.Environment: " + std::to_string(s.primitive_count()) + " primitives, " +
+               std::to_string(s.points.size()) + " points>";
+      });
+
+  py::class_<ArmChecker7>(m, "Checker", R"(The arm's SIMD collision checker for a 7-joint robot in an
+environment. resolution: motion checks per unit of joint-space distance; padding: metres added to
+every robot sphere against obstacles; motion_padding: more for motions only; cloud_padding: more
+against the point cloud only. Read-only while checking: threads may share one.)")
+      .def(py::init([](const RobotModel& robot, const Scene& env, double resolution, double padding,
+                       double motion_padding, double cloud_padding, bool self_collision, const std::string& kernel) {
+             auto c = std::make_unique<ArmChecker7>(make_checker(
+                 robot, env, checker_params(resolution, padding, motion_padding, cloud_padding, self_collision)));
+             if (!kernel.empty()) c->use_kernel(kernel);
+             return c;
+           }),
+           py::arg("robot"), py::arg("env"), py::arg("resolution") = 32.0, py::arg("padding") = 0.0,
+           py::arg("motion_padding") = 0.004, py::arg("cloud_padding") = 0.0, py::arg("self_collision") = true,
+           py::arg("kernel") = "")
+      .def_property_readonly("kernel", [](const ArmChecker7& c) { return c.kernel().name; },
+                             "The SIMD kernel in use (REPLAN_SIMD chooses; default the widest this CPU runs).")
+      .def_property_readonly("dof", [](const ArmChecker7&) { return kDof; })
+      .def(
+          "in_limits", [](const ArmChecker7& c, const py::handle& q) { return c.in_limits(config(q, "q")); },
+          py::arg("q"))
+      .def(
+          "validate", [](const ArmChecker7& c, const py::handle& q) { return c.state_valid(config(q, "q")); },
+          py::arg("q"), "True when q (7 values) is within the joint limits and free of collision.")
+      .def(
+          "validate_motion",
+          [](const ArmChecker7& c, const py::handle& a, const py::handle& b) {
+            const Vec<kDof> qa = config(a, "a"), qb = config(b, "b");
+            py::gil_scoped_release release;
+            return c.motion_valid(qa, qb);
+          },
+          py::arg("a"), py::arg("b"), "True when the straight joint-space motion a -> b is valid.")
+      .def(
+          "validate_path",
+          [](const ArmChecker7& c, const py::handle& path) {
+            const Path<kDof> p = path_of(path);
+            py::gil_scoped_release release;
+            if (p.empty() || !c.state_valid(p.front())) return false;
+            for (std::size_t i = 1; i < p.size(); ++i)
+              if (!c.motion_valid(p[i - 1], p[i])) return false;
+            return true;
+          },
+          py::arg("path"), "True when every motion of an (n, 7) path is valid (an empty path is not).")
+      .def(
+          "validate_batch",
+          [](const ArmChecker7& c, const py::handle& qs) {
+            Array a = rows(qs, "Q", kDof, true);
+            const std::size_t n = static_cast<std::size_t>(a.shape(0));
+            py::array_t<bool> out(static_cast<py::ssize_t>(n));
+            bool* free = out.mutable_data();
+            {
+              py::gil_scoped_release release;
+              const double* q = a.data();
+              c.states_free(q, n, free);
+              for (std::size_t i = 0; i < n; ++i) {
+                if (!free[i]) continue;
+                Vec<kDof> v;
+                for (int j = 0; j < kDof; ++j) v[j] = q[i * kDof + static_cast<std::size_t>(j)];
+                free[i] = c.in_limits(v);
+              }
+            }
+            return out;
+          },
+          py::arg("Q"), "validate() of every row of an (n, 7) array, checked a SIMD block at a time.");
+
+  py::class_<PyArmPlanner>(m, "ArmPlanner", R"(An arm planner by name (arm_planner_names()) with parameter
+overrides; the same templates as in 2D with the arm's defaults. Each object is independent.)")
+      .def(py::init([](const std::string& name, const py::handle& params) {
+             return std::make_unique<PyArmPlanner>(name, param_values(params, "params"));
+           }),
+           py::arg("name"), py::arg("params") = py::none())
+      .def_readonly("name", &PyArmPlanner::name)
+      .def_property_readonly("params", [](const PyArmPlanner& p) { return param_dict(p.params); })
+      .def(
+          "solve",
+          [](PyArmPlanner& p, const ArmChecker7& checker, const py::handle& start, const py::handle& goal,
+             double budget, std::uint64_t seed) {
+            const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
+            if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
+            PlanResult<kDof> r;
+            double seconds = 0.0;
+            {
+              py::gil_scoped_release release;
+              Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
+                                                  std::vector<double>(g.x.begin(), g.x.end()));
+              Rng rng(seed);
+              const Stopwatch watch;
+              r = p.planner->solve(problem, checker, Deadline::in(budget), rng);
+              seconds = watch.seconds();
+            }
+            return arm_result(r, seconds);
+          },
+          py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget") = 1.0, py::arg("seed") = 0,
+          R"(Plans from start to goal (7 values each). Returns a namespace: status, solved, path (n, 7),
+cost (joint-space length), iterations, improvements (k, 2) and seconds (the solve's wall time).)")
+      .def(
+          "_cpp_solve_seconds",
+          [](PyArmPlanner& p, const ArmChecker7& checker, const py::handle& start, const py::handle& goal,
+             double budget, std::uint64_t seed, int repeats) {
+            const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
+            std::vector<double> times;
+            py::gil_scoped_release release;
+            for (int i = 0; i < repeats; ++i) {
+              // What the Python call does, minus Python: the problem, a fresh generator, solve.
+              const Stopwatch watch;
+              Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
+                                                  std::vector<double>(g.x.begin(), g.x.end()));
+              Rng rng(seed);
+              PlanResult<kDof> r = p.planner->solve(problem, checker, Deadline::in(budget), rng);
+              times.push_back(watch.seconds());
+            }
+            return times;
+          },
+          py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget"), py::arg("seed"),
+          py::arg("repeats"), "Benchmarks only: the same solve timed in a C++ loop, seconds per call.")
+      .def("__repr__", [](const PyArmPlanner& p) { return "<replan.ArmPlanner '" + p.name + "'>"; });
+
+  m.def("_cpp_validate_batch_seconds",
+        [](const ArmChecker7& c, const py::handle& qs, int repeats) {
+          Array a = rows(qs, "Q", kDof);
+          const std::size_t n = static_cast<std::size_t>(a.shape(0));
+          std::vector<char> buffer(n);
+          std::vector<double> times;
+          py::gil_scoped_release release;
+          bool* free = reinterpret_cast<bool*>(buffer.data());
+          for (int i = 0; i < repeats; ++i) {
+            const Stopwatch watch;
+            c.states_free(a.data(), n, free);
+            times.push_back(watch.seconds());
+          }
+          return times;
+        },
+        py::arg("checker"), py::arg("Q"), py::arg("repeats"),
+        "Benchmarks only: states_free over the array timed in C++, seconds per call.");
+
+  m.def("arm_planner_names", [] {
+    std::vector<std::string> names;
+    for (const auto& s : arm_planner_catalog()) names.push_back(s.name);
+    return names;
+  });
+  m.def(
+      "arm_planner_info", [](const std::string& name) { return spec_dict(find_arm_planner(name)); },
+      py::arg("name"));
+
+  m.def(
+      "simplify",
+      [](const ArmChecker7& checker, const py::handle& path, int smoothing_passes, double cut_fraction,
+         double budget) {
+        Path<kDof> p = path_of(path);
+        if (smoothing_passes < 0 || smoothing_passes > 64)
+          throw py::value_error("argument 'smoothing_passes': must be in [0, 64]");
+        if (!(cut_fraction > 0.0 && cut_fraction <= 0.5))
+          throw py::value_error("argument 'cut_fraction': must be in (0, 0.5]");
+        if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
+        {
+          py::gil_scoped_release release;
+          Path<kDof> scratch;
+          simplify_path(p, checker, SimplifierParams{smoothing_passes, cut_fraction}, Deadline::in(budget), scratch);
+        }
+        return path_array<kDof>(p);
+      },
+      py::arg("checker"), py::arg("path"), py::arg("smoothing_passes") = 0, py::arg("cut_fraction") = 0.25,
+      py::arg("budget") = 1.0,
+      R"(Shortcuts a valid (n, 7) path to a fixed point, then cuts corners (smoothing_passes); every new
+motion is checked, so a valid path stays valid and never gets longer.)");
+
+  m.def(
+      "load_motion_request",
+      [](const std::string& path, const RobotModel& robot) {
+        const MotionRequest r = load_motion_request(path, robot);
+        return py::make_tuple(vector_array(r.start), vector_array(r.goal));
+      },
+      py::arg("path"), py::arg("robot"),
+      "A MoveIt motion-plan request YAML: (start, goal) joint values in the robot's joint order.");
+  m.def(
+      "list_mbm_problems",
+      [](const std::string& dir) {
+        py::list out;
+        for (const MbmProblemFiles& f : list_mbm_problems(dir)) {
+          py::dict d;
+          d["family"] = f.family;
+          d["id"] = f.id;
+          d["request_file"] = f.request_file;
+          d["scene_file"] = f.scene_file;
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("dir"), "The MotionBenchMaker problems under a directory: dicts of family, id, request_file, scene_file.");
+
+  m.def("arm_scenario_names", &builtin_scenario_names, "The built-in arm replanning scenarios.");
+  m.def("replanning_param_names", &replanning_param_names);
+  m.def(
+      "arm_replanning",
+      [](const std::string& scenario, const py::object& robot, std::uint64_t seed, const std::string& planner,
+         const py::handle& planner_params, const py::dict& params) {
+        const RobotModel model = robot.is_none() ? builtin_fr3() : robot.cast<RobotModel>();
+        ArmReplanningParams p;
+        p.planner = planner;
+        p.planner_params = param_values(planner_params, "planner_params");
+        for (auto [key, value] : params) {
+          const std::string name = py::str(key);
+          double v = 0.0;
+          try {
+            v = value.cast<double>();
+          } catch (const py::cast_error&) {
+            throw py::value_error("arm_replanning: parameter '" + name + "' must be a number or a bool");
+          }
+          set_replanning_param(p, name, v, "arm_replanning");
+        }
+        const ArmScenario sc = vary_scenario(load_scenario(scenario), seed);
+        ArmRunResult r;
+        {
+          py::gil_scoped_release release;
+          r = run_arm_replanning(model, sc, p, seed);
+        }
+        py::dict d;
+        d["scenario"] = r.scenario;
+        d["planner"] = r.planner;
+        d["seed"] = r.seed;
+        d["summary"] = summary_dict(r);
+        d["cycles"] = cycle_arrays(r);
+        const int dof = model.dof();
+        Array executed({static_cast<py::ssize_t>(r.executed.size()), static_cast<py::ssize_t>(dof + 1)});
+        for (std::size_t i = 0; i < r.executed.size(); ++i) {
+          executed.mutable_data()[i * static_cast<std::size_t>(dof + 1)] = r.executed[i].t;
+          std::copy(r.executed[i].q.begin(), r.executed[i].q.end(),
+                    executed.mutable_data() + i * static_cast<std::size_t>(dof + 1) + 1);
+        }
+        d["executed"] = executed;
+        return py::module_::import("types").attr("SimpleNamespace")(**d);
+      },
+      py::arg("scenario") = "box-crossing", py::arg("robot") = py::none(), py::arg("seed") = 1,
+      py::arg("planner") = "aorrtc", py::arg("planner_params") = py::none(), py::arg("params") = py::dict(),
+      R"(Replanning from scratch around moving obstacles at control rate (the arm demo): a built-in
+scenario or a scenario YAML, varied by `seed`, on the FR3 or `robot`. params: replanning parameters
+by name (replanning_param_names()). Returns a namespace: summary (dict), cycles (dict of arrays),
+executed (k, 1 + dof) rows of (t, q).)");
+}
+
+}  // namespace replan::python

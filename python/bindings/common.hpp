@@ -1,0 +1,63 @@
+#pragma once
+// What every binding file shares: numpy arrays in (checked for shape, converted to float64)
+// and out (owning copies), and parameter dicts to ParamValues. A bad shape or a value that is
+// not a number becomes a ValueError naming the argument, before any C++ runs.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "replan/geometry/vec.hpp"
+#include "replan/planners/param_table.hpp"
+#include "replan/planners/planner_spec.hpp"
+#include "replan/planners/problem.hpp"
+
+namespace replan::python {
+
+namespace py = pybind11;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// `obj` as a C-contiguous float64 array; ValueError naming `what` when it is not numeric.
+Array to_array(const py::handle& obj, const char* what);
+// An (n, cols) array (cols > 0) or, with cols < 0, (n, any); a 1-D array of `cols` values is
+// taken as one row when one_row_ok.
+Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok = false);
+// A vector of exactly `n` values (n < 0: any length).
+std::vector<double> values(const py::handle& obj, const char* what, int n = -1);
+
+template <int D>
+Vec<D> point(const py::handle& obj, const char* what) {
+  const std::vector<double> v = values(obj, what, D);
+  Vec<D> p{};
+  for (int i = 0; i < D; ++i) p[i] = v[static_cast<std::size_t>(i)];
+  return p;
+}
+
+// A fresh (n, D) float64 array holding the points.
+template <int D>
+Array path_array(const std::vector<Vec<D>>& path) {
+  Array out({static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(D)});
+  double* data = out.mutable_data();
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (int j = 0; j < D; ++j) data[i * D + static_cast<std::size_t>(j)] = path[i][j];
+  return out;
+}
+template <int D>
+Array vec_array(const Vec<D>& v) {
+  Array out(static_cast<py::ssize_t>(D));
+  for (int j = 0; j < D; ++j) out.mutable_data()[j] = v[j];
+  return out;
+}
+Array vector_array(const std::vector<double>& v);
+// Improvements as a (k, 2) array of (seconds since solve() began, cost).
+Array improvements_array(const std::vector<Improvement>& improvements);
+
+// A {name: number or bool} dict as parameter values (the catalog checks names and ranges).
+ParamValues param_values(const py::handle& dict, const char* what);
+py::dict param_dict(const ParamValues& values);
+py::dict spec_dict(const PlannerSpec& spec);
+
+}  // namespace replan::python
