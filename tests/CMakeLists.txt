@@ -38,6 +38,8 @@ if(NOT REPLAN_SANITIZE)
                    -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
                    -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/experiment_tiny.toml
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   "-DPYTHON=$<$<BOOL:${REPLAN_PYTHON_ENABLED}>:${Python_EXECUTABLE}>"
+                   -DPYTHON_SITE=${REPLAN_PYTHON_INSTALL_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_consumer.cmake)
 endif()
 

@@ -84,18 +84,6 @@ ArmChecker7 make_checker(const RobotModel& robot, const Scene& scene, const ArmC
 
 Vec<kDof> config(const py::handle& obj, const char* what) { return point<kDof>(obj, what); }
 
-py::object arm_result(const PlanResult<kDof>& r, double seconds) {
-  py::dict d;
-  d["status"] = std::string(to_string(r.status));
-  d["solved"] = r.solved();
-  d["path"] = path_array<kDof>(r.path);
-  d["cost"] = r.solved() ? r.cost : INFINITY;
-  d["iterations"] = r.iterations;
-  d["improvements"] = improvements_array(r.improvements);
-  d["seconds"] = seconds;
-  return py::module_::import("types").attr("SimpleNamespace")(**d);
-}
-
 Path<kDof> path_of(const py::handle& obj) {
   Array a = rows(obj, "path", kDof);
   Path<kDof> p(static_cast<std::size_t>(a.shape(0)));
@@ -413,15 +401,15 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
               r = p.planner->solve(problem, checker, Deadline::in(budget), rng);
               seconds = watch.seconds();
             }
-            return arm_result(r, seconds);
+            return solution<kDof>(r, seconds);
           },
           py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget") = 1.0, py::arg("seed") = 0,
-          R"(Plans from start to goal (7 values each). Returns a namespace: status, solved, path (n, 7),
-cost (joint-space length), iterations, improvements (k, 2) and seconds (the solve's wall time).)")
+          R"(Plans from start to goal (7 values each, within the joint limits). Returns a Solution: path
+(n, 7) float64, cost its joint-space length (rad).)")
       .def(
           "_cpp_solve_seconds",
           [](PyArmPlanner& p, const ArmChecker7& checker, const py::handle& start, const py::handle& goal,
-             double budget, std::uint64_t seed, int repeats) {
+             double budget, std::uint64_t seed, int repeats, bool fresh_planner) {
             const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
             std::vector<double> times;
             py::gil_scoped_release release;
@@ -431,13 +419,17 @@ cost (joint-space length), iterations, improvements (k, 2) and seconds (the solv
               Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
                                                   std::vector<double>(g.x.begin(), g.x.end()));
               Rng rng(seed);
-              PlanResult<kDof> r = p.planner->solve(problem, checker, Deadline::in(budget), rng);
+              // plan() makes a planner per call: so does the C++ side of that comparison.
+              std::unique_ptr<ArmPlanner> fresh = fresh_planner ? make_arm_planner(p.name, p.params) : nullptr;
+              ArmPlanner& planner = fresh ? *fresh : *p.planner;
+              PlanResult<kDof> r = planner.solve(problem, checker, Deadline::in(budget), rng);
               times.push_back(watch.seconds());
             }
             return times;
           },
           py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget"), py::arg("seed"),
-          py::arg("repeats"), "Benchmarks only: the same solve timed in a C++ loop, seconds per call.")
+          py::arg("repeats"), py::arg("fresh_planner") = false,
+          "Benchmarks only: the same solve timed in a C++ loop, seconds per call (fresh_planner: a planner made per call).")
       .def("__repr__", [](const PyArmPlanner& p) { return "<replan.ArmPlanner '" + p.name + "'>"; });
 
   m.def("_cpp_validate_batch_seconds",

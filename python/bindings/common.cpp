@@ -142,4 +142,25 @@ py::dict spec_dict(const PlannerSpec& spec) {
   return out;
 }
 
+void bind_solution(py::module_& m) {
+  py::class_<Solution>(m, "Solution", py::dynamic_attr(), R"(A planner's answer to one query: status (solved,
+timeout, iteration_cap, invalid_start, invalid_goal, ...), solved, path (n, D) float64 from start
+to goal, cost (its length; inf when not solved), iterations (samples drawn), improvements (k, 2)
+of (seconds since the solve began, cost) for anytime planners, seconds (the solve's wall time),
+uncounted_seconds and setup_seconds (see PlanResult in planners/problem.hpp).)")
+      .def_readwrite("status", &Solution::status)
+      .def_readwrite("solved", &Solution::solved)
+      .def_readwrite("path", &Solution::path)
+      .def_readwrite("cost", &Solution::cost)
+      .def_readwrite("iterations", &Solution::iterations)
+      .def_readwrite("improvements", &Solution::improvements)
+      .def_readwrite("seconds", &Solution::seconds)
+      .def_readwrite("uncounted_seconds", &Solution::uncounted_seconds)
+      .def_readwrite("setup_seconds", &Solution::setup_seconds)
+      .def("__repr__", [](const Solution& s) {
+        return "<replan.Solution " + s.status + " cost=" + std::to_string(s.cost) +
+               " iterations=" + std::to_string(s.iterations) + ">";
+      });
+}
+
 }  // namespace replan::python

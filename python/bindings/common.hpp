@@ -7,6 +7,8 @@
 #include <pybind11/stl.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -51,9 +53,39 @@ Array vec_array(const Vec<D>& v) {
   for (int j = 0; j < D; ++j) out.mutable_data()[j] = v[j];
   return out;
 }
+
 Array vector_array(const std::vector<double>& v);
 // Improvements as a (k, 2) array of (seconds since solve() began, cost).
 Array improvements_array(const std::vector<Improvement>& improvements);
+
+// What Planner.solve and ArmPlanner.solve return (replan.Solution): plain fields, so a call
+// costs one object and two arrays; extra attributes may be set on it (plan() adds `checker`).
+struct Solution {
+  std::string status;
+  bool solved = false;
+  py::object path;          // (n, D) float64
+  double cost = 0.0;        // path length; inf when not solved
+  std::uint64_t iterations = 0;
+  py::object improvements;  // (k, 2): seconds since the solve began, cost
+  double seconds = 0.0;     // wall time of the solve
+  double uncounted_seconds = 0.0, setup_seconds = 0.0;
+};
+
+template <int D>
+Solution solution(const PlanResult<D>& r, double seconds) {
+  Solution s;
+  s.status = std::string(to_string(r.status));
+  s.solved = r.solved();
+  s.path = path_array<D>(r.path);
+  s.cost = r.solved() ? r.cost : std::numeric_limits<double>::infinity();
+  s.iterations = r.iterations;
+  s.improvements = improvements_array(r.improvements);
+  s.seconds = seconds;
+  s.uncounted_seconds = r.uncounted_seconds;
+  s.setup_seconds = r.setup_seconds;
+  return s;
+}
+void bind_solution(py::module_& m);
 
 // A {name: number or bool} dict as parameter values (the catalog checks names and ranges).
 ParamValues param_values(const py::handle& dict, const char* what);

@@ -2,6 +2,7 @@
 // re-exports it with the pure-Python helpers). replan::Error becomes replan.Error, a ValueError
 // with the CLI's message.
 #include "bindings.hpp"
+#include "common.hpp"
 #include "replan/core/error.hpp"
 #include "replan/incremental/records_json.hpp"
 
@@ -9,6 +10,7 @@ PYBIND11_MODULE(_replan, m) {
   m.doc() = "replan: real-time incremental motion planning (the compiled module; import replan)";
   pybind11::register_exception<replan::Error>(m, "Error", PyExc_ValueError);
   m.attr("__version__") = replan::replan_version();
+  replan::python::bind_solution(m);
   replan::python::bind_worlds(m);
   replan::python::bind_planning_2d(m);
   replan::python::bind_experiments(m);

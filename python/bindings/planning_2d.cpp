@@ -32,19 +32,6 @@ double checked_budget(double budget) {
   return budget;
 }
 
-py::object plan_result(const PlanResult<2>& r) {
-  py::dict d;
-  d["status"] = std::string(to_string(r.status));
-  d["solved"] = r.solved();
-  d["path"] = path_array<2>(r.path);
-  d["cost"] = r.solved() ? r.cost : INFINITY;
-  d["iterations"] = r.iterations;
-  d["improvements"] = improvements_array(r.improvements);
-  d["uncounted_seconds"] = r.uncounted_seconds;
-  d["setup_seconds"] = r.setup_seconds;
-  return py::module_::import("types").attr("SimpleNamespace")(**d);
-}
-
 SimulationOptions simulation_options(double budget, int max_queries, double tau, double robot_speed,
                                      double sensor_range, bool record_queries) {
   SimulationOptions o;
@@ -139,18 +126,21 @@ out of range raise ValueError naming them. Each object is independent of the oth
             Problem<2> problem{EuclideanSpace<2>(view.bounds()), point<2>(start, "start"), point<2>(goal, "goal")};
             checked_budget(budget);
             PlanResult<2> r;
+            double seconds = 0.0;
             {
               py::gil_scoped_release release;
               Rng rng(seed);
               p.planner->begin_run();
+              const Stopwatch watch;
               r = p.planner->solve(problem, view, Deadline::in(budget), rng);
+              seconds = watch.seconds();
             }
-            return plan_result(r);
+            return solution<2>(r, seconds);
           },
           py::arg("start"), py::arg("goal"), py::arg("view"), py::arg("budget") = 0.001, py::arg("seed") = 0,
           R"(Plans one query in `view` within `budget` seconds of wall time (inf: until the planner's
-own limit, e.g. max_iterations). Returns a namespace: status, solved, path (n, 2) float64, cost,
-iterations, improvements (k, 2) of (seconds, cost), uncounted_seconds, setup_seconds.)")
+own limit, e.g. max_iterations). The planner starts afresh, seeded by `seed`. Returns a Solution:
+path (n, 2) float64, cost its length.)")
       .def("__repr__", [](const Planner2D& p) { return "<replan.Planner '" + p.name + "'>"; });
 
   py::class_<QueryRecord>(m, "Query", "One query of a run: where it was posed, what the planner did, what was followed.")

@@ -28,6 +28,7 @@ from ._replan import (  # noqa: F401  (re-exported)
     ResultsSummary,
     Robot,
     Run,
+    Solution,
     SensedView,
     World,
     __version__,
@@ -56,7 +57,7 @@ from .results import Results  # noqa: F401
 
 __all__ = [
     "ArmPlanner", "Checker", "Environment", "Error", "Experiment", "Planner", "Query", "Results",
-    "ResultsSummary", "Robot", "Run", "SensedView", "World", "arm_planner_info", "arm_planner_names",
+    "ResultsSummary", "Robot", "Run", "SensedView", "Solution", "World", "arm_planner_info", "arm_planner_names",
     "arm_replanning", "arm_scenario_names", "builtin_world_names", "derive_seed", "list_mbm_problems",
     "load_mbm_problem", "load_motion_request", "optimal_query_cost", "optimal_world_cost", "panda",
     "plan", "planner_info", "planner_names", "query_view", "replanning_param_names", "run_experiment",
@@ -67,7 +68,7 @@ _FIGURES_SCRIPT = os.path.join(os.path.dirname(__file__), "figures_script.py")
 
 
 def plan(robot: Union[Robot, Checker], *args: Any, planner: str = "rrt-connect", budget: float = 1.0,
-         seed: int = 0, simplify: bool = False, checker: Optional[dict] = None, **params: Any) -> SimpleNamespace:
+         seed: int = 0, simplify: bool = False, checker: Optional[dict] = None, **params: Any) -> Solution:
     """Plans an arm motion: plan(robot, env, start, goal, ...) or plan(checker, start, goal, ...).
 
     start and goal hold 7 joint values (rad). With a Robot and an Environment a Checker is built
@@ -76,8 +77,8 @@ def plan(robot: Union[Robot, Checker], *args: Any, planner: str = "rrt-connect",
     time; seed: the planner's random stream; **params: the planner's parameters
     (arm_planner_info(planner)). simplify=True shortcuts and smooths the path with the same checker.
 
-    Returns a namespace: status, solved, path (n, 7) float64, cost, iterations, improvements,
-    seconds (planning wall time) and checker (the Checker used, to re-check or reuse).
+    Returns a Solution: status, solved, path (n, 7) float64, cost, iterations, improvements,
+    seconds (planning wall time), and checker (the Checker used, to re-check or reuse).
     """
     if isinstance(robot, Checker):
         if len(args) != 2:

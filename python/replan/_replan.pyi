@@ -17,6 +17,19 @@ __version__: str
 class Error(ValueError):
     """Bad input (file, field, option, parameter): the message names it, as the CLI's does."""
 
+class Solution:
+    """A planner's answer to one query (Planner.solve, ArmPlanner.solve, plan)."""
+    status: str  # solved, timeout, iteration_cap, invalid_start, invalid_goal, unreachable, invalid_path
+    solved: bool
+    path: FloatArray  # (n, D): start ... goal
+    cost: float  # path length; inf when not solved
+    iterations: int
+    improvements: FloatArray  # (k, 2): seconds since the solve began, cost
+    seconds: float  # wall time of the solve
+    uncounted_seconds: float
+    setup_seconds: float
+    def __getattr__(self, name: str) -> Any: ...  # attributes set by callers (plan() sets checker)
+
 # --- Worlds, sensing, the oracle -------------------------------------------------------------
 
 class World:
@@ -86,9 +99,7 @@ class Planner:
     @property
     def params(self) -> ParamDict: ...
     def solve(self, start: ArrayLike, goal: ArrayLike, view: SensedView, budget: float = 0.001,
-              seed: int = 0) -> SimpleNamespace:
-        """namespace(status, solved, path (n, 2), cost, iterations, improvements (k, 2),
-        uncounted_seconds, setup_seconds)"""
+              seed: int = 0) -> Solution: ...
 
 class Query:
     index: int
@@ -246,10 +257,9 @@ class ArmPlanner:
     @property
     def params(self) -> ParamDict: ...
     def solve(self, checker: Checker, start: ArrayLike, goal: ArrayLike, budget: float = 1.0,
-              seed: int = 0) -> SimpleNamespace:
-        """namespace(status, solved, path (n, 7), cost, iterations, improvements, seconds)"""
+              seed: int = 0) -> Solution: ...
     def _cpp_solve_seconds(self, checker: Checker, start: ArrayLike, goal: ArrayLike, budget: float, seed: int,
-                           repeats: int) -> List[float]: ...
+                           repeats: int, fresh_planner: bool = False) -> List[float]: ...
 
 def _cpp_validate_batch_seconds(checker: Checker, Q: ArrayLike, repeats: int) -> List[float]: ...
 def arm_planner_names() -> List[str]: ...

@@ -39,3 +39,9 @@ string(FIND "${log}" "/share/replan/figures.py " installed)
 if(installed EQUAL -1)
   message(FATAL_ERROR "the installed CLI did not run the installed figures.py: ${log}")
 endif()
+# The installed Python package, from its site directory alone (not the build tree): import it,
+# plan one run, check an arm configuration.
+if(PYTHON)
+  step(${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_SITE} PYTHONDONTWRITEBYTECODE=1
+       ${PYTHON} -c "import replan, numpy as np; assert replan.__file__.startswith('${WORK_DIR}/prefix/'), replan.__file__; w = replan.World.builtin('wall-gap'); r = replan.simulate_run(w, replan.Planner('rrt-connect'), budget=0.01, seed=1); assert r.success, r; c = replan.Checker(replan.Robot.fr3(), replan.Environment()); assert c.validate_batch(np.zeros((4, 7))).shape == (4,); print('installed python module:', replan.__version__, r)")
+endif()
