@@ -42,6 +42,18 @@ endif()
 # The installed Python package, from its site directory alone (not the build tree): import it,
 # plan one run, check an arm configuration.
 if(PYTHON)
+  file(WRITE ${WORK_DIR}/check_python.py [=[
+import sys
+import numpy as np
+import replan
+assert replan.__file__.startswith(sys.argv[1]), replan.__file__
+w = replan.World.builtin("wall-gap")
+r = replan.simulate_run(w, replan.Planner("rrt-connect"), budget=0.01, seed=1)
+assert r.success, r
+c = replan.Checker(replan.Robot.fr3(), replan.Environment())
+assert c.validate_batch(np.zeros((4, 7))).shape == (4,)
+print("installed python module:", replan.__version__, r)
+]=])
   step(${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_SITE} PYTHONDONTWRITEBYTECODE=1
-       ${PYTHON} -c "import replan, numpy as np; assert replan.__file__.startswith('${WORK_DIR}/prefix/'), replan.__file__; w = replan.World.builtin('wall-gap'); r = replan.simulate_run(w, replan.Planner('rrt-connect'), budget=0.01, seed=1); assert r.success, r; c = replan.Checker(replan.Robot.fr3(), replan.Environment()); assert c.validate_batch(np.zeros((4, 7))).shape == (4,); print('installed python module:', replan.__version__, r)")
+       ${PYTHON} ${WORK_DIR}/check_python.py ${WORK_DIR}/prefix/)
 endif()
