@@ -52,7 +52,7 @@ from ._replan import (  # noqa: F401  (re-exported)
     simulate_runs,
     summarize_runs,
 )
-from . import _replan
+from . import _replan, plotting  # noqa: F401  (plotting imports matplotlib only when it draws)
 from .results import Results  # noqa: F401
 
 __all__ = [
