@@ -97,8 +97,8 @@ elseif(REPLAN_VIEWER_ENABLED)
 endif()
 
 # The Python module: pytest files under python/tests (one test each, so they run in parallel;
-# the thread-scaling one alone, since it measures throughput) and the examples, against the
-# build tree's package. replan_exact is the tests' exact checker (support/exact_checker.hpp) as
+# the thread-scaling one alone, since it measures throughput; test_examples.py runs
+# examples/python/), against the build tree's package. replan_exact is the tests' exact checker (support/exact_checker.hpp) as
 # a module, to re-check paths from Python independently. Only where the module is built and
 # Debian's python3-pytest is installed.
 if(REPLAN_PYTHON_ENABLED)
@@ -120,12 +120,6 @@ if(REPLAN_PYTHON_ENABLED)
       if(_stem STREQUAL "test_threads")
         set_tests_properties(python.${_stem} PROPERTIES RUN_SERIAL TRUE)
       endif()
-    endforeach()
-    foreach(example IN ITEMS incremental_2d plan_panda experiment)
-      add_test(NAME python.example_${example}
-               COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
-                       --out ${CMAKE_CURRENT_BINARY_DIR}/python_examples/${example})
-      set_tests_properties(python.example_${example} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 600)
     endforeach()
   else()
     message(STATUS "python3-pytest missing: the Python module's tests are not registered")

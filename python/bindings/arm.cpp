@@ -4,6 +4,7 @@
 // plan; a Checker is read-only while checking, so threads may share one.
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "bindings.hpp"
 #include "common.hpp"
@@ -25,8 +26,10 @@ struct PyArmPlanner {
   std::string name;
   ParamValues params;
   std::unique_ptr<ArmPlanner> planner;
+  std::mutex busy;  // one solve at a time: threads sharing one planner take turns
   PyArmPlanner(const std::string& n, const ParamValues& overrides)
-      : name(find_arm_planner(n).name), params(resolve_params(find_arm_planner(n), overrides)),
+      : name(find_arm_planner(n).name),
+        params(resolve_params(find_arm_planner(n), overrides)),
         planner(make_arm_planner(n, overrides)) {}
 };
 
@@ -47,7 +50,8 @@ Mat3 rotation_of(const py::handle& obj, const char* what) {
     double x = a.data()[0], y = a.data()[1], z = a.data()[2], w = a.data()[3];
     const double n = std::sqrt(x * x + y * y + z * z + w * w);
     if (!(n > 0.0) || !std::isfinite(n))
-      throw py::value_error(std::string("argument '") + what + "': a quaternion (x, y, z, w) of non-zero norm");
+      throw py::value_error(std::string("argument '") + what +
+                            "': a quaternion (x, y, z, w) of non-zero norm");
     x /= n, y /= n, z /= n, w /= n;
     const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
                             {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
@@ -61,11 +65,12 @@ Mat3 rotation_of(const py::handle& obj, const char* what) {
       for (int j = 0; j < 3; ++j) r(i, j) = a.data()[3 * i + j];
     return r;
   }
-  throw py::value_error(std::string("argument '") + what + "': expected a (3, 3) rotation matrix or a quaternion (x, y, z, w)");
+  throw py::value_error(std::string("argument '") + what +
+                        "': expected a (3, 3) rotation matrix or a quaternion (x, y, z, w)");
 }
 
-ArmCheckerParams checker_params(double resolution, double padding, double motion_padding, double cloud_padding,
-                                bool self_collision) {
+ArmCheckerParams checker_params(double resolution, double padding, double motion_padding,
+                                double cloud_padding, bool self_collision) {
   ArmCheckerParams p = arm_planning_checker_params();
   p.resolution = resolution;
   p.padding = padding;
@@ -78,7 +83,8 @@ ArmCheckerParams checker_params(double resolution, double padding, double motion
 ArmChecker7 make_checker(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p) {
   if (robot.dof() != kDof)
     throw py::value_error("robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
-                          " movable joints; the checker and planners are compiled for " + std::to_string(kDof));
+                          " movable joints; the checker and planners are compiled for " +
+                          std::to_string(kDof));
   return ArmChecker7(robot, scene, p);
 }
 
@@ -147,10 +153,14 @@ py::dict cycle_arrays(const ArmRunResult& r) {
 }  // namespace
 
 void bind_arm(py::module_& m) {
-  py::class_<RobotModel>(m, "Robot", R"(A serial robot made of collision spheres, from a spherized URDF (and an
+  py::class_<RobotModel>(m, "Robot",
+                         R"(A serial robot made of collision spheres, from a spherized URDF (and an
 SRDF for the allowed self-collision pairs). Lengths in metres, joint values in rad (or m).)")
       .def_static(
-          "from_urdf", [](const std::string& urdf, const std::string& srdf) { return load_robot(urdf, srdf); },
+          "from_urdf",
+          [](const py::handle& urdf, const py::handle& srdf) {
+            return load_robot(path_text(urdf, "urdf"), srdf.is_none() ? "" : path_text(srdf, "srdf"));
+          },
           py::arg("urdf"), py::arg("srdf") = "", "A robot from a URDF file and optionally an SRDF file.")
       .def_static(
           "from_urdf_text",
@@ -202,7 +212,8 @@ SRDF for the allowed self-collision pairs). Lengths in metres, joint values in r
       .def_property_readonly("sphere_links",
                              [](const RobotModel& r) {
                                std::vector<std::string> n;
-                               for (const auto& s : r.spheres) n.push_back(r.links[static_cast<std::size_t>(s.link)].name);
+                               for (const auto& s : r.spheres)
+                                 n.push_back(r.links[static_cast<std::size_t>(s.link)].name);
                                return n;
                              })
       .def(
@@ -223,8 +234,10 @@ SRDF for the allowed self-collision pairs). Lengths in metres, joint values in r
 cylinders and oriented boxes, and a point cloud (points of radius point_radius). Obstacles are
 closed: touching is a collision.)")
       .def(py::init<>())
-      .def_static("from_moveit", &load_moveit_scene, py::arg("path"),
-                  "A MoveIt planning-scene YAML file (as in MotionBenchMaker): boxes, cylinders, spheres.")
+      .def_static(
+          "from_moveit", [](const py::handle& path) { return load_moveit_scene(path_text(path, "path")); },
+          py::arg("path"),
+          "A MoveIt planning-scene YAML file (as in MotionBenchMaker): boxes, cylinders, spheres.")
       .def_static("from_moveit_text", &parse_moveit_scene, py::arg("yaml"), py::arg("source") = "<string>")
       .def(
           "add_sphere",
@@ -287,7 +300,7 @@ range: "free" means no point is within the sphere's radius (plus paddings) of it
       .def(
           "sphere_collides",
           [](const Scene& s, const py::handle& centre, double radius) {
-            return sphere_collides(vec3(centre, "centre"), radius, s);
+            return sphere_collides(vec3(centre, "centre"), non_negative(radius, "radius"), s);
           },
           py::arg("centre"), py::arg("radius"), "Exact, brute force: does the sphere touch anything?")
       .def(
@@ -317,17 +330,20 @@ environment. resolution: motion checks per unit of joint-space distance; padding
 every robot sphere against obstacles; motion_padding: more for motions only; cloud_padding: more
 against the point cloud only. Read-only while checking: threads may share one.)")
       .def(py::init([](const RobotModel& robot, const Scene& env, double resolution, double padding,
-                       double motion_padding, double cloud_padding, bool self_collision, const std::string& kernel) {
+                       double motion_padding, double cloud_padding, bool self_collision,
+                       const std::string& kernel) {
              auto c = std::make_unique<ArmChecker7>(make_checker(
-                 robot, env, checker_params(resolution, padding, motion_padding, cloud_padding, self_collision)));
+                 robot, env,
+                 checker_params(resolution, padding, motion_padding, cloud_padding, self_collision)));
              if (!kernel.empty()) c->use_kernel(kernel);
              return c;
            }),
            py::arg("robot"), py::arg("env"), py::arg("resolution") = 32.0, py::arg("padding") = 0.0,
-           py::arg("motion_padding") = 0.004, py::arg("cloud_padding") = 0.0, py::arg("self_collision") = true,
-           py::arg("kernel") = "")
-      .def_property_readonly("kernel", [](const ArmChecker7& c) { return c.kernel().name; },
-                             "The SIMD kernel in use (REPLAN_SIMD chooses; default the widest this CPU runs).")
+           py::arg("motion_padding") = 0.004, py::arg("cloud_padding") = 0.0,
+           py::arg("self_collision") = true, py::arg("kernel") = "")
+      .def_property_readonly(
+          "kernel", [](const ArmChecker7& c) { return c.kernel().name; },
+          "The SIMD kernel in use (REPLAN_SIMD chooses; default the widest this CPU runs).")
       .def_property_readonly("dof", [](const ArmChecker7&) { return kDof; })
       .def(
           "in_limits", [](const ArmChecker7& c, const py::handle& q) { return c.in_limits(config(q, "q")); },
@@ -394,6 +410,7 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
             double seconds = 0.0;
             {
               py::gil_scoped_release release;
+              const std::lock_guard<std::mutex> lock(p.busy);
               Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
                                                   std::vector<double>(g.x.begin(), g.x.end()));
               Rng rng(seed);
@@ -413,6 +430,7 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
             const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
             std::vector<double> times;
             py::gil_scoped_release release;
+            const std::lock_guard<std::mutex> lock(p.busy);
             for (int i = 0; i < repeats; ++i) {
               // What the Python call does, minus Python: the problem, a fresh generator, solve.
               const Stopwatch watch;
@@ -420,7 +438,8 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
                                                   std::vector<double>(g.x.begin(), g.x.end()));
               Rng rng(seed);
               // plan() makes a planner per call: so does the C++ side of that comparison.
-              std::unique_ptr<ArmPlanner> fresh = fresh_planner ? make_arm_planner(p.name, p.params) : nullptr;
+              std::unique_ptr<ArmPlanner> fresh =
+                  fresh_planner ? make_arm_planner(p.name, p.params) : nullptr;
               ArmPlanner& planner = fresh ? *fresh : *p.planner;
               PlanResult<kDof> r = planner.solve(problem, checker, Deadline::in(budget), rng);
               times.push_back(watch.seconds());
@@ -429,26 +448,28 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
           },
           py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget"), py::arg("seed"),
           py::arg("repeats"), py::arg("fresh_planner") = false,
-          "Benchmarks only: the same solve timed in a C++ loop, seconds per call (fresh_planner: a planner made per call).")
+          "Benchmarks only: the same solve timed in a C++ loop, seconds per call (fresh_planner: a planner "
+          "made per call).")
       .def("__repr__", [](const PyArmPlanner& p) { return "<replan.ArmPlanner '" + p.name + "'>"; });
 
-  m.def("_cpp_validate_batch_seconds",
-        [](const ArmChecker7& c, const py::handle& qs, int repeats) {
-          Array a = rows(qs, "Q", kDof);
-          const std::size_t n = static_cast<std::size_t>(a.shape(0));
-          std::vector<char> buffer(n);
-          std::vector<double> times;
-          py::gil_scoped_release release;
-          bool* free = reinterpret_cast<bool*>(buffer.data());
-          for (int i = 0; i < repeats; ++i) {
-            const Stopwatch watch;
-            c.states_free(a.data(), n, free);
-            times.push_back(watch.seconds());
-          }
-          return times;
-        },
-        py::arg("checker"), py::arg("Q"), py::arg("repeats"),
-        "Benchmarks only: states_free over the array timed in C++, seconds per call.");
+  m.def(
+      "_cpp_validate_batch_seconds",
+      [](const ArmChecker7& c, const py::handle& qs, int repeats) {
+        Array a = rows(qs, "Q", kDof);
+        const std::size_t n = static_cast<std::size_t>(a.shape(0));
+        std::vector<char> buffer(n);
+        std::vector<double> times;
+        py::gil_scoped_release release;
+        bool* free = reinterpret_cast<bool*>(buffer.data());
+        for (int i = 0; i < repeats; ++i) {
+          const Stopwatch watch;
+          c.states_free(a.data(), n, free);
+          times.push_back(watch.seconds());
+        }
+        return times;
+      },
+      py::arg("checker"), py::arg("Q"), py::arg("repeats"),
+      "Benchmarks only: states_free over the array timed in C++, seconds per call.");
 
   m.def("arm_planner_names", [] {
     std::vector<std::string> names;
@@ -472,7 +493,8 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
         {
           py::gil_scoped_release release;
           Path<kDof> scratch;
-          simplify_path(p, checker, SimplifierParams{smoothing_passes, cut_fraction}, Deadline::in(budget), scratch);
+          simplify_path(p, checker, SimplifierParams{smoothing_passes, cut_fraction}, Deadline::in(budget),
+                        scratch);
         }
         return path_array<kDof>(p);
       },
@@ -483,17 +505,17 @@ motion is checked, so a valid path stays valid and never gets longer.)");
 
   m.def(
       "load_motion_request",
-      [](const std::string& path, const RobotModel& robot) {
-        const MotionRequest r = load_motion_request(path, robot);
+      [](const py::handle& path, const RobotModel& robot) {
+        const MotionRequest r = load_motion_request(path_text(path, "path"), robot);
         return py::make_tuple(vector_array(r.start), vector_array(r.goal));
       },
       py::arg("path"), py::arg("robot"),
       "A MoveIt motion-plan request YAML: (start, goal) joint values in the robot's joint order.");
   m.def(
       "list_mbm_problems",
-      [](const std::string& dir) {
+      [](const py::handle& dir) {
         py::list out;
-        for (const MbmProblemFiles& f : list_mbm_problems(dir)) {
+        for (const MbmProblemFiles& f : list_mbm_problems(path_text(dir, "dir"))) {
           py::dict d;
           d["family"] = f.family;
           d["id"] = f.id;
@@ -503,13 +525,14 @@ motion is checked, so a valid path stays valid and never gets longer.)");
         }
         return out;
       },
-      py::arg("dir"), "The MotionBenchMaker problems under a directory: dicts of family, id, request_file, scene_file.");
+      py::arg("dir"),
+      "The MotionBenchMaker problems under a directory: dicts of family, id, request_file, scene_file.");
 
   m.def("arm_scenario_names", &builtin_scenario_names, "The built-in arm replanning scenarios.");
   m.def("replanning_param_names", &replanning_param_names);
   m.def(
       "arm_replanning",
-      [](const std::string& scenario, const py::object& robot, std::uint64_t seed, const std::string& planner,
+      [](const py::handle& scenario, const py::object& robot, std::uint64_t seed, const std::string& planner,
          const py::handle& planner_params, const py::dict& params) {
         const RobotModel model = robot.is_none() ? builtin_fr3() : robot.cast<RobotModel>();
         ArmReplanningParams p;
@@ -525,7 +548,7 @@ motion is checked, so a valid path stays valid and never gets longer.)");
           }
           set_replanning_param(p, name, v, "arm_replanning");
         }
-        const ArmScenario sc = vary_scenario(load_scenario(scenario), seed);
+        const ArmScenario sc = vary_scenario(load_scenario(path_text(scenario, "scenario")), seed);
         ArmRunResult r;
         {
           py::gil_scoped_release release;

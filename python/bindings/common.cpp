@@ -20,14 +20,16 @@ std::string shape_text(const py::array& a) {
 }  // namespace
 
 Array to_array(const py::handle& obj, const char* what) {
-  if (obj.is_none()) throw py::value_error(std::string("argument '") + what + "': expected an array, got None");
+  if (obj.is_none())
+    throw py::value_error(std::string("argument '") + what + "': expected an array, got None");
   // Strings and bytes would convert to arrays of characters: refuse them by name.
   if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
     throw py::value_error(std::string("argument '") + what + "': expected numbers, got a string");
   Array a = Array::ensure(obj);
   if (!a) {
     PyErr_Clear();
-    throw py::value_error(std::string("argument '") + what + "': expected an array of numbers (float64), got " +
+    throw py::value_error(std::string("argument '") + what +
+                          "': expected an array of numbers (float64), got " +
                           std::string(py::str(py::type::of(obj).attr("__name__"))));
   }
   return a;
@@ -43,6 +45,11 @@ Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok) {
     throw py::value_error(std::string("argument '") + what + "': expected an " + want +
                           " array of float64, got shape " + shape_text(a));
   }
+  const double* d = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(d[i]))
+      throw py::value_error(std::string("argument '") + what + "': row " +
+                            std::to_string(a.shape(1) > 0 ? i / a.shape(1) : 0) + " is not finite");
   return a;
 }
 
@@ -58,6 +65,24 @@ std::vector<double> values(const py::handle& obj, const char* what, int n) {
     if (!std::isfinite(x))
       throw py::value_error(std::string("argument '") + what + "': every value must be finite");
   return v;
+}
+
+std::string path_text(const py::handle& obj, const char* what) {
+  if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
+  try {
+    const py::object p = py::module_::import("os").attr("fspath")(obj);
+    if (py::isinstance<py::str>(p)) return p.cast<std::string>();
+  } catch (const py::error_already_set&) {
+  }
+  throw py::value_error(std::string("argument '") + what + "': expected a path (str or os.PathLike), got " +
+                        std::string(py::str(py::type::of(obj).attr("__name__"))));
+}
+
+py::array_t<bool> bool_array(const std::vector<char>& flags) {
+  py::array_t<bool> out(static_cast<py::ssize_t>(flags.size()));
+  bool* d = out.mutable_data();
+  for (std::size_t i = 0; i < flags.size(); ++i) d[i] = flags[i] != 0;
+  return out;
 }
 
 Array vector_array(const std::vector<double>& v) {

@@ -27,6 +27,11 @@ Array to_array(const py::handle& obj, const char* what);
 // An (n, cols) array (cols > 0) or, with cols < 0, (n, any); a 1-D array of `cols` values is
 // taken as one row when one_row_ok.
 Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok = false);
+// A file-system path given as str or os.PathLike (pathlib.Path), as a string.
+std::string path_text(const py::handle& obj, const char* what);
+// A fresh bool array of the flags.
+py::array_t<bool> bool_array(const std::vector<char>& flags);
+
 // A vector of exactly `n` values (n < 0: any length).
 std::vector<double> values(const py::handle& obj, const char* what, int n = -1);
 
@@ -63,8 +68,8 @@ Array improvements_array(const std::vector<Improvement>& improvements);
 struct Solution {
   std::string status;
   bool solved = false;
-  py::object path;          // (n, D) float64
-  double cost = 0.0;        // path length; inf when not solved
+  py::object path;    // (n, D) float64
+  double cost = 0.0;  // path length; inf when not solved
   std::uint64_t iterations = 0;
   py::object improvements;  // (k, 2): seconds since the solve began, cost
   double seconds = 0.0;     // wall time of the solve

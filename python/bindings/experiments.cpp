@@ -1,12 +1,14 @@
 // Experiments: files, running them into a results database (with progress), the statistics of
 // a database and its report. Reading a database's rows as tables is pure Python
 // (replan/results.py, the standard sqlite3 module).
+#include <cmath>
 #include <iostream>
 #include <mutex>
 #include <streambuf>
 
 #include "bindings.hpp"
 #include "common.hpp"
+#include "replan/environments/world_file.hpp"
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/oracle_provider.hpp"
 #include "replan/experiments/report.hpp"
@@ -90,7 +92,7 @@ py::dict experiment_dict(const ex::ExperimentConfig& c) {
     wd["set"] = w.set;
     wd["representative"] = w.representative;
     wd["runs"] = w.runs;
-    wd["world"] = w.world;
+    wd["world_toml"] = world_to_toml(w.world);
     worlds.append(wd);
   }
   d["planners"] = planners;
@@ -126,20 +128,21 @@ py::dict cell_dict(const ex::CellStats& s) {
   return d;
 }
 
-int index_of(const py::handle& key, std::size_t count, const std::vector<std::string>& names, const char* what) {
-  if (py::isinstance<py::int_>(key)) {
-    const long i = key.cast<long>();
+int index_of(const py::handle& key, std::size_t count, const std::vector<std::string>& names,
+             const char* what) {
+  if (PyIndex_Check(key.ptr()) && !py::isinstance<py::bool_>(key)) {  // int, numpy integers
+    const long i = py::int_(py::reinterpret_borrow<py::object>(key)).cast<long>();
     if (i >= 0 && static_cast<std::size_t>(i) < count) return static_cast<int>(i);
-    throw py::value_error(std::string("argument '") + what + "': index " + std::to_string(i) + " is not in [0, " +
-                          std::to_string(count) + ")");
+    throw py::value_error(std::string("argument '") + what + "': index " + std::to_string(i) +
+                          " is not in [0, " + std::to_string(count) + ")");
   }
   const std::string name = py::str(key);
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<int>(i);
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw py::value_error(std::string("argument '") + what + "': no " + what + " '" + name + "' (known: " + known +
-                        ")");
+  throw py::value_error(std::string("argument '") + what + "': no " + what + " '" + name +
+                        "' (known: " + known + ")");
 }
 
 }  // namespace
@@ -147,9 +150,13 @@ int index_of(const py::handle& key, std::size_t count, const std::vector<std::st
 void bind_experiments(py::module_& m) {
   py::class_<ex::ExperimentConfig>(m, "Experiment", R"(An experiment file: planners x worlds x budgets x runs,
 a master seed and the simulation options (docs/experiments.md). Every default is filled in.)")
-      .def_static("from_file", &ex::load_experiment_file, py::arg("path"))
+      .def_static(
+          "from_file",
+          [](const py::handle& path) { return ex::load_experiment_file(path_text(path, "path")); },
+          py::arg("path"))
       .def_static("from_toml", &ex::parse_experiment_toml, py::arg("text"), py::arg("source") = "<string>",
-                  py::arg("base_dir") = ".", "An experiment from TOML text; world files resolve against base_dir.")
+                  py::arg("base_dir") = ".",
+                  "An experiment from TOML text; world files resolve against base_dir.")
       .def_readonly("name", &ex::ExperimentConfig::name)
       .def_readonly("seed", &ex::ExperimentConfig::seed)
       .def_readonly("runs", &ex::ExperimentConfig::runs)
@@ -166,24 +173,27 @@ a master seed and the simulation options (docs/experiments.md). Every default is
 
   m.def(
       "run_experiment",
-      [](const py::object& experiment, const std::string& db, int jobs, const std::string& shard,
+      [](const py::object& experiment, const py::handle& db_path, int jobs, const std::string& shard,
          const py::object& progress, bool oracle) {
-        const ex::ExperimentConfig config = py::isinstance<ex::ExperimentConfig>(experiment)
-                                                ? experiment.cast<ex::ExperimentConfig>()
-                                                : ex::load_experiment_file(py::str(experiment));
+        const std::string db = path_text(db_path, "db");
+        const ex::ExperimentConfig config =
+            py::isinstance<ex::ExperimentConfig>(experiment)
+                ? experiment.cast<ex::ExperimentConfig>()
+                : ex::load_experiment_file(path_text(experiment, "experiment"));
         if (jobs < 1 || jobs > 1024) throw py::value_error("argument 'jobs': must be in [1, 1024]");
         ex::RunnerOptions o;
         o.jobs = jobs;
         if (!shard.empty()) o.shard = ex::parse_shard(shard);
-        o.command = "python: replan.run_experiment('" + config.file_path + "', '" + db + "', jobs=" +
-                    std::to_string(jobs) + (shard.empty() ? "" : ", shard='" + shard + "'") + ")";
+        o.command = "python: replan.run_experiment('" + config.file_path + "', '" + db +
+                    "', jobs=" + std::to_string(jobs) + (shard.empty() ? "" : ", shard='" + shard + "'") +
+                    ")";
         std::optional<LineCallbackBuf> buf;
         std::optional<std::ostream> stream;
         if (py::isinstance<py::function>(progress)) {
           buf.emplace(progress.cast<py::function>());
           stream.emplace(&*buf);
           o.progress = &*stream;
-        } else if (progress.cast<bool>()) {
+        } else if (PyObject_IsTrue(progress.ptr()) == 1) {
           o.progress = &std::cerr;
         }
         ex::set_optimal_cost_provider(oracle ? ex::oracle_cost_provider() : ex::OptimalCostProvider{});
@@ -202,8 +212,8 @@ a master seed and the simulation options (docs/experiments.md). Every default is
         d["seconds"] = r.seconds;
         return d;
       },
-      py::arg("experiment"), py::arg("db"), py::arg("jobs") = 1, py::arg("shard") = "", py::arg("progress") = true,
-      py::arg("oracle") = false,
+      py::arg("experiment"), py::arg("db"), py::arg("jobs") = 1, py::arg("shard") = "",
+      py::arg("progress") = true, py::arg("oracle") = false,
       R"(Runs an experiment (an Experiment or a file path) into the results database `db`: every run
 not yet in it, so calling again resumes. shard "K/N" runs only that shard. progress: True (lines on
 stderr), False, or a callable taking each progress line. oracle=True fills the optimal costs.
@@ -211,7 +221,8 @@ Returns a dict: runs_total, runs_in_shard, already_done, ran, seconds.)");
 
   py::class_<ex::Results>(m, "ResultsSummary", R"(A results database read back for statistics: its planners,
 worlds and budgets and the statistics of Sabbadini et al. per cell and per world set.)")
-      .def(py::init([](const std::string& db) {
+      .def(py::init([](const py::handle& db_path) {
+             const std::string db = path_text(db_path, "db");
              py::gil_scoped_release release;
              return ex::load_results(db);
            }),
@@ -233,7 +244,8 @@ worlds and budgets and the statistics of Sabbadini et al. per cell and per world
                                for (const auto& w : r.worlds) out.push_back(w.label);
                                return out;
                              })
-      .def_property_readonly("config", [](const ex::Results& r) { return json_to_python(nlohmann::json::parse(r.config_json)); })
+      .def_property_readonly(
+          "config", [](const ex::Results& r) { return json_to_python(nlohmann::json::parse(r.config_json)); })
       .def(
           "world",
           [](const ex::Results& r, const py::handle& world) {
@@ -244,7 +256,8 @@ worlds and budgets and the statistics of Sabbadini et al. per cell and per world
           py::arg("world"), "The World of a world (label or index), as stored.")
       .def(
           "cell",
-          [](const ex::Results& r, const py::handle& planner, const py::handle& world, const py::handle& budget) {
+          [](const ex::Results& r, const py::handle& planner, const py::handle& world,
+             const py::handle& budget) {
             std::vector<std::string> pn, wn, bn;
             for (const auto& p : r.planners) pn.push_back(p.label);
             for (const auto& w : r.worlds) wn.push_back(w.label);
@@ -252,10 +265,14 @@ worlds and budgets and the statistics of Sabbadini et al. per cell and per world
             const int pi = index_of(planner, r.planners.size(), pn, "planner");
             const int wi = index_of(world, r.worlds.size(), wn, "world");
             int bi = -1;
-            if (py::isinstance<py::float_>(budget)) {
+            if (!PyIndex_Check(budget.ptr()) && !py::isinstance<py::str>(budget) &&
+                PyNumber_Check(budget.ptr())) {
+              // Seconds, e.g. 0.001 or numpy.float32(0.001): the budget equal to within float32 rounding.
+              const double b = py::float_(py::reinterpret_borrow<py::object>(budget)).cast<double>();
               for (std::size_t i = 0; i < r.budgets.size(); ++i)
-                if (r.budgets[i] == budget.cast<double>()) bi = static_cast<int>(i);
-              if (bi < 0) throw py::value_error("argument 'budget': no budget " + std::string(py::str(budget)));
+                if (std::abs(r.budgets[i] - b) <= 1e-6 * r.budgets[i]) bi = static_cast<int>(i);
+              if (bi < 0)
+                throw py::value_error("argument 'budget': no budget " + std::string(py::str(budget)));
             } else {
               bi = index_of(budget, r.budgets.size(), bn, "budget");
             }
@@ -268,8 +285,9 @@ order-statistic intervals (failed runs count as +inf), success against queries.)
 
   m.def(
       "_write_report",
-      [](const std::string& db, const std::string& out_dir, bool figures, const std::vector<std::string>& formats,
-         const py::object& drawer, const py::object& progress) {
+      [](const py::handle& db_path, const py::handle& out_path, bool figures,
+         const std::vector<std::string>& formats, const py::object& drawer, const py::object& progress) {
+        const std::string db = path_text(db_path, "db"), out_dir = path_text(out_path, "out_dir");
         ex::Results results;
         {
           py::gil_scoped_release release;

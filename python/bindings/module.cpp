@@ -9,6 +9,9 @@
 PYBIND11_MODULE(_replan, m) {
   m.doc() = "replan: real-time incremental motion planning (the compiled module; import replan)";
   pybind11::register_exception<replan::Error>(m, "Error", PyExc_ValueError);
+  m.attr("Error").attr("__doc__") =
+      "Bad input: a file, field, option or parameter that replan refuses. The message names it and the "
+      "problem, as the command line's does. A subclass of ValueError.";
   m.attr("__version__") = replan::replan_version();
   replan::python::bind_solution(m);
   replan::python::bind_worlds(m);

@@ -1,7 +1,9 @@
 // 2D planners by name, one query at a time or whole incremental runs (simulate_run), with the
 // records as numpy arrays. The GIL is released while a planner runs.
+#include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "bindings.hpp"
@@ -21,9 +23,11 @@ struct Planner2D {
   std::string name;
   ParamValues params;
   std::unique_ptr<QueryPlanner2D> planner;
+  std::mutex busy;  // one solve at a time: threads sharing one planner take turns
 
   Planner2D(const std::string& n, const ParamValues& overrides)
-      : name(find_planner(n).name), params(resolve_params(find_planner(n), overrides)),
+      : name(find_planner(n).name),
+        params(resolve_params(find_planner(n), overrides)),
         planner(make_planner(n, overrides)) {}
 };
 
@@ -49,8 +53,9 @@ SimulationOptions simulation_options(double budget, int max_queries, double tau,
 // [first_sensed_query, index] with the obstacles where they were when each was sensed.
 SensedView query_view(const World& world, const RunRecord& run, int index) {
   if (index < 0 || index >= static_cast<int>(run.query_records.size()))
-    throw py::value_error("argument 'index': query " + std::to_string(index) + " is not recorded (the run has " +
-                          std::to_string(run.query_records.size()) + " query records)");
+    throw py::value_error("argument 'index': query " + std::to_string(index) +
+                          " is not recorded (the run has " + std::to_string(run.query_records.size()) +
+                          " query records)");
   SensedView view(world.bounds);
   const QueryRecord& q = run.query_records[static_cast<std::size_t>(index)];
   for (int j = q.first_sensed_query; j <= index; ++j) {
@@ -100,11 +105,14 @@ py::dict query_arrays(const RunRecord& run) {
 }  // namespace
 
 void bind_planning_2d(py::module_& m) {
-  m.def("planner_names", [] {
-    std::vector<std::string> names;
-    for (const auto& s : planner_catalog()) names.push_back(s.name);
-    return names;
-  }, "Every 2D planner of this build, by name.");
+  m.def(
+      "planner_names",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& s : planner_catalog()) names.push_back(s.name);
+        return names;
+      },
+      "Every 2D planner of this build, by name.");
   m.def(
       "planner_info", [](const std::string& name) { return spec_dict(find_planner(name)); }, py::arg("name"),
       "A planner's name, paper name, summary and every parameter (type, default, range, meaning).");
@@ -121,14 +129,16 @@ out of range raise ValueError naming them. Each object is independent of the oth
           "params", [](const Planner2D& p) { return param_dict(p.params); }, "Every parameter, resolved.")
       .def(
           "solve",
-          [](Planner2D& p, const py::handle& start, const py::handle& goal, const SensedView& view, double budget,
-             std::uint64_t seed) {
-            Problem<2> problem{EuclideanSpace<2>(view.bounds()), point<2>(start, "start"), point<2>(goal, "goal")};
+          [](Planner2D& p, const py::handle& start, const py::handle& goal, const SensedView& view,
+             double budget, std::uint64_t seed) {
+            Problem<2> problem{EuclideanSpace<2>(view.bounds()), point<2>(start, "start"),
+                               point<2>(goal, "goal")};
             checked_budget(budget);
             PlanResult<2> r;
             double seconds = 0.0;
             {
               py::gil_scoped_release release;
+              const std::lock_guard<std::mutex> lock(p.busy);
               Rng rng(seed);
               p.planner->begin_run();
               const Stopwatch watch;
@@ -143,7 +153,8 @@ own limit, e.g. max_iterations). The planner starts afresh, seeded by `seed`. Re
 path (n, 2) float64, cost its length.)")
       .def("__repr__", [](const Planner2D& p) { return "<replan.Planner '" + p.name + "'>"; });
 
-  py::class_<QueryRecord>(m, "Query", "One query of a run: where it was posed, what the planner did, what was followed.")
+  py::class_<QueryRecord>(m, "Query",
+                          "One query of a run: where it was posed, what the planner did, what was followed.")
       .def_readonly("index", &QueryRecord::index)
       .def_property_readonly("start", [](const QueryRecord& q) { return vec_array<2>(q.start); })
       .def_readonly("robot_time", &QueryRecord::robot_time)
@@ -159,7 +170,8 @@ path (n, 2) float64, cost its length.)")
       .def_property_readonly("followed", [](const QueryRecord& q) { return path_array<2>(q.followed); })
       .def_readonly("followed_length", &QueryRecord::followed_length);
 
-  py::class_<RunRecord>(m, "Run", "One incremental run: its outcome, global metrics, global path and queries.")
+  py::class_<RunRecord>(m, "Run",
+                        "One incremental run: its outcome, global metrics, global path and queries.")
       .def_readonly("seed", &RunRecord::seed)
       .def_property_readonly("outcome", [](const RunRecord& r) { return std::string(to_string(r.outcome)); })
       .def_readonly("success", &RunRecord::success)
@@ -170,8 +182,9 @@ path (n, 2) float64, cost its length.)")
       .def_readonly("sensor_range", &RunRecord::sensor_range)
       .def_property_readonly("global_path", [](const RunRecord& r) { return path_array<2>(r.global_path); })
       .def_readonly("query_records", &RunRecord::query_records, "Every query (empty unless record_queries).")
-      .def_property_readonly("query_arrays", &query_arrays,
-                             "The query records as numpy arrays (and a list of statuses), one entry per query.")
+      .def_property_readonly(
+          "query_arrays", &query_arrays,
+          "The query records as numpy arrays (and a list of statuses), one entry per query.")
       .def("__repr__", [](const RunRecord& r) {
         return "<replan.Run seed=" + std::to_string(r.seed) + " " + std::string(to_string(r.outcome)) +
                " length=" + std::to_string(r.path_length) + " queries=" + std::to_string(r.queries) + ">";
@@ -179,11 +192,12 @@ path (n, 2) float64, cost its length.)")
 
   m.def(
       "simulate_run",
-      [](const World& world, Planner2D& planner, double budget, std::uint64_t seed, int max_queries, double tau,
-         double robot_speed, double sensor_range, bool record_queries) {
+      [](const World& world, Planner2D& planner, double budget, std::uint64_t seed, int max_queries,
+         double tau, double robot_speed, double sensor_range, bool record_queries) {
         const SimulationOptions o =
             simulation_options(budget, max_queries, tau, robot_speed, sensor_range, record_queries);
         py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(planner.busy);
         return simulate_run(world, *planner.planner, o, seed);
       },
       py::arg("world"), py::arg("planner"), py::arg("budget") = 0.001, py::arg("seed") = 0,
@@ -213,7 +227,8 @@ area, sense, plan again, until the goal, a failed query or max_queries. sensor_r
           const auto work = [&] {
             std::unique_ptr<QueryPlanner2D> p = make_planner(planner, overrides);
             for (int k = next++; k < runs; k = next++)
-              out[static_cast<std::size_t>(k)] = simulate_run(world, *p, o, derive_seed(seed, static_cast<std::uint64_t>(k)));
+              out[static_cast<std::size_t>(k)] =
+                  simulate_run(world, *p, o, derive_seed(seed, static_cast<std::uint64_t>(k)));
           };
           for (int j = 1; j < std::min(jobs, std::max(runs, 1)); ++j) workers.emplace_back(work);
           work();

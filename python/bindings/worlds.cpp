@@ -27,8 +27,15 @@ Array rectangles_array(const World& w, double time) {
 Box2 bounds_of(const py::handle& obj) {
   Array a = to_array(obj, "bounds");
   if (a.size() != 4 || !(a.ndim() == 1 || (a.ndim() == 2 && a.shape(0) == 2)))
-    throw py::value_error("argument 'bounds': expected ((lo_x, lo_y), (hi_x, hi_y)) or (lo_x, lo_y, hi_x, hi_y)");
+    throw py::value_error(
+        "argument 'bounds': expected ((lo_x, lo_y), (hi_x, hi_y)) or (lo_x, lo_y, hi_x, hi_y)");
   const double* d = a.data();
+  for (int i = 0; i < 4; ++i)
+    if (!std::isfinite(d[i])) throw py::value_error("argument 'bounds': every value must be finite");
+  if (!(d[0] < d[2] && d[1] < d[3]))
+    throw py::value_error("argument 'bounds': lo must be below hi on both axes, got ((" +
+                          std::to_string(d[0]) + ", " + std::to_string(d[1]) + "), (" + std::to_string(d[2]) +
+                          ", " + std::to_string(d[3]) + "))");
   return {{d[0], d[1]}, {d[2], d[3]}};
 }
 
@@ -58,13 +65,6 @@ World world_from_arrays(const py::handle& rectangles, const py::handle& start, c
   }
   validate_world(w, "world from arrays");
   return w;
-}
-
-Array bools(const std::vector<char>& v) {
-  py::array_t<bool> out(static_cast<py::ssize_t>(v.size()));
-  bool* d = out.mutable_data();
-  for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i] != 0;
-  return out;
 }
 
 py::object oracle_result(const OracleResult& r) {
@@ -98,30 +98,33 @@ void bind_worlds(py::module_& m) {
   py::class_<World>(m, "World", R"(A 2D research world: bounds, axis-aligned rectangles (optionally moving at
 constant velocity), a start, a goal and the robot's sensor range. Lengths in world units.)")
       .def_static(
-          "builtin", [](const std::string& name, std::uint64_t seed) { return make_builtin_world(name, seed); },
+          "builtin",
+          [](const std::string& name, std::uint64_t seed) { return make_builtin_world(name, seed); },
           py::arg("name"), py::arg("seed") = 1,
           "A built-in world by name (builtin_world_names()); `seed` picks the random-rectangles world.")
-      .def_static("from_file", &load_world_file, py::arg("path"), "A world file (TOML; docs/worlds-and-sensing.md).")
+      .def_static(
+          "from_file", [](const py::handle& path) { return load_world_file(path_text(path, "path")); },
+          py::arg("path"), "A world file (TOML; docs/worlds-and-sensing.md).")
       .def_static("from_toml", &parse_world_toml, py::arg("text"), py::arg("source") = "<string>",
                   "A world from world-file TOML text; `source` names it in error messages.")
       .def_static("from_arrays", &world_from_arrays, py::arg("rectangles"), py::arg("start"), py::arg("goal"),
-                  py::arg("sensor_range"), py::arg("bounds") = py::make_tuple(py::make_tuple(-1.0, -1.0),
-                                                                              py::make_tuple(1.0, 1.0)),
+                  py::arg("sensor_range"),
+                  py::arg("bounds") = py::make_tuple(py::make_tuple(-1.0, -1.0), py::make_tuple(1.0, 1.0)),
                   py::arg("name") = "array-world", py::arg("velocities") = py::none(),
                   R"(A world from numpy arrays: rectangles (n, 4) as [lo_x, lo_y, hi_x, hi_y], start and
 goal (2,), sensor_range, bounds ((lo_x, lo_y), (hi_x, hi_y)) and optional velocities (n, 2) in
 units per second. Checked like a world file (ValueError naming the field).)")
       .def("to_toml", &world_to_toml, "The world as world-file TOML (World.from_toml reads it back).")
       .def_readonly("name", &World::name)
-      .def_property_readonly("bounds",
-                             [](const World& w) {
-                               Array a({2, 2});
-                               double* d = a.mutable_data();
-                               d[0] = w.bounds.lo[0], d[1] = w.bounds.lo[1], d[2] = w.bounds.hi[0],
-                               d[3] = w.bounds.hi[1];
-                               return a;
-                             },
-                             "((lo_x, lo_y), (hi_x, hi_y)) as a (2, 2) array.")
+      .def_property_readonly(
+          "bounds",
+          [](const World& w) {
+            Array a({2, 2});
+            double* d = a.mutable_data();
+            d[0] = w.bounds.lo[0], d[1] = w.bounds.lo[1], d[2] = w.bounds.hi[0], d[3] = w.bounds.hi[1];
+            return a;
+          },
+          "((lo_x, lo_y), (hi_x, hi_y)) as a (2, 2) array.")
       .def_property_readonly("start", [](const World& w) { return vec_array<2>(w.start); })
       .def_property_readonly("goal", [](const World& w) { return vec_array<2>(w.goal); })
       .def_readonly("sensor_range", &World::sensor_range)
@@ -135,7 +138,8 @@ units per second. Checked like a world file (ValueError naming the field).)")
                                for (const auto& o : w.obstacles) v.push_back(o.velocity);
                                return path_array<2>(v);
                              })
-      .def("rectangles_at", &rectangles_array, py::arg("time"), "The rectangles at robot time `time` (s), (n, 4).")
+      .def("rectangles_at", &rectangles_array, py::arg("time"),
+           "The rectangles at robot time `time` (s), (n, 4).")
       .def_property_readonly("is_static", &World::is_static)
       .def("__repr__", [](const World& w) {
         return "<replan.World '" + w.name + "': " + std::to_string(w.obstacles.size()) + " rectangles>";
@@ -172,22 +176,28 @@ Every check is the exact one the planners use.)")
           py::arg("rect"), py::arg("centre"), py::arg("radius"),
           "Adds rect ∩ disc: rect as [lo_x, lo_y, hi_x, hi_y] (radius inf: the whole rectangle).")
       .def_property_readonly("piece_count", &SensedView::piece_count)
-      .def_property_readonly("pieces",
-                             [](const SensedView& v) {
-                               Array a({static_cast<py::ssize_t>(v.piece_count()), static_cast<py::ssize_t>(7)});
-                               double* d = a.mutable_data();
-                               for (std::size_t i = 0; i < v.piece_count(); ++i) {
-                                 const SensedView::Piece p = v.piece(i);
-                                 const double row[7] = {p.rect.lo[0],     p.rect.lo[1],     p.rect.hi[0],
-                                                        p.rect.hi[1],     p.disc.center[0], p.disc.center[1],
-                                                        p.whole ? INFINITY : p.disc.radius};
-                                 std::copy(row, row + 7, d + 7 * i);
-                               }
-                               return a;
-                             },
-                             "Known pieces (k, 7): rect [lo_x, lo_y, hi_x, hi_y], disc centre, disc radius (inf: whole).")
+      .def_property_readonly(
+          "pieces",
+          [](const SensedView& v) {
+            Array a({static_cast<py::ssize_t>(v.piece_count()), static_cast<py::ssize_t>(7)});
+            double* d = a.mutable_data();
+            for (std::size_t i = 0; i < v.piece_count(); ++i) {
+              const SensedView::Piece p = v.piece(i);
+              const double row[7] = {p.rect.lo[0],
+                                     p.rect.lo[1],
+                                     p.rect.hi[0],
+                                     p.rect.hi[1],
+                                     p.disc.center[0],
+                                     p.disc.center[1],
+                                     p.whole ? INFINITY : p.disc.radius};
+              std::copy(row, row + 7, d + 7 * i);
+            }
+            return a;
+          },
+          "Known pieces (k, 7): rect [lo_x, lo_y, hi_x, hi_y], disc centre, disc radius (inf: whole).")
       .def(
-          "state_valid", [](const SensedView& v, const py::handle& p) { return v.state_valid(point<2>(p, "p")); },
+          "state_valid",
+          [](const SensedView& v, const py::handle& p) { return v.state_valid(point<2>(p, "p")); },
           py::arg("p"))
       .def(
           "motion_valid",
@@ -205,7 +215,7 @@ Every check is the exact one the planners use.)")
               const double* d = a.data();
               for (std::size_t i = 0; i < out.size(); ++i) out[i] = v.state_valid({d[2 * i], d[2 * i + 1]});
             }
-            return bools(out);
+            return bool_array(out);
           },
           py::arg("points"), "Validity of each row of an (n, 2) array, as a bool array.")
       .def(
@@ -221,7 +231,7 @@ Every check is the exact one the planners use.)")
               for (std::size_t i = 0; i < out.size(); ++i)
                 out[i] = v.motion_valid({p[2 * i], p[2 * i + 1]}, {q[2 * i], q[2 * i + 1]});
             }
-            return bools(out);
+            return bool_array(out);
           },
           py::arg("a"), py::arg("b"), "Validity of each segment a[i] -> b[i] of two (n, 2) arrays.")
       .def(
@@ -254,8 +264,8 @@ Every check is the exact one the planners use.)")
         }
         return oracle_result(r);
       },
-      py::arg("view"), py::arg("start"), py::arg("goal"), py::arg("tolerance") = 1e-4, py::arg("clearance") = 1e-9,
-      py::arg("max_refinements") = 16,
+      py::arg("view"), py::arg("start"), py::arg("goal"), py::arg("tolerance") = 1e-4,
+      py::arg("clearance") = 1e-9, py::arg("max_refinements") = 16,
       R"(The exact optimum of one query in a sensed view: a namespace with status, lower and upper
 bounds on the optimal cost, the upper-bound path (n, 2), refinements and relative_gap.)");
   m.def(
@@ -269,7 +279,8 @@ bounds on the optimal cost, the upper-bound path (n, 2), refinements and relativ
         }
         return oracle_result(r);
       },
-      py::arg("world"), py::arg("tolerance") = 1e-4, py::arg("clearance") = 1e-9, py::arg("max_refinements") = 16,
+      py::arg("world"), py::arg("tolerance") = 1e-4, py::arg("clearance") = 1e-9,
+      py::arg("max_refinements") = 16,
       "The full-knowledge optimum of a world (start to goal among all its rectangles at time 0).");
 }
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import sqlite3
+import urllib.parse
 from typing import Any, Dict, List
 
 import numpy as np
@@ -23,8 +24,13 @@ class Results:
     def __init__(self, db: str):
         if not os.path.exists(db):
             raise FileNotFoundError(f"results database '{db}': no such file")
+        db = os.fspath(db)
         self.db = db
-        self._conn = sqlite3.connect(f"file:{os.path.abspath(db)}?mode=ro", uri=True)
+        # Read-only; immutable when no writer holds it open (no -wal file), so that reading
+        # creates no -wal or -shm file beside it.
+        live = os.path.exists(db + "-wal")
+        uri = "file:" + urllib.parse.quote(os.path.abspath(db)) + ("?mode=ro" if live else "?mode=ro&immutable=1")
+        self._conn = sqlite3.connect(uri, uri=True)
         self._conn.row_factory = sqlite3.Row
         try:
             exp = self._conn.execute("SELECT * FROM experiment").fetchone()
@@ -43,6 +49,8 @@ class Results:
         self.worlds: List[Dict[str, Any]] = [dict(r) for r in self._conn.execute(
             "SELECT id, label, source, world_seed, world_set, representative, runs, sensor_range, world_toml, "
             "optimal_cost_lower, optimal_cost_upper FROM worlds ORDER BY id")]
+        for w in self.worlds:
+            w["world_seed"] = int(w["world_seed"])
         self.budgets: List[float] = [r["seconds"] for r in self._conn.execute("SELECT seconds FROM budgets ORDER BY id")]
         self.sessions: List[Dict[str, Any]] = [dict(r) for r in self._conn.execute("SELECT * FROM sessions ORDER BY id")]
 
