@@ -58,7 +58,7 @@ def main():
 
     wall0, cpu0 = time.perf_counter(), time.process_time()
     planner = replan.ArmPlanner("rrt-connect")
-    over_solve, over_plan, cpp_med = [], [], []
+    over_solve, over_plan, over_fresh, cpp_med = [], [], [], []
     for k, p in enumerate(chosen):
         prob = replan.load_mbm_problem(p["request_file"], p["scene_file"], robot)
         checker = replan.Checker(robot, prob.env)
@@ -77,13 +77,15 @@ def main():
         if not r.solved:
             continue
         over_solve.append(median(py_solve) - median(cpp))
-        over_plan.append(median(py_plan) - median(cpp_fresh))
+        over_plan.append(median(py_plan) - median(cpp))
+        over_fresh.append(median(py_plan) - median(cpp_fresh))
         cpp_med.append(median(cpp))
     print(f"plan: {len(cpp_med)} solved problems; C++ solve median of medians {1e6 * median(cpp_med):.1f} us")
     print(f"  overhead of ArmPlanner.solve over the C++ call: median {1e6 * median(over_solve):.2f} us "
           f"(p90 {1e6 * np.percentile(over_solve, 90):.2f} us)")
-    print(f"  overhead of replan.plan(checker, ...) over C++ making a planner and solving: median "
-          f"{1e6 * median(over_plan):.2f} us (p90 {1e6 * np.percentile(over_plan, 90):.2f} us)")
+    print(f"  overhead of replan.plan(checker, ...) over the C++ call: median "
+          f"{1e6 * median(over_plan):.2f} us (p90 {1e6 * np.percentile(over_plan, 90):.2f} us); "
+          f"over C++ making a planner and solving: median {1e6 * median(over_fresh):.2f} us")
 
     rng = np.random.default_rng(1)
     env = replan.Environment()

@@ -27,10 +27,12 @@ struct PyArmPlanner {
   ParamValues params;
   std::unique_ptr<ArmPlanner> planner;
   std::mutex busy;  // one solve at a time: threads sharing one planner take turns
+  PyArmPlanner(const PlannerSpec& spec, const ParamValues& overrides)
+      : name(spec.name),
+        params(resolve_params(spec, overrides)),
+        planner(make_arm_planner(spec.name, overrides)) {}
   PyArmPlanner(const std::string& n, const ParamValues& overrides)
-      : name(find_arm_planner(n).name),
-        params(resolve_params(find_arm_planner(n), overrides)),
-        planner(make_arm_planner(n, overrides)) {}
+      : PyArmPlanner(find_arm_planner(n), overrides) {}
 };
 
 Vec3 vec3(const py::handle& obj, const char* what) { return point<3>(obj, what); }
@@ -373,7 +375,7 @@ against the point cloud only. Read-only while checking: threads may share one.)"
       .def(
           "validate_batch",
           [](const ArmChecker7& c, const py::handle& qs) {
-            Array a = rows(qs, "Q", kDof, true);
+            Array a = rows(qs, "Q", kDof, true, true);
             const std::size_t n = static_cast<std::size_t>(a.shape(0));
             py::array_t<bool> out(static_cast<py::ssize_t>(n));
             bool* free = out.mutable_data();
@@ -381,16 +383,22 @@ against the point cloud only. Read-only while checking: threads may share one.)"
               py::gil_scoped_release release;
               const double* q = a.data();
               c.states_free(q, n, free);
+              // Within the limits, branch-free; NaN and inf fail the comparisons, so a row that is
+              // not finite is never valid.
+              const double* lo = c.robot().lower.data();
+              const double* hi = c.robot().upper.data();
               for (std::size_t i = 0; i < n; ++i) {
-                if (!free[i]) continue;
-                Vec<kDof> v;
-                for (int j = 0; j < kDof; ++j) v[j] = q[i * kDof + static_cast<std::size_t>(j)];
-                free[i] = c.in_limits(v);
+                bool in = true;
+                for (std::size_t j = 0; j < kDof; ++j)
+                  in &= (q[i * kDof + j] >= lo[j]) & (q[i * kDof + j] <= hi[j]);
+                free[i] = free[i] & in;
               }
             }
             return out;
           },
-          py::arg("Q"), "validate() of every row of an (n, 7) array, checked a SIMD block at a time.");
+          py::arg("Q"),
+          "validate() of every row of an (n, 7) array, checked a SIMD block at a time (a non-finite row is "
+          "invalid).");
 
   py::class_<PyArmPlanner>(m, "ArmPlanner", R"(An arm planner by name (arm_planner_names()) with parameter
 overrides; the same templates as in 2D with the arm's defaults. Each object is independent.)")

@@ -35,7 +35,7 @@ Array to_array(const py::handle& obj, const char* what) {
   return a;
 }
 
-Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok) {
+Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok, bool any_values) {
   Array a = to_array(obj, what);
   if (one_row_ok && a.ndim() == 1 && cols > 0 && a.shape(0) == cols)
     a = a.reshape({static_cast<py::ssize_t>(1), static_cast<py::ssize_t>(cols)});
@@ -45,6 +45,7 @@ Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok) {
     throw py::value_error(std::string("argument '") + what + "': expected an " + want +
                           " array of float64, got shape " + shape_text(a));
   }
+  if (any_values) return a;
   const double* d = a.data();
   for (py::ssize_t i = 0; i < a.size(); ++i)
     if (!std::isfinite(d[i]))

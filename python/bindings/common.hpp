@@ -25,8 +25,10 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 // `obj` as a C-contiguous float64 array; ValueError naming `what` when it is not numeric.
 Array to_array(const py::handle& obj, const char* what);
 // An (n, cols) array (cols > 0) or, with cols < 0, (n, any); a 1-D array of `cols` values is
-// taken as one row when one_row_ok.
-Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok = false);
+// taken as one row when one_row_ok. Every value must be finite unless any_values (for callers
+// that answer "invalid" for a non-finite row themselves).
+Array rows(const py::handle& obj, const char* what, int cols, bool one_row_ok = false,
+           bool any_values = false);
 // A file-system path given as str or os.PathLike (pathlib.Path), as a string.
 std::string path_text(const py::handle& obj, const char* what);
 // A fresh bool array of the flags.

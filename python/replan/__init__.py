@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import threading
 from types import SimpleNamespace
 from typing import Any, Callable, Iterable, Optional, Sequence, Union
 
@@ -89,13 +90,35 @@ def plan(robot: Union[Robot, Checker], *args: Any, planner: str = "rrt-connect",
             raise TypeError("plan(robot, env, start, goal, ...): expected env, start and goal after the robot")
         env, start, goal = args
         chk = Checker(robot, env, **(checker or {}))
-    result = ArmPlanner(planner, params).solve(chk, start, goal, budget=budget, seed=seed)
+    result = _planner_for(planner, params).solve(chk, start, goal, budget, seed)
     if simplify and result.solved:
         result.path = _replan.simplify(chk, result.path, smoothing_passes=2)
         steps = result.path[1:] - result.path[:-1]
         result.cost = float(sum((d @ d) ** 0.5 for d in steps))
     result.checker = chk
     return result
+
+
+_planners = threading.local()
+
+
+def _planner_for(name: str, params: dict) -> ArmPlanner:
+    """A planner per thread and (name, params), made once: the arm's planners keep nothing between
+    queries (each solve starts afresh from its seed), so reusing one only saves its set-up."""
+    cache = getattr(_planners, "cache", None)
+    if cache is None:
+        cache = _planners.cache = {}
+    try:
+        key = (name, tuple(sorted(params.items())))
+        hash(key)
+    except TypeError:  # an unhashable value: let ArmPlanner say what is wrong with it
+        return ArmPlanner(name, params)
+    p = cache.get(key)
+    if p is None:
+        if len(cache) >= 16:
+            cache.clear()
+        p = cache[key] = ArmPlanner(name, params)
+    return p
 
 
 def load_mbm_problem(request_file: str, scene_file: str, robot: Robot) -> SimpleNamespace:

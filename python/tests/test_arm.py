@@ -223,8 +223,7 @@ def test_validate_batch_agrees_with_validate(fr3, fr3_checker):
 
 def test_non_finite_configurations_are_not_valid(fr3_checker):
     bad = np.full((3, 7), math.nan)
-    with pytest.raises(ValueError, match="'Q'.*not finite"):
-        fr3_checker.validate_batch(bad)
+    assert not fr3_checker.validate_batch(bad).any()
     with pytest.raises(ValueError, match="'q'"):
         fr3_checker.validate([math.nan] * 7)
 

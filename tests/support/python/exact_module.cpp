@@ -22,9 +22,11 @@ exact::Polyline polyline(const Array& a) {
 }
 
 std::vector<replan::Box2> boxes(const Array& a, py::ssize_t cols) {
-  if (a.ndim() != 2 || a.shape(1) != cols) throw py::value_error("boxes: expected (k, " + std::to_string(cols) + ")");
+  if (a.ndim() != 2 || a.shape(1) != cols)
+    throw py::value_error("boxes: expected (k, " + std::to_string(cols) + ")");
   std::vector<replan::Box2> out;
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({{a.at(i, 0), a.at(i, 1)}, {a.at(i, 2), a.at(i, 3)}});
+  for (py::ssize_t i = 0; i < a.shape(0); ++i)
+    out.push_back({{a.at(i, 0), a.at(i, 1)}, {a.at(i, 2), a.at(i, 3)}});
   return out;
 }
 
@@ -32,7 +34,10 @@ std::vector<replan::Box2> boxes(const Array& a, py::ssize_t cols) {
 
 PYBIND11_MODULE(replan_exact, m) {
   m.def(
-      "path_hits_boxes", [](const Array& path, const Array& rects) { return exact::path_hits_boxes(polyline(path), boxes(rects, 4)); },
+      "path_hits_boxes",
+      [](const Array& path, const Array& rects) {
+        return exact::path_hits_boxes(polyline(path), boxes(rects, 4));
+      },
       "Does the (n, 2) polyline meet any closed box of the (k, 4) array [lo_x, lo_y, hi_x, hi_y]?");
   m.def(
       "path_hits_sensed",
@@ -42,8 +47,10 @@ PYBIND11_MODULE(replan_exact, m) {
         for (py::ssize_t i = 0; i < pieces.shape(0); ++i) {
           const replan::Box2& r = rects[static_cast<std::size_t>(i)];
           const double radius = pieces.at(i, 6);
-          const bool hit = std::isinf(radius) ? exact::path_hits_boxes(p, {r})
-                                              : exact::path_hits_sensed(p, {r}, {replan::Disc{{pieces.at(i, 4), pieces.at(i, 5)}, radius}});
+          const bool hit = std::isinf(radius)
+                               ? exact::path_hits_boxes(p, {r})
+                               : exact::path_hits_sensed(
+                                     p, {r}, {replan::Disc{{pieces.at(i, 4), pieces.at(i, 5)}, radius}});
           if (hit) return true;
         }
         return false;
