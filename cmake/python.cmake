@@ -53,7 +53,7 @@ if(REPLAN_PYTHON_ENABLED)
   set(_py_dir ${PROJECT_SOURCE_DIR}/python)
   set(_py_out ${PROJECT_BINARY_DIR}/python/replan)
   file(GLOB _py_binding_sources CONFIGURE_DEPENDS ${_py_dir}/bindings/*.cpp)
-  pybind11_add_module(replan_python MODULE ${_py_binding_sources})
+  pybind11_add_module(replan_python MODULE NO_EXTRAS ${_py_binding_sources})  # no LTO: the work is in the static libraries
   target_link_libraries(replan_python PRIVATE replan::replan replan_warnings)
   target_include_directories(replan_python PRIVATE ${_py_dir}/bindings)
   set_target_properties(replan_python PROPERTIES OUTPUT_NAME _replan LIBRARY_OUTPUT_DIRECTORY ${_py_out})

@@ -162,7 +162,7 @@ TEST(ArmModel, BadUrdfErrorsNameFileElementAndProblem) {
   EXPECT_THAT(error_of([] { parse_urdf("<robot><link", "bad.urdf"); }),
               AllOf(HasSubstr("bad.urdf"), HasSubstr("not well-formed XML")));
   EXPECT_THAT(error_of([] { load_urdf("/nonexistent/robot.urdf"); }),
-              AllOf(HasSubstr("/nonexistent/robot.urdf"), HasSubstr("cannot open")));
+              AllOf(HasSubstr("/nonexistent/robot.urdf"), HasSubstr("cannot read")));
 }
 
 TEST(ArmModel, BadSrdfErrors) {
@@ -177,7 +177,7 @@ TEST(ArmModel, BadSrdfErrors) {
       error_of([&] { apply_srdf_text(m, R"(<robot><disable_collisions link1="l1"/></robot>)", "t.srdf"); }),
       HasSubstr("missing attribute 'link2'"));
   EXPECT_THAT(error_of([&] { apply_srdf_text(m, "<robot", "t.srdf"); }), HasSubstr("not well-formed XML"));
-  EXPECT_THAT(error_of([&] { apply_srdf(m, "/nonexistent/x.srdf"); }), HasSubstr("cannot open"));
+  EXPECT_THAT(error_of([&] { apply_srdf(m, "/nonexistent/x.srdf"); }), HasSubstr("cannot read"));
 }
 
 TEST(ArmModel, Fr3ModelShipsWithTheProject) {
@@ -259,7 +259,7 @@ TEST(ArmScene, BadSceneErrors) {
                   "primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 0]}]}]}"),
               HasSubstr("zero quaternion"));
   EXPECT_THAT(err("world: [unclosed"), HasSubstr("not valid YAML"));
-  EXPECT_THAT(error_of([] { load_moveit_scene("/nonexistent/s.yaml"); }), HasSubstr("cannot open"));
+  EXPECT_THAT(error_of([] { load_moveit_scene("/nonexistent/s.yaml"); }), HasSubstr("cannot read"));
 }
 
 }  // namespace

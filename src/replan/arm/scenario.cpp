@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/internal/yaml_source.hpp"
 #include "replan/core/random.hpp"
@@ -384,11 +385,7 @@ ScenarioSpec load_scenario(const std::string& name_or_path) {
   const bool is_file = name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".yaml") ||
                        name_or_path.ends_with(".yml");
   if (!is_file) return builtin_scenario(name_or_path);
-  std::ifstream in(name_or_path);
-  if (!in) throw Error("scenario '" + name_or_path + "': cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario_yaml(ss.str(), name_or_path);
+  return parse_scenario_yaml(read_file(name_or_path), name_or_path);
 }
 
 }  // namespace replan

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/internal/yaml_source.hpp"
 
@@ -98,11 +99,7 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
 }
 
 MotionRequest load_motion_request(const std::string& path, const RobotModel& model) {
-  std::ifstream in(path);
-  if (!in) throw Error("request '" + path + "': cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_motion_request(ss.str(), path, model);
+  return parse_motion_request(read_file(path), path, model);
 }
 
 std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {

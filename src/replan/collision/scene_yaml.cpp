@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/internal/yaml_source.hpp"
 
@@ -105,12 +106,6 @@ Scene parse_moveit_scene(const std::string& yaml, const std::string& source) {
   return scene;
 }
 
-Scene load_moveit_scene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("scene '" + path + "': cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_moveit_scene(s.str(), path);
-}
+Scene load_moveit_scene(const std::string& path) { return parse_moveit_scene(read_file(path), path); }
 
 }  // namespace replan

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 
 namespace replan {
@@ -18,14 +19,6 @@ namespace replan {
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::string read_text(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(std::string(what) + " '" + path + "': cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // "urdf 'panda.urdf': line 12: joint 'j1': ..." prefix builder.
 struct Where {
@@ -321,7 +314,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
   return model;
 }
 
-RobotModel load_urdf(const std::string& path) { return parse_urdf(read_text(path, "urdf"), path); }
+RobotModel load_urdf(const std::string& path) { return parse_urdf(read_file(path), path); }
 
 void apply_srdf_text(RobotModel& model, const std::string& xml, const std::string& source) {
   const Where w{"srdf", source};
@@ -348,9 +341,7 @@ void apply_srdf_text(RobotModel& model, const std::string& xml, const std::strin
   std::erase_if(model.self_pairs, [&](const std::pair<int, int>& p) { return disabled.count(p) > 0; });
 }
 
-void apply_srdf(RobotModel& model, const std::string& path) {
-  apply_srdf_text(model, read_text(path, "srdf"), path);
-}
+void apply_srdf(RobotModel& model, const std::string& path) { apply_srdf_text(model, read_file(path), path); }
 
 RobotModel load_robot(const std::string& urdf_path, const std::string& srdf_path) {
   RobotModel m = load_urdf(urdf_path);
