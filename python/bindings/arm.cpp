@@ -37,6 +37,15 @@ struct PyArmPlanner {
 
 Vec3 vec3(const py::handle& obj, const char* what) { return point<3>(obj, what); }
 
+// One member of every element, e.g. the lower limit of every joint.
+template <class T, class M>
+std::vector<M> field_of(const std::vector<T>& items, M T::*member) {
+  std::vector<M> out;
+  out.reserve(items.size());
+  for (const T& item : items) out.push_back(item.*member);
+  return out;
+}
+
 double non_negative(double v, const char* what) {
   if (!(v >= 0.0) || !std::isfinite(v))
     throw py::value_error(std::string("argument '") + what + "': must be a finite number >= 0");
@@ -176,41 +185,20 @@ SRDF for the allowed self-collision pairs). Lengths in metres, joint values in r
       .def_readonly("name", &RobotModel::name)
       .def_property_readonly("dof", &RobotModel::dof)
       .def_property_readonly("joint_names",
-                             [](const RobotModel& r) {
-                               std::vector<std::string> n;
-                               for (const auto& j : r.joints) n.push_back(j.name);
-                               return n;
-                             })
-      .def_property_readonly("lower",
-                             [](const RobotModel& r) {
-                               std::vector<double> v;
-                               for (const auto& j : r.joints) v.push_back(j.lower);
-                               return vector_array(v);
-                             })
-      .def_property_readonly("upper",
-                             [](const RobotModel& r) {
-                               std::vector<double> v;
-                               for (const auto& j : r.joints) v.push_back(j.upper);
-                               return vector_array(v);
-                             })
-      .def_property_readonly("velocity_limits",
-                             [](const RobotModel& r) {
-                               std::vector<double> v;
-                               for (const auto& j : r.joints) v.push_back(j.velocity);
-                               return vector_array(v);
-                             })
+                             [](const RobotModel& r) { return field_of(r.joints, &RobotJoint::name); })
+      .def_property_readonly(
+          "lower", [](const RobotModel& r) { return vector_array(field_of(r.joints, &RobotJoint::lower)); })
+      .def_property_readonly(
+          "upper", [](const RobotModel& r) { return vector_array(field_of(r.joints, &RobotJoint::upper)); })
+      .def_property_readonly(
+          "velocity_limits",
+          [](const RobotModel& r) { return vector_array(field_of(r.joints, &RobotJoint::velocity)); },
+          "The URDF's velocity limits, rad/s or m/s (0: not given).")
       .def_property_readonly("link_names",
-                             [](const RobotModel& r) {
-                               std::vector<std::string> n;
-                               for (const auto& l : r.links) n.push_back(l.name);
-                               return n;
-                             })
-      .def_property_readonly("sphere_radii",
-                             [](const RobotModel& r) {
-                               std::vector<double> v;
-                               for (const auto& s : r.spheres) v.push_back(s.radius);
-                               return vector_array(v);
-                             })
+                             [](const RobotModel& r) { return field_of(r.links, &RobotLink::name); })
+      .def_property_readonly(
+          "sphere_radii",
+          [](const RobotModel& r) { return vector_array(field_of(r.spheres, &RobotSphere::radius)); })
       .def_property_readonly("sphere_links",
                              [](const RobotModel& r) {
                                std::vector<std::string> n;
