@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -16,8 +17,34 @@ namespace replan {
 
 namespace {
 
+using experiments::CheckedRow;
 using experiments::Connection;
 using experiments::Statement;
+
+// User text (planner labels, scenario names) in a Markdown table cell: '|' ends a cell, a
+// newline the row, and a backslash could escape the '|' after it.
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (ch == '|' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (ch == '\r' || ch == '\n') {
+      if (ch == '\r' && i + 1 < s.size() && s[i + 1] == '\n') ++i;
+      out += "<br>";
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+// User text on one Markdown line (a heading): newlines become spaces.
+std::string md_line(std::string s) {
+  for (char& ch : s)
+    if (ch == '\r' || ch == '\n') ch = ' ';
+  return s;
+}
 
 struct RunRow {
   bool reached = false;
@@ -41,7 +68,7 @@ std::string fixed(double v, int digits) {
 void table(std::ostringstream& out, const std::vector<std::string>& labels,
            const std::map<std::string, Group>& g) {
   out << "| |";
-  for (const std::string& l : labels) out << " " << l << " |";
+  for (const std::string& l : labels) out << " " << md_cell(l) << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < labels.size(); ++i) out << "---:|";
   out << "\n";
@@ -105,21 +132,24 @@ void table(std::ostringstream& out, const std::vector<std::string>& labels,
 }  // namespace
 
 std::string arm_report_markdown(const std::string& db_path) {
-  Connection db(db_path, Connection::Mode::read_only);
+  Connection db(db_path, Connection::Mode::read_only);  // never writes beside the file
+  db.check_integrity();
+  db.check_foreign_keys();
   std::ostringstream out;
   {
     Statement q(
         db, "SELECT name, description, file_path, config_hash, config_json FROM arm_experiment WHERE id = 1");
-    if (!q.step()) throw Error("results database '" + db_path + "' holds no arm experiment");
-    out << "# Arm replanning: " << q.text(0) << "\n\n";
-    if (!q.text(1).empty()) out << q.text(1) << "\n\n";
-    out << "From `" << q.text(2) << "` (configuration hash " << q.text(3) << "); database `" << db_path
-        << "`.\n\n";
+    if (!q.step()) throw Error("results database '" + printable(db_path) + "' holds no arm experiment");
+    const CheckedRow row(q, "arm_experiment", 0);
+    out << "# Arm replanning: " << md_line(row.text(0)) << "\n\n";
+    if (!row.text(1).empty()) out << row.text(1) << "\n\n";
+    out << "From `" << md_line(row.text(2)) << "` (configuration hash " << md_line(row.text(3))
+        << "); database `" << md_line(db_path) << "`.\n\n";
   }
   {
     Statement q(db, "SELECT DISTINCT replan_version FROM sessions ORDER BY id");
     out << "replan versions:";
-    while (q.step()) out << " " << q.text(0);
+    while (q.step()) out << " " << md_line(q.text(0));
     out << ". Every run's seed is its variation of the scenario; the runs' raw metrics are in table "
            "arm_runs.\n\n";
   }
@@ -130,20 +160,25 @@ std::string arm_report_markdown(const std::string& db_path) {
   };
   std::vector<Keyed> rows;
   std::set<double> budgets;
-  Statement q(db,
-              "SELECT scenario, label, reached_goal, collisions, time_to_goal, stopped_time, path_length, "
-              "min_clearance, cycle_times, plan_times, budget FROM arm_runs ORDER BY id");
+  Statement q(
+      db,
+      "SELECT id, scenario, label, reached_goal, collisions, time_to_goal, stopped_time, path_length, "
+      "min_clearance, cycle_times, plan_times, budget FROM arm_runs ORDER BY id");
   while (q.step()) {
+    // Every value checked: a bad one is an error naming the table, the run and the column.
+    const CheckedRow row(q, "arm_runs");
     RunRow r;
-    r.reached = q.integer(2) != 0;
-    r.collisions = static_cast<long>(q.integer(3));
-    r.time_to_goal = q.real(4);
-    r.stopped = q.real(5);
-    r.length = q.real(6);
-    r.clearance = q.real(7);
-    r.cycle_times = q.blob(8);
-    r.plan_times = q.blob(9);
-    rows.push_back({q.text(0), q.text(1), q.real(10), std::move(r)});
+    r.reached = row.boolean(3);
+    r.collisions = static_cast<long>(row.integer(4, 0, std::numeric_limits<std::int64_t>::max()));
+    r.time_to_goal = row.number(5);
+    r.stopped = row.number(6);
+    r.length = row.number(7);
+    r.clearance = row.number(8);
+    r.cycle_times = row.doubles(9);
+    r.plan_times = row.doubles(10);
+    const double budget = row.finite(11);
+    if (!(budget > 0.0)) row.fail(11, "a planning budget must be positive");
+    rows.push_back({row.text(1), row.text(2), budget, std::move(r)});
     budgets.insert(rows.back().budget);
   }
   std::vector<std::string> scenarios, labels;
@@ -165,7 +200,7 @@ std::string arm_report_markdown(const std::string& db_path) {
     return out.str();
   }
   for (const std::string& s : scenarios) {
-    out << "## " << s << "\n\n";
+    out << "## " << md_line(s) << "\n\n";
     table(out, labels, by_scenario[s]);
   }
   if (scenarios.size() > 1) {

@@ -29,7 +29,8 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-std::string table_csv(Connection& c, const std::string& sql) {
+// `keys`: the columns that name a row in an error (a path BLOB of the wrong size).
+std::string table_csv(Connection& c, const std::string& table, int keys, const std::string& sql) {
   auto s = c.prepare(sql);
   std::ostringstream o;
   bool header = false;
@@ -54,8 +55,8 @@ std::string table_csv(Connection& c, const std::string& sql) {
         case Statement::Type::text:
           o << csv_field(s.text(i));
           break;
-        case Statement::Type::blob: {
-          const auto v = s.blob(i);
+        case Statement::Type::blob: {  // the BLOBs are paths
+          const auto v = CheckedRow(s, table, keys).path(i);
           std::string path;
           for (std::size_t k = 0; k + 1 < v.size(); k += 2)
             path += (k ? ";" : "") + exact(v[k]) + " " + exact(v[k + 1]);
@@ -74,43 +75,56 @@ std::string table_csv(Connection& c, const std::string& sql) {
   return o.str();
 }
 
-}  // namespace
-
-std::vector<std::string> export_csv(const std::string& db_path, const std::string& dir) {
-  ResultsDatabase db = ResultsDatabase::open_existing(db_path);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error("export: cannot create '" + dir + "': " + ec.message());
-  const std::vector<std::pair<std::string, std::string>> tables{
-      {"experiment", "SELECT * FROM experiment"},
-      {"sessions", "SELECT * FROM sessions ORDER BY id"},
-      {"planners", "SELECT * FROM planners ORDER BY id"},
-      {"planner_params", "SELECT * FROM planner_params ORDER BY planner_id, name"},
-      {"worlds", "SELECT * FROM worlds ORDER BY id"},
-      {"budgets", "SELECT * FROM budgets ORDER BY id"},
-      {"runs",
+std::vector<std::string> export_tables(ResultsDatabase& db, const std::string& dir) {
+  struct Table {
+    std::string name;
+    int keys;  // the leading columns that name a row
+    std::string sql;
+  };
+  const std::vector<Table> tables{
+      {"experiment", 1, "SELECT * FROM experiment"},
+      {"sessions", 1, "SELECT * FROM sessions ORDER BY id"},
+      {"planners", 1, "SELECT * FROM planners ORDER BY id"},
+      {"planner_params", 2, "SELECT * FROM planner_params ORDER BY planner_id, name"},
+      {"worlds", 1, "SELECT * FROM worlds ORDER BY id"},
+      {"budgets", 1, "SELECT * FROM budgets ORDER BY id"},
+      {"runs", 1,
        "SELECT r.*, p.label AS planner, w.label AS world, b.seconds AS budget FROM runs r "
        "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
        "JOIN budgets b ON b.id = r.budget_id ORDER BY r.id"},
-      {"queries",
+      {"queries", 2,
        "SELECT q.*, p.label AS planner, w.label AS world, b.seconds AS budget, "
        "r.run_index AS run_index FROM queries q JOIN runs r ON r.id = q.run_id "
        "JOIN planners p ON p.id = r.planner_id JOIN worlds w ON w.id = r.world_id "
        "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
   };
-  std::vector<std::pair<std::string, std::string>> all = tables;
+  std::vector<Table> all = tables;
   {
     auto has = db.connection().prepare("SELECT COUNT(*) FROM sqlite_master WHERE name = 'query_setup'");
     has.step();
     if (has.integer(0) > 0)  // set-up times (OMPL bridge); absent in older databases
-      all.push_back({"query_setup", "SELECT * FROM query_setup ORDER BY run_id, idx"});
+      all.push_back({"query_setup", 2, "SELECT * FROM query_setup ORDER BY run_id, idx"});
   }
+  // Every table read (and checked) before the first file is written: a database with a bad
+  // value gets no export at all, not part of one.
+  std::vector<std::string> texts;
+  for (const auto& t : all) texts.push_back(table_csv(db.connection(), t.name, t.keys, t.sql));
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("export: cannot create '" + dir + "': " + ec.message());
   std::vector<std::string> written;
-  for (const auto& [name, sql] : all) {
-    write_file_atomically((std::filesystem::path(dir) / (name + ".csv")).string(),
-                          table_csv(db.connection(), sql));
-    written.push_back(name + ".csv");
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    write_file_atomically((std::filesystem::path(dir) / (all[i].name + ".csv")).string(), texts[i]);
+    written.push_back(all[i].name + ".csv");
   }
+  return written;
+}
+
+}  // namespace
+
+std::vector<std::string> export_csv(const std::string& db_path, const std::string& dir) {
+  std::vector<std::string> written;
+  read_existing(db_path, [&](ResultsDatabase& db) { written = export_tables(db, dir); });
   return written;
 }
 

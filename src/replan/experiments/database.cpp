@@ -3,6 +3,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -72,7 +73,16 @@ CREATE TABLE IF NOT EXISTS query_setup (
 
 void configure(Connection& c) {
   // WAL: a commit is durable against a killed process; readers never block the runner.
-  c.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+  // Retried: two processes switching one new file to WAL mode get SQLITE_BUSY at once.
+  c.exec_retrying("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+}
+
+// To write: a damaged file is refused before anything is written into it.
+std::unique_ptr<Connection> open_writable(const std::string& path) {
+  auto c = std::make_unique<Connection>(path, Connection::Mode::read_write_create);
+  c->check_integrity();
+  configure(*c);
+  return c;
 }
 
 std::string seed_text(std::uint64_t s) { return std::to_string(s); }
@@ -122,8 +132,8 @@ std::string machine_description() {
   return s.str();
 }
 
+// Inside a transaction (so that shards creating one file at the same moment make it once).
 void ResultsDatabase::create_schema() {
-  Transaction t(*db_);
   db_->exec(kSchema);
   auto count = db_->prepare("SELECT COUNT(*) FROM schema_version");
   count.step();
@@ -132,48 +142,84 @@ void ResultsDatabase::create_schema() {
   } else {
     auto v = db_->prepare("SELECT version FROM schema_version");
     v.step();
-    if (v.integer(0) != kSchemaVersion)
-      throw Error("results database '" + db_->path() + "': schema version " + std::to_string(v.integer(0)) +
-                  ", this replan writes " + std::to_string(kSchemaVersion));
+    if (count.integer(0) != 1 || v.column_type(0) != Statement::Type::integer ||
+        v.integer(0) != kSchemaVersion)
+      throw Error("results database '" + printable(db_->path()) + "': schema version " +
+                  (count.integer(0) == 1 ? printable(v.text(0), 40) : "unknown") + ", this replan writes " +
+                  std::to_string(kSchemaVersion));
   }
-  t.commit();
 }
 
 ResultsDatabase ResultsDatabase::create(const std::string& path) {
-  ResultsDatabase d(std::make_unique<Connection>(path, Connection::Mode::read_write_create));
-  configure(*d.db_);
+  ResultsDatabase d(open_writable(path));
+  Transaction t(*d.db_);
   d.create_schema();
+  t.commit();
+  d.db_->check_foreign_keys();
   return d;
 }
 
 ResultsDatabase ResultsDatabase::open_existing(const std::string& path, bool writable) {
-  if (::access(path.c_str(), F_OK) != 0) throw Error("results database '" + path + "': no such file");
-  ResultsDatabase d(std::make_unique<Connection>(
-      path, writable ? Connection::Mode::read_write_create : Connection::Mode::read_only));
-  if (writable) configure(*d.db_);
-  try {
-    auto s = d.db_->prepare("SELECT COUNT(*) FROM experiment");
-    s.step();
-    if (s.integer(0) != 1) throw Error("");
-  } catch (const Error&) {
-    throw Error("results database '" + path +
-                "': holds no experiment (not written by 'replan experiment run')");
+  if (::access(path.c_str(), F_OK) != 0)
+    throw Error("results database '" + printable(path) + "': no such file");
+  ResultsDatabase d(writable ? open_writable(path)
+                             : std::make_unique<Connection>(path, Connection::Mode::read_only));
+  if (!writable) d.db_->check_integrity();
+  bool holds = false;
+  {
+    auto t =
+        d.db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'experiment'");
+    t.step();
+    if (t.integer(0) == 1) {
+      auto s = d.db_->prepare("SELECT COUNT(*) FROM experiment");
+      s.step();
+      holds = s.integer(0) == 1;
+    }
   }
+  if (!holds)
+    throw Error("results database '" + printable(path) +
+                "': holds no experiment (not written by 'replan experiment run')");
+  d.db_->check_foreign_keys();
   return d;
 }
 
+void read_existing(const std::string& path, const std::function<void(ResultsDatabase&)>& read) {
+  for (int attempt = 0;; ++attempt) {
+    ResultsDatabase db = ResultsDatabase::open_existing(path);
+    // Read as immutable (no process had it open), but a runner opened it meanwhile: the file
+    // may have changed under the reader. Read it again, through its write-ahead log.
+    const bool immutable = db.connection().immutable();
+    const auto opened_meanwhile = [&] {
+      return immutable && attempt == 0 && ::access((path + "-wal").c_str(), F_OK) == 0;
+    };
+    try {
+      read(db);
+      if (!opened_meanwhile()) return;
+    } catch (const Error&) {
+      if (!opened_meanwhile()) throw;
+    }
+  }
+}
+
 ResultsDatabase ResultsDatabase::open_for(const std::string& path, const ExperimentConfig& config) {
-  ResultsDatabase d = create(path);
+  ResultsDatabase d(open_writable(path));
+  // One transaction: of shards starting at the same moment on a new file, one creates the
+  // schema and records the experiment, the others then find it.
+  Transaction t(*d.db_);
+  d.create_schema();
   const std::string stored = d.stored_hash();
   if (stored.empty()) {
     d.store_experiment(config);
   } else if (stored != config_hash(config)) {
     auto s = d.db_->prepare("SELECT name, file_path FROM experiment");
     s.step();
-    throw Error("results database '" + path + "': holds a different experiment ('" + s.text(0) + "' from '" +
-                s.text(1) + "', configuration " + stored + "; this one is " + config_hash(config) +
+    throw Error("results database '" + printable(path) + "': holds a different experiment ('" +
+                printable(s.text(0)) + "' from '" + printable(s.text(1)) + "', configuration " +
+                printable(stored) + "; this one is " + config_hash(config) +
                 "): use another --db, or the same experiment file");
   }
+  t.commit();
+  d.db_->check_foreign_keys();
   return d;
 }
 
@@ -187,8 +233,8 @@ std::string ResultsDatabase::stored_config_json() {
   return s.step() ? s.text(0) : std::string();
 }
 
+// Inside open_for's transaction.
 void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
-  Transaction t(*db_);
   db_->prepare("INSERT INTO experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?)")
       .bind(1, c.name)
       .bind(2, c.description)
@@ -229,7 +275,6 @@ void ResultsDatabase::store_experiment(const ExperimentConfig& c) {
   auto budget = db_->prepare("INSERT INTO budgets VALUES (?, ?)");
   for (std::size_t i = 0; i < c.budgets.size(); ++i)
     budget.bind(1, static_cast<std::int64_t>(i)).bind(2, c.budgets[i]).run();
-  t.commit();
 }
 
 std::int64_t ResultsDatabase::start_session(const SessionInfo& info) {
@@ -327,11 +372,10 @@ void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::in
 }
 
 std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int64_t& skipped) {
-  {
-    ResultsDatabase check = open_existing(other_path);
-    (void)check;
-  }
-  db_->prepare("ATTACH DATABASE ? AS src").bind(1, other_path).run();
+  // Checked (integrity, references) and opened to read as report opens it: read-only, and
+  // immutable when no process has it open, so that merging never writes beside a shard.
+  ResultsDatabase source = open_existing(other_path);
+  db_->prepare("ATTACH DATABASE ? AS src").bind(1, source.connection().uri()).run();
   struct Detach {
     Connection& c;
     ~Detach() {

@@ -9,6 +9,7 @@
 // worlds, budgets, runs, queries. Paths are BLOBs of little-endian doubles x0 y0 x1 y1 ...
 // Optimal costs (columns optimal_cost_lower/upper) are NULL unless an oracle filled them.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -43,10 +44,15 @@ class ResultsDatabase {
   // experiment; an existing one must hold the same experiment (same configuration hash),
   // else replan::Error explains which file it holds.
   static ResultsDatabase open_for(const std::string& path, const ExperimentConfig& config);
-  // Opens an existing database to read (report, export) or to merge into.
+  // Opens an existing database to read (report, export, status, a merge's source) or to
+  // merge into. Reading never writes: the file is opened read-only, and immutable when no
+  // process has it open (see sqlite.hpp), so a read-only copy can be read.
   static ResultsDatabase open_existing(const std::string& path, bool writable = false);
   // A new, empty database file (no experiment yet), e.g. the target of a merge.
   static ResultsDatabase create(const std::string& path);
+  // Every open checks the file first: a damaged one (PRAGMA quick_check) is a replan::Error
+  // "results database 'X': corrupt: ...", a row naming a missing row of another table (PRAGMA
+  // foreign_key_check) one naming the table, the row and the column.
 
   std::int64_t start_session(const SessionInfo& info);
   std::set<std::int64_t> finished_run_ids();
@@ -70,6 +76,10 @@ class ResultsDatabase {
   void store_experiment(const ExperimentConfig& config);
   std::unique_ptr<Connection> db_;
 };
+
+// Runs `read` on `path` opened by open_existing, again (once) when the file was read as
+// immutable and a process opened it for writing meanwhile.
+void read_existing(const std::string& path, const std::function<void(ResultsDatabase&)>& read);
 
 // Path polylines as flat [x0, y0, x1, y1, ...] and back.
 std::vector<double> flatten(const Path<2>& path);

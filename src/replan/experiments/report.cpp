@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <set>
@@ -19,6 +20,32 @@ namespace replan::experiments {
 namespace {
 
 constexpr const char* kInfMd = "∞";
+
+// User text (labels, names from experiment files) in a Markdown table cell: a '|' would end
+// the cell and a newline the row, and a backslash could escape the '|' that ends the cell.
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (ch == '|' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (ch == '\r' || ch == '\n') {
+      if (ch == '\r' && i + 1 < s.size() && s[i + 1] == '\n') ++i;
+      out += "<br>";
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+// User text on one Markdown line outside tables (headings, list items): newlines become spaces.
+std::string md_line(const std::string& s) {
+  std::string out = s;
+  for (char& ch : out)
+    if (ch == '\r' || ch == '\n') ch = ' ';
+  return out;
+}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -233,7 +260,7 @@ std::string latex_escape(const std::string& s) {
     if (ch == '^') {  // RRT^X -> RRT\textsuperscript{X}
       std::string sup;
       while (i + 1 < s.size() && std::isalnum(static_cast<unsigned char>(s[i + 1]))) sup += s[++i];
-      out += "\\textsuperscript{" + sup + "}";
+      out += sup.empty() ? "\\textasciicircum{}" : "\\textsuperscript{" + sup + "}";
     } else if (ch == '%' || ch == '&' || ch == '#' || ch == '_' || ch == '$' || ch == '{' || ch == '}') {
       out += '\\';
       out += ch;
@@ -241,12 +268,16 @@ std::string latex_escape(const std::string& s) {
       out += "\\textasciitilde{}";
     } else if (ch == '\\') {
       out += "\\textbackslash{}";
+    } else if (ch == '\n' || ch == '\r') {  // a blank line would end the table's paragraph
+      out += ' ';
     } else {
       out += ch;
     }
   }
   return out;
 }
+// User text in a LaTeX comment: on one line, so that it cannot end the comment.
+std::string latex_comment(const std::string& s) { return md_line(s); }
 std::string latex_value(const std::string& v) {
   if (v == kInfMd) return "$\\infty$";
   std::string out;
@@ -279,7 +310,12 @@ nlohmann::json points(const Path<2>& p) {
 // The PNG inline, the other formats as links.
 std::string figure_links(const std::string& title, const std::string& base,
                          const std::vector<std::string>& formats) {
-  std::string s = "![" + title + "](figures/" + base + ".png)\n";
+  std::string alt;  // the title as link text: on one line, brackets escaped
+  for (const char ch : md_line(title)) {
+    if (ch == '[' || ch == ']' || ch == '\\') alt += '\\';
+    alt += ch;
+  }
+  std::string s = "![" + alt + "](figures/" + base + ".png)\n";
   std::string others;
   for (const auto& f : formats)
     if (f != "png") {
@@ -300,7 +336,7 @@ std::string budget_text(double seconds) {
 std::string table_markdown(const Results& r, int budget) {
   std::ostringstream o;
   o << "| Environment | Metric |";
-  for (const auto& p : r.planners) o << " " << p.label << " |";
+  for (const auto& p : r.planners) o << " " << md_cell(p.label) << " |";
   o << "\n|---|---|";
   for (std::size_t i = 0; i < r.planners.size(); ++i) o << "---|";
   o << "\n";
@@ -310,7 +346,7 @@ std::string table_markdown(const Results& r, int budget) {
     const bool is_set = g.rows.size() == 3 && g.rows[0].metric == "Total Succ.";
     for (std::size_t ri = 0; ri < g.rows.size(); ++ri) {
       const Row& row = g.rows[ri];
-      o << "| " << (ri == 0 ? "**" + g.environment + "**" : "") << " | " << row.metric << " |";
+      o << "| " << (ri == 0 ? "**" + md_cell(g.environment) + "**" : "") << " | " << row.metric << " |";
       const auto best = best_of(row);
       std::vector<std::vector<bool>> rank_best;
       if (is_set && row.metric == "Med. Rank") rank_best = best_ranks(r, sets[set_index].second, budget);
@@ -339,10 +375,10 @@ std::string table_markdown(const Results& r, int budget) {
 std::string table_latex(const Results& r, int budget) {
   const std::size_t np = r.planners.size();
   std::ostringstream o;
-  o << "% Table I layout: experiment '" << r.name << "', planning budget "
+  o << "% Table I layout: experiment '" << latex_comment(r.name) << "', planning budget "
     << budget_text(r.budgets[static_cast<std::size_t>(budget)]) << ".\n"
     << "% Needs \\usepackage{booktabs} and \\usepackage{multirow}. Written by replan from "
-    << std::filesystem::path(r.db_path).filename().string() << ".\n"
+    << latex_comment(std::filesystem::path(r.db_path).filename().string()) << ".\n"
     << "\\begin{tabular}{ll" << std::string(np, 'c') << "}\n\\toprule\n"
     << "& & \\multicolumn{" << np << "}{c}{\\textbf{Planner}} \\\\\n"
     << "\\cmidrule(lr){3-" << np + 2 << "}\n\\textbf{Environment} & \\textbf{Metric}";
@@ -391,12 +427,13 @@ namespace {
 std::string timing_markdown(const Results& r, int budget) {
   std::ostringstream o;
   o << "| World | Metric |";
-  for (const auto& p : r.planners) o << " " << p.label << " |";
+  for (const auto& p : r.planners) o << " " << md_cell(p.label) << " |";
   o << "\n|---|---|";
   for (std::size_t i = 0; i < r.planners.size(); ++i) o << "---|";
   o << "\n";
   for (const int w : featured_worlds(r)) {
-    o << "| " << r.worlds[static_cast<std::size_t>(w)].label << " | query time p50 / overrun p99 / max |";
+    o << "| " << md_cell(r.worlds[static_cast<std::size_t>(w)].label)
+      << " | query time p50 / overrun p99 / max |";
     for (std::size_t p = 0; p < r.planners.size(); ++p) {
       const CellStats c = cell_stats(r, static_cast<int>(p), w, budget);
       o << " " << sig3(c.median_query_time * 1e6) << " us / " << sig3(c.p99_overrun * 1e6) << " / "
@@ -411,13 +448,13 @@ std::string timing_markdown(const Results& r, int budget) {
 std::string set_worlds_markdown(const Results& r, int budget) {
   std::ostringstream o;
   for (const auto& [name, ids] : world_sets(r)) {
-    o << "\n**" << name << "**: success, median path length, median queries per world\n\n| World |";
-    for (const auto& p : r.planners) o << " " << p.label << " |";
+    o << "\n**" << md_line(name) << "**: success, median path length, median queries per world\n\n| World |";
+    for (const auto& p : r.planners) o << " " << md_cell(p.label) << " |";
     o << "\n|---|";
     for (std::size_t i = 0; i < r.planners.size(); ++i) o << "---|";
     o << "\n";
     for (const int w : ids) {
-      o << "| " << r.worlds[static_cast<std::size_t>(w)].label << " |";
+      o << "| " << md_cell(r.worlds[static_cast<std::size_t>(w)].label) << " |";
       for (std::size_t p = 0; p < r.planners.size(); ++p) {
         const CellStats c = cell_stats(r, static_cast<int>(p), w, budget);
         o << " " << (c.runs ? percent(c.success_rate) : "–") << " · " << sig3(c.path_length.median) << " · "
@@ -455,9 +492,9 @@ nlohmann::json figure_data(const Results& r) {
   j["worlds"] = worlds;
 
   ResultsDatabase db = ResultsDatabase::open_existing(r.db_path);
-  auto global_path = db.connection().prepare("SELECT global_path FROM runs WHERE id = ?");
+  auto global_path = db.connection().prepare("SELECT id, global_path FROM runs WHERE id = ?");
   auto query_rows = db.connection().prepare(
-      "SELECT idx, start_x, start_y, first_sensed_query, planned_path, followed_path FROM queries "
+      "SELECT run_id, idx, start_x, start_y, first_sensed_query, planned_path, followed_path FROM queries "
       "WHERE run_id = ? ORDER BY idx");
   auto figures = nlohmann::json::array();
   const int path_runs = [&] {
@@ -514,7 +551,7 @@ nlohmann::json figure_data(const Results& r) {
           const StoredRun& run = r.runs[pos[k]];
           global_path.bind(1, run.id);
           Path<2> path;
-          if (global_path.step()) path = unflatten(global_path.blob(0));
+          if (global_path.step()) path = unflatten(CheckedRow(global_path, "runs").path(1));
           global_path.reset();
           panel["runs"].push_back({{"run", run.run_index}, {"success", run.success}, {"path", points(path)}});
         }
@@ -538,11 +575,17 @@ nlohmann::json figure_data(const Results& r) {
       };
       std::vector<Q> qs;
       query_rows.bind(1, run.id);
-      while (query_rows.step())
-        qs.push_back({{query_rows.real(1), query_rows.real(2)},
-                      static_cast<int>(query_rows.integer(3)),
-                      unflatten(query_rows.blob(4)),
-                      unflatten(query_rows.blob(5))});
+      while (query_rows.step()) {
+        // Checked: the snapshots index the run's queries by idx and first_sensed_query.
+        const CheckedRow row(query_rows, "queries", 2);
+        if (row.integer(1, 0, std::numeric_limits<int>::max()) != static_cast<std::int64_t>(qs.size()))
+          row.fail(1, "the run's queries are not numbered 0, 1, 2, ... (query " + std::to_string(qs.size()) +
+                          " is missing)");
+        qs.push_back({{row.finite(2), row.finite(3)},
+                      static_cast<int>(row.integer(4, 0, static_cast<std::int64_t>(qs.size()))),
+                      unflatten(row.path(5)),
+                      unflatten(row.path(6))});
+      }
       query_rows.reset();
       if (qs.empty()) continue;
       nlohmann::json sf{
@@ -663,10 +706,10 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
 
   step("tables of " + std::to_string(r.budgets.size()) + " budgets");
   std::ostringstream md;
-  md << "# Experiment report: " << r.name << "\n\n";
+  md << "# Experiment report: " << md_line(r.name) << "\n\n";
   if (!r.description.empty()) md << r.description << "\n\n";
   const auto done = static_cast<std::int64_t>(r.runs.size());
-  md << "- Results database: `" << r.db_path << "`; experiment file `" << r.file_path
+  md << "- Results database: `" << md_line(r.db_path) << "`; experiment file `" << md_line(r.file_path)
      << "`; configuration hash `" << r.config_hash << "`; master seed " << r.master_seed
      << " (run k of every planner, world and budget uses seed derive_seed(master, k): `replan run "
         "--seed "
@@ -684,9 +727,9 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
     max_jobs = std::max(max_jobs, s.jobs);
   }
   md << "- replan version:";
-  for (const auto& v : versions) md << " `" << v << "`";
+  for (const auto& v : versions) md << " `" << md_line(v) << "`";
   md << (versions.size() > 1 ? " (**several versions** wrote this database)" : "") << "\n- Machine:";
-  for (const auto& m : machines) md << " " << m << ";";
+  for (const auto& m : machines) md << " " << md_line(m) << ";";
   md << "\n- Sessions: " << r.sessions.size();
   if (max_jobs > 1)
     md << "; **some runs ran in parallel** (up to --jobs " << max_jobs
@@ -746,14 +789,14 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
 
   md << "## Configuration\n\nPlanners:\n\n| label | planner | parameters |\n|---|---|---|\n";
   for (const auto& p : r.planners) {
-    md << "| " << p.label << " | `" << p.name << "` (" << p.display_name << ") | ";
+    md << "| " << md_cell(p.label) << " | `" << md_cell(p.name) << "` (" << md_cell(p.display_name) << ") | ";
     for (std::size_t i = 0; i < p.params.size(); ++i)
-      md << (i ? ", " : "") << p.params[i].first << " = " << fmt("%g", p.params[i].second);
+      md << (i ? ", " : "") << md_cell(p.params[i].first) << " = " << fmt("%g", p.params[i].second);
     md << " |\n";
   }
   md << "\nWorlds: ";
   for (std::size_t w = 0; w < r.worlds.size(); ++w)
-    md << (w ? ", " : "") << r.worlds[w].label << " (" << r.worlds[w].runs << " runs)";
+    md << (w ? ", " : "") << md_line(r.worlds[w].label) << " (" << r.worlds[w].runs << " runs)";
   md << ". Budgets:";
   for (const double b : r.budgets) md << " " << budget_text(b);
   md << ".\n\nResolved configuration (every default filled in; worlds in the database as world "

@@ -9,72 +9,119 @@
 #include "replan/core/statistics.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/experiments/database.hpp"
+#include "replan/incremental/simulation.hpp"
+#include "replan/planners/problem.hpp"
 
 namespace replan::experiments {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
 
-std::optional<double> opt(const Statement& s, int col) {
-  if (s.is_null(col)) return std::nullopt;
-  return s.real(col);
+bool known_outcome(const std::string& o) {
+  for (const RunOutcome k :
+       {RunOutcome::reached_goal, RunOutcome::planning_failed, RunOutcome::query_cap, RunOutcome::collision})
+    if (o == to_string(k)) return true;
+  return false;
 }
-}  // namespace
+bool known_status(const std::string& s) {
+  for (const PlanStatus k :
+       {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap, PlanStatus::invalid_start,
+        PlanStatus::invalid_goal, PlanStatus::unreachable, PlanStatus::invalid_path})
+    if (s == to_string(k)) return true;
+  return false;
+}
 
-Results load_results(const std::string& db_path) {
-  ResultsDatabase db = ResultsDatabase::open_existing(db_path);
-  Connection& c = db.connection();
+// Every value is checked as it is read (ids in range, seeds numeric, outcomes known): a bad
+// one is a replan::Error naming the database, the table, the row and the column.
+Results read_results(Connection& c, const std::string& db_path) {
   Results r;
   r.db_path = db_path;
   {
     auto s = c.prepare(
-        "SELECT name, description, file_path, file_text, config_json, config_hash, "
+        "SELECT id, name, description, file_path, file_text, config_json, config_hash, "
         "master_seed, created_utc FROM experiment");
     s.step();
-    r.name = s.text(0);
-    r.description = s.text(1);
-    r.file_path = s.text(2);
-    r.file_text = s.text(3);
-    r.config_json = s.text(4);
-    r.config_hash = s.text(5);
-    r.master_seed = s.text(6);
-    r.created_utc = s.text(7);
+    const CheckedRow row(s, "experiment");
+    r.name = row.text(1);
+    r.description = row.text(2);
+    r.file_path = row.text(3);
+    r.file_text = row.text(4);
+    r.config_json = row.text(5);
+    r.config_hash = row.text(6);
+    r.master_seed = std::to_string(row.seed(7));
+    r.created_utc = row.text(8);
   }
+  // Planners, worlds and budgets are numbered 0, 1, ... (runs name them by these ids).
+  const auto expect_id = [](const CheckedRow& row, std::size_t position) {
+    if (row.integer(0, 0, std::numeric_limits<std::int64_t>::max()) != static_cast<std::int64_t>(position))
+      row.fail(0, "expected id " + std::to_string(position) + " (ids number the rows 0, 1, 2, ...)");
+  };
   {
     auto s = c.prepare("SELECT id, name, display_name, label FROM planners ORDER BY id");
-    while (s.step()) r.planners.push_back({s.text(1), s.text(2), s.text(3), {}});
+    while (s.step()) {
+      const CheckedRow row(s, "planners");
+      expect_id(row, r.planners.size());
+      r.planners.push_back({row.text(1), row.text(2), row.text(3), {}});
+    }
     auto p = c.prepare("SELECT planner_id, name, value FROM planner_params ORDER BY planner_id, name");
-    while (p.step())
-      r.planners.at(static_cast<std::size_t>(p.integer(0))).params.emplace_back(p.text(1), p.real(2));
+    while (p.step()) {
+      const CheckedRow row(p, "planner_params", 2);
+      const std::size_t i = static_cast<std::size_t>(row.index(0, r.planners.size()));
+      r.planners[i].params.emplace_back(row.text(1), row.number(2));
+    }
   }
   {
     auto s = c.prepare(
-        "SELECT label, source, world_seed, world_set, representative, runs, sensor_range, "
+        "SELECT id, label, source, world_seed, world_set, representative, runs, sensor_range, "
         "world_toml, optimal_cost_lower FROM worlds ORDER BY id");
     while (s.step()) {
+      const CheckedRow row(s, "worlds");
+      expect_id(row, r.worlds.size());
       StoredWorld w;
-      w.label = s.text(0);
-      w.source = s.text(1);
-      w.world_seed = std::stoull(s.text(2));
-      w.set = s.text(3);
-      w.representative = s.integer(4) != 0;
-      w.runs = static_cast<int>(s.integer(5));
-      w.sensor_range = s.real(6);
-      w.world = parse_world_toml(s.text(7), db_path + ": world '" + w.label + "'");
-      w.optimal_lower = opt(s, 8);
+      w.label = row.text(1);
+      w.source = row.text(2);
+      w.world_seed = row.seed(3);
+      w.set = row.text(4);
+      w.representative = row.boolean(5);
+      w.runs = static_cast<int>(row.integer(6, 0, kMaxInt));
+      w.sensor_range = row.nonnegative(7);
+      try {
+        w.world = parse_world_toml(row.text(8), "world_toml");
+      } catch (const Error& e) {
+        std::string why = e.what();
+        const std::string prefix = "world file 'world_toml': ";
+        if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+        row.fail(8, "not a valid world file: " + why);
+      }
+      w.optimal_lower = row.optional_number(9);
       r.worlds.push_back(std::move(w));
     }
   }
   {
-    auto s = c.prepare("SELECT seconds FROM budgets ORDER BY id");
-    while (s.step()) r.budgets.push_back(s.real(0));
+    auto s = c.prepare("SELECT id, seconds FROM budgets ORDER BY id");
+    while (s.step()) {
+      const CheckedRow row(s, "budgets");
+      expect_id(row, r.budgets.size());
+      const double b = row.finite(1);
+      if (!(b > 0.0)) row.fail(1, "a planning budget must be positive, found " + std::to_string(b));
+      r.budgets.push_back(b);
+    }
   }
+  for (const auto& [table, empty] :
+       {std::pair{"planners", r.planners.empty()}, std::pair{"worlds", r.worlds.empty()},
+        std::pair{"budgets", r.budgets.empty()}})
+    if (empty)
+      throw Error("results database '" + printable(db_path) + "': table '" + table +
+                  "' is empty (an experiment has at least one planner, world and budget)");
   {
     auto s = c.prepare(
-        "SELECT started_utc, replan_version, machine, jobs, shard, command FROM sessions ORDER BY id");
-    while (s.step())
-      r.sessions.push_back(
-          {s.text(0), s.text(1), s.text(2), s.text(4), s.text(5), static_cast<int>(s.integer(3))});
+        "SELECT id, started_utc, replan_version, machine, jobs, shard, command FROM sessions ORDER BY id");
+    while (s.step()) {
+      const CheckedRow row(s, "sessions");
+      r.sessions.push_back({row.text(1), row.text(2), row.text(3), row.text(5), row.text(6),
+                            static_cast<int>(row.integer(4, 1, kMaxInt))});
+    }
   }
   for (const auto& w : r.worlds) r.expected_runs += static_cast<std::int64_t>(w.runs);
   r.expected_runs *= static_cast<std::int64_t>(r.planners.size() * r.budgets.size());
@@ -85,21 +132,26 @@ Results load_results(const std::string& db_path) {
         "path_length, solution_time, queries, max_overrun, jobs, optimal_cost_lower "
         "FROM runs ORDER BY id");
     while (s.step()) {
+      const CheckedRow row(s, "runs");
       StoredRun x;
-      x.id = s.integer(0);
-      x.planner = static_cast<int>(s.integer(1));
-      x.world = static_cast<int>(s.integer(2));
-      x.budget = static_cast<int>(s.integer(3));
-      x.run_index = static_cast<int>(s.integer(4));
-      x.seed = std::stoull(s.text(5));
-      x.outcome = s.text(6);
-      x.success = s.integer(7) != 0;
-      x.path_length = s.real(8);
-      x.solution_time = s.real(9);
-      x.queries = static_cast<int>(s.integer(10));
-      x.max_overrun = s.real(11);
-      x.jobs = static_cast<int>(s.integer(12));
-      x.optimal_lower = opt(s, 13);
+      x.id =
+          row.integer(0, std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max());
+      x.planner = row.index(1, r.planners.size());
+      x.world = row.index(2, r.worlds.size());
+      x.budget = row.index(3, r.budgets.size());
+      x.run_index = static_cast<int>(row.integer(4, 0, r.worlds[static_cast<std::size_t>(x.world)].runs - 1));
+      x.seed = row.seed(5);
+      x.outcome = row.text(6);
+      if (!known_outcome(x.outcome))
+        row.fail(6, "unknown outcome '" + printable(x.outcome, 60) +
+                        "' (reached_goal, planning_failed, query_cap or collision)");
+      x.success = row.boolean(7);
+      x.path_length = row.nonnegative(8);
+      x.solution_time = row.finite(9);
+      x.queries = static_cast<int>(row.integer(10, 0, kMaxInt));
+      x.max_overrun = row.finite(11);
+      x.jobs = static_cast<int>(row.integer(12, 1, kMaxInt));
+      x.optimal_lower = row.optional_number(13);
       position[x.id] = r.runs.size();
       r.runs.push_back(x);
     }
@@ -108,17 +160,41 @@ Results load_results(const std::string& db_path) {
   r.query_overruns.resize(r.runs.size());
   r.query_subopt.resize(r.runs.size());
   {
-    auto s =
-        c.prepare("SELECT run_id, planning_time, overrun, planned_cost, optimal_cost_lower FROM queries");
+    auto s = c.prepare(
+        "SELECT run_id, idx, planning_time, overrun, planned_cost, optimal_cost_lower, status, "
+        "first_sensed_query FROM queries");
     while (s.step()) {
-      const std::size_t i = position.at(s.integer(0));
-      r.query_times[i].push_back(s.real(1));
-      r.query_overruns[i].push_back(s.real(2));
-      if (!s.is_null(3) && !s.is_null(4) && s.real(4) > 0.0 && std::isfinite(s.real(4)))
-        r.query_subopt[i].push_back(s.real(3) / s.real(4));
+      const CheckedRow row(s, "queries", 2);
+      const auto it = position.find(s.integer(0));
+      if (s.column_type(0) != Statement::Type::integer || it == position.end())
+        row.fail(0, "names no row of table 'runs'");
+      const std::size_t i = it->second;
+      const std::int64_t idx = row.integer(1, 0, r.runs[i].queries - 1);
+      row.integer(7, 0, idx);  // the sensed discs are those of queries first_sensed_query ... idx
+      if (!known_status(row.text(6))) row.fail(6, "unknown status '" + printable(s.text(6), 60) + "'");
+      r.query_times[i].push_back(row.finite(2));
+      r.query_overruns[i].push_back(row.finite(3));
+      const std::optional<double> cost = row.optional_number(4), optimum = row.optional_number(5);
+      if (cost && optimum && *optimum > 0.0 && std::isfinite(*optimum))
+        r.query_subopt[i].push_back(*cost / *optimum);
       ++r.total_queries;
     }
   }
+  // A run is stored with all its queries (one transaction): idx 0 ... queries - 1.
+  for (std::size_t i = 0; i < r.runs.size(); ++i)
+    if (r.query_times[i].size() != static_cast<std::size_t>(r.runs[i].queries))
+      throw Error("results database '" + printable(db_path) + "': table 'runs', row id " +
+                  std::to_string(r.runs[i].id) + ", column queries: " + std::to_string(r.runs[i].queries) +
+                  ", but table 'queries' holds " + std::to_string(r.query_times[i].size()) +
+                  " queries of this run");
+  return r;
+}
+
+}  // namespace
+
+Results load_results(const std::string& db_path) {
+  Results r;
+  read_existing(db_path, [&](ResultsDatabase& db) { r = read_results(db.connection(), db_path); });
   return r;
 }
 
