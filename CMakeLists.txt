@@ -49,10 +49,10 @@ target_compile_options(replan_warnings INTERFACE -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(replan_warnings INTERFACE -Wno-restrict)
 endif()
-# The SIMD code passes vectors wider than the target's registers by value, which gcc notes as
+# The SIMD code passes vectors wider than the target's registers by value, which gcc and clang note as
 # an ABI difference (-Wpsabi). None crosses an instruction-set boundary: it all lives in
 # per-instruction-set namespaces (robots/simd.hpp), so the note never applies.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(replan_warnings INTERFACE -Wno-psabi)
 endif()
 if(REPLAN_SANITIZE)
@@ -101,7 +101,7 @@ target_link_libraries(replan INTERFACE replan_experiments replan_benchmarks)
 set_property(GLOBAL APPEND PROPERTY REPLAN_LIBRARY_TARGETS replan)
 
 # What every user of the SIMD headers needs: the -Wpsabi note explained above, for their code too.
-target_compile_options(replan_collision INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+target_compile_options(replan_collision INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>)
 set(REPLAN_KERNEL_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/collision/arm_kernels.cpp)
 if(REPLAN_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   # The kernel source once per x86-64 level; its #pragma GCC target region raises the level.
