@@ -255,6 +255,88 @@ TEST(MotionRequest, BadFilesNameTheFieldAndTheProblem) {
   EXPECT_THROW(load_motion_request("/nonexistent/request.yaml", model), Error);
 }
 
+// Wrong node types where the request has a map, a list or a number (26 mutants of a fuzzing
+// campaign gave "internal error" or a message without the field), out-of-range values and
+// duplicate keys: each a replan::Error naming the file, the line, the field and the problem.
+TEST(MotionRequest, MutantsNameTheFileLineFieldAndProblem) {
+  const RobotModel model = load_robot(test::fr3_urdf(), test::fr3_srdf());
+  const std::string base = kRequest;  // line 1 is empty; start_state is on line 2
+  const std::string c1 = "{joint_name: fr3_joint1, position: 1.0}";
+  struct Case {
+    std::string yaml;
+    int line;
+    std::string field, problem;
+  };
+  const Case cases[] = {
+      {replaced(base, "start_state:\n  joint_state:\n", "start_state: 5\nstart_state_old:\n  joint_state:\n"),
+       2, "start_state", "expected a map with 'joint_state', got '5'"},
+      {replaced(base, "start_state:", "begin_state:"), 2, "start_state", "missing"},
+      {replaced(base, "  joint_state:\n", "  joint_state: [1]\n  joint_state_old:\n"), 3,
+       "start_state.joint_state", "expected a map with 'name' and 'position', got a list"},
+      {replaced(base, "fr3_joint7, fr3_finger_joint1]", "fr3_joint7, fr3_finger_joint1]]"), 4,
+       "start_state.joint_state.name", "not valid YAML"},
+      {replaced(base,
+                "name: [fr3_joint1, fr3_joint2, fr3_joint3, fr3_joint4, fr3_joint5, fr3_joint6, fr3_joint7, "
+                "fr3_finger_joint1]",
+                "name: fr3_joint1"),
+       4, "start_state.joint_state.name", "expected a list of joint names, got 'fr3_joint1'"},
+      {replaced(base, "[fr3_joint1,", "[[fr3_joint1],"), 4, "start_state.joint_state.name[0]",
+       "expected a joint name, got a list"},
+      {replaced(base, "position: [0, -0.785, 0, -2.356, 0, 1.571, 0.785, 0.04]", "position: {a: 1}"), 5,
+       "start_state.joint_state.position", "expected a list of numbers, got a map"},
+      {replaced(base, "0.785, 0.04]", "0.785, 1e300]"), 5, "start_state.joint_state.position[7]",
+       "must be at most 1000 in magnitude, got '1e300'"},
+      {replaced(base, "0.785, 0.04]", "0.785, .inf]"), 5, "start_state.joint_state.position[7]",
+       "must be finite"},
+      {replaced(base, "goal_constraints:\n", "goal_constraints: 5\ngoal_constraints_old:\n"), 6,
+       "goal_constraints", "expected a list with one joint-space goal, got '5'"},
+      {replaced(base, "goal_constraints:\n", "goal_constraints: [5]\ngoal_constraints_old:\n"), 6,
+       "goal_constraints[0]", "expected a map with 'joint_constraints', got '5'"},
+      {replaced(base, "goal_constraints:\n", "goal_constraints: []\ngoal_constraints_old:\n"), 6,
+       "goal_constraints", "expected one goal, got 0"},
+      {replaced(base, "  - joint_constraints:\n",
+                "  - joint_constraints: {a: 1}\n    joint_constraints_old:\n"),
+       7, "goal_constraints[0].joint_constraints", "expected a list of {joint_name, position}, got a map"},
+      {replaced(base, c1, "5"), 8, "goal_constraints[0].joint_constraints[0]",
+       "expected a map with 'joint_name' and 'position', got '5'"},
+      {replaced(base, c1, "{joint_name: [fr3_joint1], position: 1.0}"), 8,
+       "goal_constraints[0].joint_constraints[0].joint_name", "expected a joint name, got a list"},
+      {replaced(base, c1, "{joint_name: fr3_joint1, position: ~}"), 8,
+       "goal_constraints[0].joint_constraints[0].position", "expected a number, got null"},
+      {replaced(base, c1, "{joint_name: fr3_joint1, position: [1]}"), 8,
+       "goal_constraints[0].joint_constraints[0].position", "expected a number, got a list"},
+      {replaced(base, c1, "{joint_name: fr3_joint1}"), 8, "goal_constraints[0].joint_constraints[0].position",
+       "missing (expected a number)"},
+      {replaced(base, c1, "{joint_name: \"a\\x01b\", position: 1.0}"), 8,
+       "goal_constraints[0].joint_constraints", "unknown joint 'a\\x01b'"},
+      {replaced(base, c1, "{joint_name: fr3_joint1, position: 1.0, position: 2.0}"), 8,
+       "goal_constraints[0].joint_constraints[0].position", "duplicate key (first given on line 8)"},
+      {base + "start_state: {}\n", 15, "start_state", "duplicate key (first given on line 2)"},
+      {"", 1, "(top level)", "expected a map, got null"},
+      {"- 1\n", 1, "(top level)", "expected a map, got a list"},
+  };
+  for (const Case& c : cases) {
+    try {
+      (void)parse_motion_request(c.yaml, "bad.yaml", model);
+      ADD_FAILURE() << "no error: " << c.yaml;
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      if (c.problem == "not valid YAML") {
+        EXPECT_NE(m.find("request 'bad.yaml': line " + std::to_string(c.line) + ": not valid YAML"),
+                  std::string::npos)
+            << m;
+        continue;
+      }
+      EXPECT_NE(m.find("request 'bad.yaml': line " + std::to_string(c.line) + ": field '" + c.field + "': "),
+                std::string::npos)
+          << m;
+      EXPECT_NE(m.find(c.problem), std::string::npos) << m;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a replan::Error: " << e.what() << "\n" << c.yaml;
+    }
+  }
+}
+
 TEST(MotionRequest, ListsFamiliesAndNeedsEachScene) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("replan_mbm_" + std::to_string(::getpid()));

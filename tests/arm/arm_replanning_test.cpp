@@ -5,6 +5,7 @@
 // executor and its timed paths, the map's clearance levels, the joint-count dispatch.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "arm_reference.hpp"
@@ -183,6 +184,56 @@ TEST(ArmReplanning, ParametersAreCheckedAndSettableByName) {
   ArmScenario colliding = s;
   colliding.start[0] = 3.5;  // beyond the joint limit
   EXPECT_THROW(run_arm_replanning(m, colliding, ArmReplanningParams{}, 1), Error);
+}
+
+// Values that broke the loop's arithmetic (a duration of 1e300 s or a period of 1e-300 s
+// overflowed the cycle count, and the run "finished" after 0 cycles) are errors naming them,
+// for scenarios and parameters set in code as well as read from files.
+TEST(ArmReplanning, ValuesThatWouldBreakTheLoopAreErrors) {
+  const RobotModel m = builtin_fr3();
+  const ArmScenario s = vary_scenario(builtin_scenario("box-crossing"), 0);
+  auto error = [&](const ArmScenario& scenario, const ArmReplanningParams& p) -> std::string {
+    try {
+      (void)run_arm_replanning(m, scenario, p, 1);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  struct Case {
+    const char* name;
+    double ArmReplanningParams::*field;
+    double value;
+  };
+  using P = ArmReplanningParams;
+  const Case cases[] = {
+      {"control_period", &P::control_period, 1e-300},
+      {"control_period", &P::control_period, 2.0},
+      {"planning_budget", &P::planning_budget, 1e300},
+      {"audit_step", &P::audit_step, 1e-300},
+      {"planning_iterations", &P::planning_iterations, 1e300},
+      {"obstacle_speed_bound", &P::obstacle_speed_bound, 1e300},
+      {"shadow_depth", &P::shadow_depth, 1e300},
+      {"shadow_spacing", &P::shadow_spacing, 1e-300},
+      {"sensor_padding", &P::sensor_padding, 1e300},
+      {"sensor_padding", &P::sensor_padding, std::nan("")},
+      {"speed_padding_periods", &P::speed_padding_periods, 1e300},
+  };
+  for (const Case& c : cases) {
+    P p;
+    p.*c.field = c.value;
+    EXPECT_NE(error(s, p).find(c.name), std::string::npos)
+        << c.name << " = " << c.value << ": " << error(s, p);
+  }
+  ArmScenario forever = s;
+  forever.duration = 1e300;
+  EXPECT_NE(error(forever, P{}).find("duration must be in (0, 3600] s"), std::string::npos)
+      << error(forever, P{});
+  forever.duration = std::nan("");
+  EXPECT_NE(error(forever, P{}).find("duration"), std::string::npos);
+  ArmScenario fast = s;
+  fast.obstacles[0].waypoints.times = {0.0, 1e-300};
+  EXPECT_NE(error(fast, P{}).find("moves faster than 200 m/s"), std::string::npos) << error(fast, P{});
 }
 
 ArmCycle cycle(double t, bool holding, bool planned, bool new_motion, double plan, double capt, double filter,

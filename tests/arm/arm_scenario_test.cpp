@@ -180,6 +180,135 @@ TEST(ArmScenario, YamlErrorsNameTheFileAndTheField) {
   }
 }
 
+// The base of the mutants below (lines 1-17).
+const std::string kScenario = R"(name: s
+start: [0, 0, 0, -1.5, 0, 1.5, 0]
+goal: [0.5, 0, 0, -1.5, 0, 1.5, 0]
+duration: 5
+static:
+  - {name: table, centre: [0.7, 0, -0.03], half_extents: [0.42, 0.8, 0.03]}
+obstacles:
+  - name: crate
+    shape: box
+    half_extents: [0.1, 0.1, 0.1]
+    waypoints: [[0, 0.6, 0.4, 0.3], [2, 0.6, -0.4, 0.3]]
+  - name: ball
+    shape: sphere
+    radius: 0.08
+    swing: {pivot: [0.6, 0, 1.0], axis: [1, 0, 0], length: 0.6, amplitude: 0.4, period: 3}
+camera: {position: [1.7, 0.3, 1.3], target: [0.45, 0, 0.2], width: 64, height: 48}
+variation: {time_shift: 0.5, offset: 0.02}
+)";
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+// A list or map where text or a number belongs (39 mutants of a fuzzing campaign gave "bad
+// conversion", an internal error), values beyond the bounds (duration: 1e300 ran 0 control
+// cycles and exited 0) and duplicate keys: each a replan::Error naming the file, the line,
+// the field and the problem.
+TEST(ArmScenario, MutantsNameTheFileLineFieldAndProblem) {
+  const ScenarioSpec ok = parse_scenario_yaml(kScenario, "s.yaml");
+  ASSERT_EQ(ok.nominal.obstacles.size(), 2u);
+  EXPECT_EQ(ok.nominal.camera.width, 64);
+  const std::string crate =
+      "  - name: crate\n    shape: box\n    half_extents: [0.1, 0.1, 0.1]\n"
+      "    waypoints: [[0, 0.6, 0.4, 0.3], [2, 0.6, -0.4, 0.3]]\n";
+  const std::string way = "waypoints: [[0, 0.6, 0.4, 0.3], [2, 0.6, -0.4, 0.3]]";
+  const std::string swing =
+      "swing: {pivot: [0.6, 0, 1.0], axis: [1, 0, 0], length: 0.6, amplitude: 0.4, period: 3}";
+  const std::string cam =
+      "camera: {position: [1.7, 0.3, 1.3], target: [0.45, 0, 0.2], width: 64, height: 48}";
+  struct Case {
+    std::string yaml;
+    int line;
+    std::string field, problem;
+  };
+  const Case cases[] = {
+      {replaced(kScenario, "name: s", "name: [1, 2]"), 1, "name", "expected a name (text), got a list"},
+      {replaced(kScenario, "name: s", "name: {a: 1}"), 1, "name", "expected a name (text), got a map"},
+      {replaced(kScenario, "start: [0, 0, 0, -1.5, 0, 1.5, 0]", "start: 5"), 2, "start",
+       "expected a list of numbers, got '5'"},
+      {replaced(kScenario, "start: [0,", "start: [[0],"), 2, "start[0]", "expected a number, got a list"},
+      {replaced(kScenario, "start: [0, 0, 0, -1.5, 0, 1.5, 0]", "start: []"), 2, "start", "empty"},
+      {replaced(kScenario, "duration: 5", "duration: 1e300"), 4, "duration",
+       "must be positive and at most 3600 s, got '1e300'"},
+      {replaced(kScenario, "duration: 5", "duration: 0"), 4, "duration", "must be positive"},
+      {replaced(kScenario, "duration: 5", "duration: [1]"), 4, "duration", "expected a number, got a list"},
+      {kScenario + "duration: 6\n", 18, "duration", "duplicate key (first given on line 4)"},
+      {replaced(kScenario,
+                "static:\n  - {name: table, centre: [0.7, 0, -0.03], half_extents: [0.42, 0.8, 0.03]}",
+                "static: {a: 1}"),
+       5, "static", "expected a list of boxes, got a map"},
+      {replaced(kScenario, "  - {name: table, centre: [0.7, 0, -0.03], half_extents: [0.42, 0.8, 0.03]}",
+                "  - 5"),
+       6, "static[0]", "expected a map, got '5'"},
+      {replaced(kScenario, "centre: [0.7, 0, -0.03]", "centre: 5"), 6, "static[0].centre",
+       "expected a list of 3 numbers, got '5'"},
+      {replaced(kScenario, "half_extents: [0.42, 0.8, 0.03]", "half_extents: [0.42, 1000, 0.03]"), 6,
+       "static[0].half_extents[1]", "must be positive and at most 100 m"},
+      {replaced(kScenario, "{name: table,", "{name: table, shape: [box],"), 6, "static[0].shape",
+       "expected box, got a list"},
+      {replaced(kScenario, crate, "  - 5\n"), 8, "obstacles[0]", "expected a map, got '5'"},
+      {replaced(kScenario, "shape: box", "shape: [box]"), 9, "obstacles[0].shape",
+       "expected box, sphere or cylinder, got a list"},
+      {replaced(kScenario, "shape: box", "shape: box\n    shape: sphere"), 10, "obstacles[0].shape",
+       "duplicate key (first given on line 9)"},
+      {replaced(kScenario, "half_extents: [0.1, 0.1, 0.1]", "half_extents: {x: 1}"), 10,
+       "obstacles[0].half_extents", "got a map"},
+      {replaced(kScenario, way, "waypoints: 5"), 11, "obstacles[0].waypoints",
+       "expected a list of [t, x, y, z], got '5'"},
+      {replaced(kScenario, way, "waypoints: [5]"), 11, "obstacles[0].waypoints[0]",
+       "expected [t, x, y, z], got '5'"},
+      {replaced(kScenario, way, "waypoints: [[0, 1e300, 0.4, 0.3]]"), 11, "obstacles[0].waypoints[0][1]",
+       "must be at most 100 m in magnitude"},
+      {replaced(kScenario, way, "waypoints: [[1e300, 0.6, 0.4, 0.3]]"), 11, "obstacles[0].waypoints[0][0]",
+       "must be at most 3600 s in magnitude"},
+      {replaced(kScenario, way, "waypoints: [[0, 0.6, 0.4, 0.3], [0.001, 50, 0.4, 0.3]]"), 11,
+       "obstacles[0].waypoints[1]", "at most 100 m/s"},
+      {replaced(kScenario, "radius: 0.08", "radius: [1]"), 14, "obstacles[1].radius",
+       "expected a number, got a list"},
+      {replaced(kScenario, swing, "swing: 5"), 15, "obstacles[1].swing", "expected a map, got '5'"},
+      {replaced(kScenario, "period: 3}", "period: 1e-9}"), 15, "obstacles[1].swing.period",
+       "must be in [0.001, 3600] s"},
+      {replaced(kScenario, "amplitude: 0.4", "amplitude: 1e300"), 15, "obstacles[1].swing.amplitude",
+       "in magnitude"},
+      {replaced(kScenario, "amplitude: 0.4, period: 3}", "amplitude: 6, period: 0.001}"), 15,
+       "obstacles[1].swing", "at most 100 m/s"},
+      {replaced(kScenario, "axis: [1, 0, 0]", "axis: [0, 0, 0]"), 15, "obstacles[1].swing.axis",
+       "must not be zero"},
+      {replaced(kScenario, cam, "camera: 5"), 16, "camera", "expected a map, got '5'"},
+      {replaced(kScenario, "width: 64", "width: 1e300"), 16, "camera.width", "must be in [1, 8192]"},
+      {replaced(kScenario, "width: 64", "width: 2.5"), 16, "camera.width", "must be a whole number"},
+      {replaced(kScenario, "target: [0.45, 0, 0.2]", "target: [1.7, 0.3, 1.3]"), 16, "camera.target",
+       "must differ from its position"},
+      {replaced(kScenario, "{time_shift: 0.5, offset: 0.02}", "[1]"), 17, "variation",
+       "expected a map, got a list"},
+      {replaced(kScenario, "time_shift: 0.5", "time_shift: 1e300"), 17, "variation.time_shift",
+       "must be non-negative and at most 3600 s"},
+      {replaced(kScenario, "{time_shift: 0.5, offset: 0.02}", "{[a]: 0.5}"), 17, "variation",
+       "a key is a list, not text"},
+      {replaced(kScenario, "duration: 5", "speed: 3"), 4, "speed", "unknown field"},
+  };
+  for (const Case& c : cases) {
+    try {
+      (void)parse_scenario_yaml(c.yaml, "s.yaml");
+      ADD_FAILURE() << "no error: " << c.yaml;
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("scenario 's.yaml': line " + std::to_string(c.line) + ": field '" + c.field + "': "),
+                std::string::npos)
+          << m;
+      EXPECT_NE(m.find(c.problem), std::string::npos) << m;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a replan::Error: " << e.what() << "\n" << c.yaml;
+    }
+  }
+}
+
 // The audit against the reference: a ball swept through a resting arm is a contact exactly
 // while the reference clearance is negative, and the reported clearance matches the reference.
 TEST(ArmAudit, AgreesWithTheReferenceRobot) {

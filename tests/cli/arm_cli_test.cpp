@@ -122,6 +122,60 @@ TEST(ArmCli, ParamsListsTheReplanningAndThePlannerParameters) {
   EXPECT_NE(r.out.find("      max_iterations = 0  stop after"), std::string::npos) << r.out;
 }
 
+// Inputs a fuzzing campaign found reported as success: a scenario of duration 1e300 ran 0
+// control cycles and exited 0; an FR3 with an axis of 1e300 "solved" a problem through the
+// post; a 1000 m box was sampled into a cloud of gigabytes. Each is now a clean error (exit 2)
+// naming the file, the line and the field.
+TEST(ArmCli, OutOfScaleInputsAreErrorsNamingTheFileLineAndField) {
+  const auto dir = scratch_dir();
+  const auto scenario = dir / "forever.yaml";
+  std::ofstream(scenario) << "start: [0.9, 0.35, 0, -1.9, 0, 2.25, 0.785]\n"
+                             "goal: [-0.9, 0.35, 0, -1.9, 0, 2.25, 0.785]\n"
+                             "duration: 1e300\n";
+  const auto demo = run_cli_stderr("arm demo --scenario '" + scenario.string() + "'");
+  EXPECT_EQ(demo.status, 2) << demo.out;
+  EXPECT_NE(demo.out.find("scenario '" + scenario.string() +
+                          "': line 3: field 'duration': must be positive and at most 3600 s, got '1e300'"),
+            std::string::npos)
+      << demo.out;
+
+  std::ifstream in(std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), {});
+  const std::string axis = R"(<axis xyz="0 0 1"/>)";
+  ASSERT_NE(urdf.find(axis), std::string::npos);
+  urdf.replace(urdf.find(axis), axis.size(), R"(<axis xyz="1e300 1e300 1e300"/>)");
+  std::ofstream(dir / "huge.urdf") << urdf;
+  const std::string robot = "--robot '" + (dir / "huge.urdf").string() + "' --srdf '" +
+                            std::string(REPLAN_SOURCE_DIR) + "/robots/fr3/fr3.srdf'";
+  const auto bench = run_cli_stderr("bench mbm " + robot + " --problems '" + kData + "mbm_fr3' --quiet");
+  EXPECT_EQ(bench.status, 2) << bench.out;
+  EXPECT_NE(bench.out.find("urdf '" + (dir / "huge.urdf").string() +
+                           "': line 83: <axis>: attribute 'xyz': 1e300 "
+                           "is out of range"),
+            std::string::npos)
+      << bench.out;
+
+  std::filesystem::create_directories(dir / "big" / "post");
+  std::filesystem::copy_file(kData + "mbm_fr3/post/request0001.yaml",
+                             dir / "big" / "post" / "request0001.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ifstream sin(kData + "mbm_fr3/post/scene0001.yaml");
+  std::string scene((std::istreambuf_iterator<char>(sin)), {});
+  const std::string table = "dimensions: [0.6, 1.2, 0.04]";
+  ASSERT_NE(scene.find(table), std::string::npos);
+  scene.replace(scene.find(table), table.size(), "dimensions: [0.7, 0.7, 1000]");
+  std::ofstream(dir / "big" / "post" / "scene0001.yaml") << scene;
+  const auto cloud = run_cli_stderr("bench mbm --robot '" + std::string(REPLAN_SOURCE_DIR) +
+                                    "/robots/fr3/fr3.urdf' --srdf '" + std::string(REPLAN_SOURCE_DIR) +
+                                    "/robots/fr3/fr3.srdf' --problems '" + (dir / "big").string() +
+                                    "' --point-cloud --quiet");
+  EXPECT_EQ(cloud.status, 2) << cloud.out;
+  EXPECT_NE(cloud.out.find("scene0001.yaml': line 7: field 'world.collision_objects[0] (id 'table')"
+                           ".primitives[0].dimensions[2]': must be positive and at most 100 m, got '1000'"),
+            std::string::npos)
+      << cloud.out;
+}
+
 TEST(ArmCli, ExperimentPlannerParametersAreCheckedWhereWritten) {
   const auto dir = scratch_dir();
   std::ofstream(dir / "p.toml") << "scenarios = [\"box-crossing\"]\nseeds = { count = 1 }\n[[planners]]\n"

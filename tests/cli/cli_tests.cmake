@@ -111,10 +111,10 @@ add_test(NAME cli.bench_mbm_fr3
                  "-DREGEX=[|] all [|] 2 [|] 2 [|]"
                  -DFILE=${mbm_json} "-DFILE_REGEX=\"median_cost_simplified\":" -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_run.cmake)
 replan_cli_error(mbm_bad_request
-                 "^replan: error: request '[^']*mbm_bad_request/post/request0001\\.yaml': field 'goal_constraints\\[0\\]\\.joint_constraints\\[3\\]\\.position': 'bent' is not a number$"
+                 "^replan: error: request '[^']*mbm_bad_request/post/request0001\\.yaml': line 11: field 'goal_constraints\\[0\\]\\.joint_constraints\\[3\\]\\.position': 'bent' is not a number$"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_request --quiet)
 replan_cli_error(mbm_bad_scene
-                 "^replan: error: scene '[^']*mbm_bad_scene/post/scene0001\\.yaml': field 'world\\.collision_objects\\[1\\] \\(id 'post'\\)\\.primitives\\[0\\]\\.type': unsupported primitive type 'cone'"
+                 "^replan: error: scene '[^']*mbm_bad_scene/post/scene0001\\.yaml': line 13: field 'world\\.collision_objects\\[1\\] \\(id 'post'\\)\\.primitives\\[0\\]\\.type': unsupported primitive type 'cone'"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_scene --quiet)
 replan_cli_error(mbm_unknown_planner "^replan: error: unknown arm planner 'prm'"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_fr3 --planner prm)
@@ -125,7 +125,7 @@ replan_cli_error(mbm_missing_problems "^replan: error: problems '[^']*no_such_di
 replan_cli_error(arm_unknown_scenario "^replan: error: unknown arm scenario 'nope' \\(built-in: box-crossing"
                  arm demo --scenario nope)
 replan_cli_error(arm_bad_scenario_field
-                 "^replan: error: scenario '[^']*arm_bad_scenario\\.yaml': field 'obstacles\\[0\\]\\.radius': must be positive"
+                 "^replan: error: scenario '[^']*arm_bad_scenario\\.yaml': line 7: field 'obstacles\\[0\\]\\.radius': must be positive"
                  arm demo --scenario ${REPLAN_TEST_DATA}/arm_bad_scenario.yaml)
 replan_cli_error(arm_unknown_replanning_param "^replan: error: --set: unknown replanning parameter 'period'"
                  arm demo --set period=0.01)

@@ -362,5 +362,37 @@ TEST(CloudScene, EmptySceneAndBadInput) {
   EXPECT_LT(c.padding, 1e-5);
 }
 
+// A 0.7 x 0.7 x 1000 m box took more than 3 GB: the estimate from the area (and, with the
+// fill, the volume) refuses it before anything is sampled, naming the primitive.
+TEST(CloudScene, HugePrimitivesAreRefusedBeforeSampling) {
+  EXPECT_LE(kMaxCloudPoints, 5e6) << "5e6 points of 24 bytes, a few copies, stay under 1 GB";
+  Scene s;
+  s.spheres.push_back({{{0, 0, 1}}, 0.1});
+  s.boxes.push_back({{{0.55, 0, 0}}, Mat3{}, {{0.35, 0.35, 500}}});
+  const CloudSceneParams params[] = {{.spacing = 0.02},
+                                     {.spacing = 0.025},
+                                     {.spacing = 0.05, .fill_radius = 0.02},
+                                     {.points_per_object = 1e7}};
+  for (const CloudSceneParams& p : params) {
+    try {
+      (void)make_cloud_scene(s, p);
+      ADD_FAILURE() << "accepted spacing " << p.spacing;
+    } catch (const Error& err) {
+      const std::string m = err.what();
+      EXPECT_NE(m.find("cloud scene: these parameters give about "), std::string::npos) << m;
+      // (With points per object, every primitive gets as many.)
+      if (p.points_per_object == 0) {
+        EXPECT_NE(m.find("(box 0 alone about "), std::string::npos) << m;
+      }
+      EXPECT_NE(m.find("more than 5e+06"), std::string::npos) << m;
+    }
+  }
+  // A tenth of the box (100 m) samples, with fewer points than the bound.
+  s.boxes[0].half_extents[2] = 50;
+  const CloudScene c = make_cloud_scene(s, {.spacing = 0.05});
+  EXPECT_GT(c.raw_points, 100000u);
+  EXPECT_LT(static_cast<double>(c.raw_points), kMaxCloudPoints);
+}
+
 }  // namespace
 }  // namespace replan

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "arm_reference.hpp"
 #include "replan/collision/scene_yaml.hpp"
@@ -23,6 +25,37 @@ std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "(no error)";
+}
+
+// The message of the replan::Error that f throws; a test failure when it throws nothing or
+// anything else (a YAML or standard exception is an internal error in the CLI).
+std::string only_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a replan::Error: " << e.what();
+    return "(other exception)";
+  } catch (...) {
+    ADD_FAILURE() << "not a std::exception";
+    return "(other exception)";
+  }
+  ADD_FAILURE() << "no error";
+  return "(no error)";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+std::string fr3_text() {
+  std::ifstream in(test::fr3_urdf());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // A two-joint chain with spheres; pieces can be replaced to break it.
@@ -165,6 +198,90 @@ TEST(ArmModel, BadUrdfErrorsNameFileElementAndProblem) {
               AllOf(HasSubstr("/nonexistent/robot.urdf"), HasSubstr("cannot read")));
 }
 
+// Numbers beyond kMaxRobotValue (1e3) make float sphere tests meaningless: with an origin or
+// an axis of 1e300 every configuration of the FR3 came out collision-free. Each is an error
+// naming the file, the line, the element and the attribute.
+TEST(ArmModel, NumbersOutOfScaleAreErrors) {
+  const std::string fr3 = fr3_text();
+  struct Case {
+    std::string from, to, fragment;
+  };
+  const Case cases[] = {
+      {R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="1e300 1e300 1e300"/>)",
+       "attribute 'xyz': 1e300 is out of range"},
+      {R"(<origin xyz="0 0 0.333" rpy="0 0 0"/>)", R"(<origin xyz="1e300 0 0.333" rpy="0 0 0"/>)",
+       "<origin>: attribute 'xyz': 1e300 is out of range"},
+      {R"(<origin xyz="0 0 0.333" rpy="0 0 0"/>)", R"(<origin xyz="0 0 0.333" rpy="0 2e3 0"/>)",
+       "attribute 'rpy': 2e3 is out of range"},
+      {R"(<sphere radius="0.095"/>)", R"(<sphere radius="1001"/>)",
+       "attribute 'radius': 1001 is out of range"},
+      {R"(<origin xyz="-0.01 0 0.06"/>)", R"(<origin xyz="-0.01 0 -1e4"/>)",
+       "attribute 'xyz': -1e4 is out of range"},
+      {R"(lower="-2.7437")", R"(lower="-1e300")", "attribute 'lower': -1e300 is out of range"},
+      {R"(upper="2.7437")", R"(upper="inf")", "attribute 'upper': bad number in 'inf'"},
+      {R"(velocity="2.62")", R"(velocity="1e9")", "attribute 'velocity': 1e9 is out of range"},
+      {R"(velocity="2.62")", R"(velocity="-1")", "velocity must not be negative"},
+      {R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 0 1e-10"/>)", "<axis> is zero"},
+      {R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 0 nan"/>)", "bad number in '0 0 nan'"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = only_error([&] { parse_urdf(replaced(fr3, c.from, c.to), "x.urdf"); });
+    EXPECT_THAT(e, AllOf(HasSubstr("urdf 'x.urdf': line "), HasSubstr(c.fragment))) << c.to;
+  }
+  // The line is the element's.
+  EXPECT_THAT(only_error([&] {
+                parse_urdf(replaced(fr3, R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="1e300 1e300 1e300"/>)"),
+                           "x.urdf");
+              }),
+              HasSubstr("urdf 'x.urdf': line 83: <axis>"));
+  // At the bound itself the model loads.
+  EXPECT_NO_THROW(parse_urdf(
+      replaced(fr3, R"(<origin xyz="0 0 0.333" rpy="0 0 0"/>)", R"(<origin xyz="0 0 0.333" rpy="0 0 1e3"/>)"),
+      "x.urdf"));
+}
+
+// A cycle of links beside the tree used to be accepted and its spheres dropped in silence.
+TEST(ArmModel, CyclesAndUnreachedLinksAreErrors) {
+  const std::string ghosts =
+      R"(<link name="ghost_a"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
+  <link name="ghost_b"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
+  <joint name="ga" type="fixed"><parent link="ghost_a"/><child link="ghost_b"/></joint>
+  <joint name="gb" type="fixed"><parent link="ghost_b"/><child link="ghost_a"/></joint>
+</robot>)";
+  const std::string fr3 = fr3_text();
+  EXPECT_THAT(only_error([&] { parse_urdf(replaced(fr3, "</robot>", ghosts), "c.urdf"); }),
+              AllOf(HasSubstr("urdf 'c.urdf': line "),
+                    HasSubstr("link 'ghost_a' is not connected to the root link 'fr3_link0'"),
+                    HasSubstr("links 'ghost_a', 'ghost_b' form a cycle")));
+  // A link hanging from the cycle is named too; a joint from a link to itself is a cycle.
+  EXPECT_THAT(only_error([] {
+                parse_urdf(urdf(R"(<joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/>
+                   <limit lower="0" upper="1"/></joint>)",
+                                R"(<sphere radius="0.05"/>)",
+                                R"(<link name="loop"/><link name="leaf"/>
+                   <joint name="self" type="fixed"><parent link="loop"/><child link="loop"/></joint>
+                   <joint name="hang" type="fixed"><parent link="loop"/><child link="leaf"/></joint>)"),
+                           "a.urdf");
+              }),
+              AllOf(HasSubstr("link 'loop' is not connected"), HasSubstr("links 'loop' form a cycle")));
+  // Every sphere of the FR3 is used.
+  const RobotModel m = parse_urdf(fr3, "fr3.urdf");
+  std::size_t spheres = 0;
+  for (std::size_t at = 0; (at = fr3.find("<sphere ", at)) != std::string::npos; ++at) ++spheres;
+  EXPECT_EQ(m.spheres.size(), spheres);
+  EXPECT_EQ(m.links.size(), 13u);
+}
+
+TEST(ArmModel, TooManySpheresIsAnError) {
+  std::string spheres;
+  for (int i = 0; i <= kMaxRobotSpheres; ++i)
+    spheres += R"(<collision><geometry><sphere radius="0.01"/></geometry></collision>)";
+  const std::string xml = R"(<robot name="x"><link name="a">)" + spheres + R"(</link><link name="b"/>
+    <joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1"/></joint></robot>)";
+  EXPECT_THAT(only_error([&] { parse_urdf(xml, "many.urdf"); }),
+              AllOf(HasSubstr("urdf 'many.urdf': line 1"), HasSubstr("more than 4096 collision spheres")));
+}
+
 TEST(ArmModel, BadSrdfErrors) {
   RobotModel m = parse_urdf(urdf(), "toy.urdf");
   EXPECT_THAT(error_of([&] {
@@ -247,9 +364,11 @@ TEST(ArmScene, BadSceneErrors) {
   EXPECT_THAT(err("world: {collision_objects: [{id: a, primitives: [{type: box, dimensions: [1, 1]}], "
                   "primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]}]}"),
               AllOf(HasSubstr("dimensions"), HasSubstr("expected 3 numbers, got 2")));
-  EXPECT_THAT(err("world: {collision_objects: [{id: a, primitives: [{type: box, dimensions: [1, x, 1]}], "
-                  "primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]}]}"),
-              HasSubstr("element 1 is not a number"));
+  EXPECT_THAT(
+      err("world: {collision_objects: [{id: a, primitives: [{type: box, dimensions: [1, x, 1]}], "
+          "primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]}]}"),
+      AllOf(HasSubstr("line 1: field 'world.collision_objects[0] (id 'a').primitives[0].dimensions[1]'"),
+            HasSubstr("'x' is not a number")));
   EXPECT_THAT(err("world: {collision_objects: [{id: a, primitives: [{type: box, dimensions: [1, 1, 1]}]}]}"),
               AllOf(HasSubstr("primitive_poses"), HasSubstr("one pose per primitive")));
   EXPECT_THAT(err("world: {collision_objects: [{id: a, primitives: [{type: sphere, dimensions: [-1]}], "
@@ -260,6 +379,109 @@ TEST(ArmScene, BadSceneErrors) {
               HasSubstr("zero quaternion"));
   EXPECT_THAT(err("world: [unclosed"), HasSubstr("not valid YAML"));
   EXPECT_THAT(error_of([] { load_moveit_scene("/nonexistent/s.yaml"); }), HasSubstr("cannot read"));
+}
+
+// The base scene of the mutants below: one box (lines 1-9).
+const std::string kScene = R"(world:
+  collision_objects:
+    - id: table
+      primitives:
+        - type: box
+          dimensions: [0.6, 1.2, 0.04]
+      primitive_poses:
+        - position: [0.55, 0.0, -0.02]
+          orientation: [0, 0, 0, 1]
+)";
+
+// Wrong node types, out-of-range numbers and duplicate keys: each a replan::Error naming the
+// file, the line, the field and the problem (not an internal error from yaml-cpp).
+TEST(ArmScene, MutantsNameTheFileLineFieldAndProblem) {
+  ASSERT_EQ(parse_moveit_scene(kScene, "s.yaml").boxes.size(), 1u);
+  const std::string obj = "world.collision_objects[0] (id 'table')";
+  const std::string block =
+      "      primitive_poses:\n        - position: [0.55, 0.0, -0.02]\n"
+      "          orientation: [0, 0, 0, 1]\n";
+  struct Case {
+    std::string yaml;
+    int line;
+    std::string field, problem;
+  };
+  const Case cases[] = {
+      {replaced(kScene, "world:\n", "world: 5\nother:\n"), 1, "world", "expected a map, got '5'"},
+      {replaced(kScene, "  collision_objects:\n", "  collision_objects: 5\n  other:\n"), 2,
+       "world.collision_objects", "expected a list, got '5'"},
+      {replaced(kScene, "    - id: table\n", "    - 7\n    - id: table\n"), 3, "world.collision_objects[0]",
+       "expected a map, got '7'"},
+      {replaced(kScene, "id: table", "id: [a, b]"), 3, "world.collision_objects[0].id", "got a list"},
+      {replaced(kScene, "primitives:\n        - type: box\n          dimensions: [0.6, 1.2, 0.04]",
+                "primitives: 5"),
+       4, obj + ".primitives", "expected a list, got '5'"},
+      {replaced(kScene, "- type: box", "- type: {a: 1}"), 5, obj + ".primitives[0].type", "got a map"},
+      {replaced(kScene, "dimensions: [0.6, 1.2, 0.04]", "dimensions: 0.6"), 6,
+       obj + ".primitives[0].dimensions", "expected a list of 3 numbers, got '0.6'"},
+      {replaced(kScene, "dimensions: [0.6, 1.2, 0.04]", "dimensions: [0.6, [1], 0.04]"), 6,
+       obj + ".primitives[0].dimensions[1]", "expected a number, got a list"},
+      {replaced(kScene, "dimensions: [0.6, 1.2, 0.04]", "dimensions: [0.7, 0.7, 1000]"), 6,
+       obj + ".primitives[0].dimensions[2]", "must be positive and at most 100 m, got '1000'"},
+      {replaced(kScene, "dimensions: [0.6, 1.2, 0.04]", "dimensions: [0.6, .nan, 0.04]"), 6,
+       obj + ".primitives[0].dimensions[1]", "must be finite"},
+      {replaced(kScene, "dimensions: [0.6, 1.2, 0.04]", "dimensions: [0.6, 0, 0.04]"), 6,
+       obj + ".primitives[0].dimensions[1]", "must be positive"},
+      {replaced(kScene, "position: [0.55, 0.0, -0.02]", "position: [1e300, 0.0, -0.02]"), 8,
+       obj + ".primitive_poses[0].position[0]", "must be at most 100 m in magnitude, got '1e300'"},
+      {replaced(kScene, "orientation: [0, 0, 0, 1]", "orientation: [0, 0, 0, 0]"), 9,
+       obj + ".primitive_poses[0].orientation", "zero quaternion"},
+      {replaced(kScene, "orientation: [0, 0, 0, 1]", "orientation: ~"), 9,
+       obj + ".primitive_poses[0].orientation", "expected a list of 4 numbers, got null"},
+      {replaced(kScene, "orientation: [0, 0, 0, 1]", "orientation: [0, 0, 0, 1e400]"), 9,
+       obj + ".primitive_poses[0].orientation[3]", "'1e400' is not a number"},
+      {replaced(kScene, block, "      primitive_poses: {}\n"), 7, obj + ".primitive_poses",
+       "expected a list of one pose per primitive (1), got a map"},
+      {replaced(kScene, block, "      primitive_poses: [5]\n"), 7, obj + ".primitive_poses[0]",
+       "expected a map with 'position' and 'orientation', got '5'"},
+      {replaced(kScene, block, ""), 3, obj + ".primitive_poses", "missing"},
+      {replaced(kScene, "    - id: table\n", "    - id: table\n      meshes: [{}]\n"), 4, obj + ".meshes",
+       "mesh objects are not supported"},
+      // Duplicate keys: the second one's line, wherever it is (also in parts that are ignored).
+      {replaced(kScene, "          dimensions: [0.6, 1.2, 0.04]\n",
+                "          dimensions: [0.6, 1.2, 0.04]\n          dimensions: [1, 1, 1]\n"),
+       7, "world.collision_objects[0].primitives[0].dimensions", "duplicate key (first given on line 6)"},
+      {kScene + "world: {}\n", 10, "world", "duplicate key (first given on line 1)"},
+      {"robot_state:\n  joint_state: {name: [a],\n    name: [b]}\n" + kScene, 3,
+       "robot_state.joint_state.name", "duplicate key (first given on line 2)"},
+      {"- a\n", 1, "(top level)", "expected a map, got a list"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = only_error([&] { parse_moveit_scene(c.yaml, "s.yaml"); });
+    EXPECT_THAT(
+        e, AllOf(HasSubstr("scene 's.yaml': line " + std::to_string(c.line) + ": field '" + c.field + "': "),
+                 HasSubstr(c.problem)))
+        << c.yaml;
+  }
+  EXPECT_THAT(only_error([&] { parse_moveit_scene(replaced(kScene, "0.04]", "0.04"), "s.yaml"); }),
+              AllOf(HasSubstr("scene 's.yaml': line "), HasSubstr("not valid YAML")));
+  // User text in a message stays on one line.
+  EXPECT_THAT(
+      only_error([&] { parse_moveit_scene(replaced(kScene, "type: box", "type: \"a\\nb\""), "s.yaml"); }),
+      HasSubstr("unsupported primitive type 'a\\nb'"));
+}
+
+// Quaternions are normalised, also when their squares would overflow; sizes up to the bound load.
+TEST(ArmScene, QuaternionsAreNormalisedAndTheBoundIsInclusive) {
+  const Scene s = parse_moveit_scene(
+      replaced(replaced(kScene, "orientation: [0, 0, 0, 1]", "orientation: [0, 0, 1e200, 1e200]"),
+               "dimensions: [0.6, 1.2, 0.04]", "dimensions: [100, 1.2, 0.04]"),
+      "s.yaml");
+  ASSERT_EQ(s.boxes.size(), 1u);
+  // 90 degrees about z: x goes to y.
+  EXPECT_NEAR(s.boxes[0].rotation(1, 0), 1.0, 1e-12);
+  EXPECT_NEAR(s.boxes[0].rotation(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR(s.boxes[0].rotation(2, 2), 1.0, 1e-12);
+  EXPECT_EQ(s.boxes[0].half_extents[0], 50.0);
+  const Scene t = parse_moveit_scene(
+      replaced(kScene, "orientation: [0, 0, 0, 1]", "orientation: [0, 0, 0, 2]"), "s.yaml");
+  EXPECT_NEAR(t.boxes[0].rotation(0, 0), 1.0, 1e-15);
+  EXPECT_NEAR(t.boxes[0].rotation(1, 1), 1.0, 1e-15);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "replan/arm/replanning_cloud_filter.hpp"
 #include "replan/arm/replanning_executor.hpp"
@@ -9,6 +10,7 @@
 #include "replan/arm/replanning_map.hpp"
 #include "replan/arm/replanning_planner.hpp"
 #include "replan/arm/replanning_sensor.hpp"
+#include "replan/collision/scene_yaml.hpp"
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
 
@@ -47,28 +49,53 @@ double default_sensor_padding(const DepthCameraParams& camera, const ArmReplanni
 namespace {
 
 void check_params(const ArmReplanningParams& p) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw Error(std::string("arm replanning: parameter '") + name + "' must be positive and finite");
+  // Every parameter finite and in a range that keeps the loop's arithmetic sane (cycle counts,
+  // shadow points per ray, audit samples); the ranges are far beyond any useful setting.
+  auto in = [](double v, double lo, double hi, bool lo_open, const char* name, const char* unit) {
+    if ((lo_open ? v > lo : v >= lo) && v <= hi) return;
+    std::ostringstream s;
+    s << "arm replanning: parameter '" << name << "' must be in " << (lo_open ? "(" : "[") << lo << ", " << hi
+      << "]" << unit << " (got " << v << ")";
+    throw Error(s.str());
   };
-  auto non_negative = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v))
-      throw Error(std::string("arm replanning: parameter '") + name + "' must be non-negative and finite");
-  };
-  positive(p.control_period, "control_period");
-  positive(p.planning_budget, "planning_budget");
-  positive(p.audit_step, "audit_step");
-  non_negative(p.planning_iterations, "planning_iterations");
-  non_negative(p.obstacle_speed_bound, "obstacle_speed_bound");
-  non_negative(p.cloud_spacing, "cloud_spacing");
-  non_negative(p.self_filter_margin, "self_filter_margin");
-  non_negative(p.static_filter_margin, "static_filter_margin");
-  non_negative(p.shadow_depth, "shadow_depth");
-  if (p.shadow_depth > 0.0) positive(p.shadow_spacing, "shadow_spacing");
-  non_negative(p.speed_padding_periods, "speed_padding_periods");
-  if (!(p.evade_samples >= 1.0 && p.evade_samples <= 100000.0))
-    throw Error("arm replanning: parameter 'evade_samples' must be in [1, 100000]");
-  if (p.control_period > 1.0) throw Error("arm replanning: parameter 'control_period' must be at most 1 s");
+  in(p.control_period, 1e-3, 1.0, false, "control_period", " s");
+  in(p.planning_budget, 0.0, kMaxScenarioSeconds, true, "planning_budget", " s");
+  in(p.audit_step, 1e-5, 1.0, false, "audit_step", " m");
+  in(p.planning_iterations, 0.0, 1e9, false, "planning_iterations", "");
+  in(p.obstacle_speed_bound, 0.0, 10 * kMaxObstacleSpeed, false, "obstacle_speed_bound", " m/s");
+  in(p.cloud_spacing, 0.0, kMaxSceneLength, false, "cloud_spacing", " m");
+  in(p.self_filter_margin, 0.0, kMaxSceneLength, false, "self_filter_margin", " m");
+  in(p.static_filter_margin, 0.0, kMaxSceneLength, false, "static_filter_margin", " m");
+  in(p.shadow_depth, 0.0, kMaxSceneLength, false, "shadow_depth", " m");
+  if (p.shadow_depth > 0.0) {
+    in(p.shadow_spacing, 0.0, kMaxSceneLength, true, "shadow_spacing", " m");
+    if (!(p.shadow_depth / p.shadow_spacing <= 1000.0))
+      throw Error(
+          "arm replanning: parameters 'shadow_depth' / 'shadow_spacing' must be at most 1000 (shadow "
+          "points per ray)");
+  }
+  if (p.sensor_padding >= 0.0 || !std::isfinite(p.sensor_padding))
+    in(p.sensor_padding, 0.0, kMaxSceneLength, false, "sensor_padding", " m (< 0: derived from the camera)");
+  in(p.speed_padding_periods, 0.0, 1000.0, false, "speed_padding_periods", "");
+  in(p.evade_samples, 1.0, 100000.0, false, "evade_samples", "");
+}
+
+// A scenario built in code (or varied) as a file would be bounded: a duration the loop can
+// count in cycles, obstacles that move at a bounded speed (the audit samples by it).
+void check_scenario(const ArmScenario& s) {
+  const std::string where = "scenario '" + printable(s.name) + "'";
+  if (!(s.duration > 0.0 && s.duration <= kMaxScenarioSeconds))
+    throw Error(where + ": duration must be in (0, " + std::to_string(static_cast<int>(kMaxScenarioSeconds)) +
+                "] s");
+  for (const MovingObstacle& o : s.obstacles) {
+    // A variation scales a file's speeds by less than 2.
+    if (!(o.max_speed() <= 2 * kMaxObstacleSpeed))
+      throw Error(where + ": obstacle '" + printable(o.name) + "' moves faster than " +
+                  std::to_string(static_cast<int>(2 * kMaxObstacleSpeed)) + " m/s");
+    if (o.swings && !(o.swing.period >= kMinSwingPeriod / 2))
+      throw Error(where + ": obstacle '" + printable(o.name) + "' swings with a period below " +
+                  std::to_string(kMinSwingPeriod / 2) + " s");
+  }
 }
 
 }  // namespace
@@ -285,6 +312,7 @@ ArmRunResult run_for(const RobotModel& robot, const ArmScenario& scenario, const
 ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scenario,
                                 const ArmReplanningParams& params, std::uint64_t seed) {
   check_params(params);
+  check_scenario(scenario);
   switch (robot.dof()) {
 #define REPLAN_ARM_PIPELINE_CASE(D) \
   case D:                           \

@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+#include <string_view>
 
+#include "replan/collision/scene_yaml.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/internal/yaml_source.hpp"
 #include "replan/core/random.hpp"
+#include "replan/robots/robot_model.hpp"
 
 namespace replan {
 
@@ -204,180 +206,214 @@ ScenarioSpec builtin_scenario(const std::string& name) {
 
 namespace {
 
+constexpr double kL = kMaxSceneLength;
+constexpr double kT = kMaxScenarioSeconds;
+constexpr double kTwoPi = 2.0 * M_PI;
+
 struct Reader {
   YamlSource src;
 
-  double number(const YAML::Node& n, const std::string& field) const { return src.number(n, field); }
-  double positive(const YAML::Node& n, const std::string& field) const {
-    const double v = number(n, field);
-    if (!(v > 0.0)) src.fail(field, "must be positive");
-    return v;
-  }
-  double optional(const YAML::Node& map, const char* key, double fallback, const std::string& field) const {
-    return map[key] ? number(map[key], field + "." + key) : fallback;
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t count) const {
-    if (!n || !n.IsSequence()) src.fail(field, "expected a list of " + std::to_string(count) + " numbers");
-    if (count != 0 && n.size() != count)
-      src.fail(field, "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
-    std::vector<double> v;
-    for (std::size_t i = 0; i < n.size(); ++i)
-      v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  Vec3 vec3(const YAML::Node& n, const std::string& field) const {
-    const std::vector<double> v = numbers(n, field, 3);
-    return Vec3{{v[0], v[1], v[2]}};
-  }
-  Mat3 rotation(const YAML::Node& map, const std::string& field) const {
-    if (!map["rpy"]) return Mat3{};
-    const Vec3 r = vec3(map["rpy"], field + ".rpy");
+  YamlNode get(const YamlNode& map, std::string_view key) const { return src.child(map, key); }
+  // A position or offset, m.
+  double length(const YamlNode& n) const { return src.number_in(n, -kL, kL, false, "m"); }
+  // A size, m: positive.
+  double size(const YamlNode& n) const { return src.number_in(n, 0.0, kL, true, "m"); }
+  Vec3 vec3(const std::vector<double>& v) const { return Vec3{{v[0], v[1], v[2]}}; }
+  Vec3 position(const YamlNode& n) const { return vec3(src.numbers(n, 3, -kL, kL, false, "m")); }
+  Vec3 sizes(const YamlNode& n) const { return vec3(src.numbers(n, 3, 0.0, kL, true, "m")); }
+  Mat3 rotation(const YamlNode& map) const {
+    const YamlNode n = get(map, "rpy");
+    if (!n.found) return Mat3{};
+    const Vec3 r = vec3(src.numbers(n, 3, -kMaxRobotValue, kMaxRobotValue, false, "rad"));
     return rotation_from_rpy(r[0], r[1], r[2]);
   }
-  void known_keys(const YAML::Node& map, const std::string& field,
-                  std::initializer_list<const char*> keys) const {
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (std::find_if(keys.begin(), keys.end(), [&](const char* x) { return k == x; }) == keys.end())
-        src.fail(field.empty() ? k : field + "." + k, "unknown field");
-    }
+  // A unit direction from a non-zero vector.
+  Vec3 direction(const YamlNode& n) const {
+    const Vec3 v = position(n);
+    const double len = norm(v);
+    if (!(len > 1e-9)) src.fail(n, "must not be zero (its length must exceed 1e-9)");
+    return (1.0 / len) * v;
+  }
+  std::string name(const YamlNode& map, const std::string& fallback) const {
+    const YamlNode n = get(map, "name");
+    return n.found ? src.text(n, "a name (text)") : fallback;
+  }
+  // Joint values, rad or m: a non-empty list.
+  std::vector<double> joints(const YamlNode& n) const {
+    std::vector<double> v = src.numbers(n, 0, -kMaxRobotValue, kMaxRobotValue);
+    if (v.empty()) src.fail(n, "empty (expected one value per joint)");
+    return v;
+  }
+  // A whole number in [lo, hi].
+  int integer(const YamlNode& n, int lo, int hi) const {
+    const double v = src.number_in(n, lo, hi);
+    if (v != std::floor(v)) src.fail(n, "must be a whole number, got " + YamlSource::describe(n));
+    return static_cast<int>(v);
   }
 };
 
-MovingObstacle read_obstacle(const Reader& r, const YAML::Node& n, const std::string& field) {
-  if (!n.IsMap()) r.src.fail(field, "expected a map");
-  r.known_keys(n, field,
-               {"name", "shape", "half_extents", "radius", "half_height", "rpy", "waypoints", "swing"});
+void check_speed(const Reader& r, const YamlNode& n, double speed) {
+  if (!(speed <= kMaxObstacleSpeed)) {
+    std::ostringstream s;
+    s << "the obstacle would move at " << speed << " m/s; at most " << kMaxObstacleSpeed << " m/s";
+    r.src.fail(n, s.str());
+  }
+}
+
+MovingObstacle read_obstacle(const Reader& r, const YamlNode& n) {
+  r.src.expect_map(n);
+  r.src.known_keys(n,
+                   {"name", "shape", "half_extents", "radius", "half_height", "rpy", "waypoints", "swing"});
   MovingObstacle o;
-  o.name = n["name"] ? n["name"].as<std::string>() : field;
-  const std::string shape = n["shape"] ? n["shape"].as<std::string>() : "";
+  o.name = r.name(n, n.field);
+  const YamlNode shape_node = r.get(n, "shape");
+  const std::string shape = r.src.text(shape_node, "box, sphere or cylinder");
   if (shape == "box") {
     o.shape = ObstacleShape::box;
-    o.half_extents = r.vec3(n["half_extents"], field + ".half_extents");
-    for (int i = 0; i < 3; ++i)
-      if (!(o.half_extents[i] > 0.0)) r.src.fail(field + ".half_extents", "must be positive");
+    o.half_extents = r.sizes(r.get(n, "half_extents"));
   } else if (shape == "sphere") {
     o.shape = ObstacleShape::sphere;
-    o.radius = r.positive(n["radius"], field + ".radius");
+    o.radius = r.size(r.get(n, "radius"));
   } else if (shape == "cylinder") {
     o.shape = ObstacleShape::cylinder;
-    o.radius = r.positive(n["radius"], field + ".radius");
-    o.half_height = r.positive(n["half_height"], field + ".half_height");
+    o.radius = r.size(r.get(n, "radius"));
+    o.half_height = r.size(r.get(n, "half_height"));
   } else {
-    r.src.fail(field + ".shape", "expected box, sphere or cylinder");
+    r.src.fail(shape_node, "expected box, sphere or cylinder, got " + YamlSource::describe(shape_node));
   }
-  o.rotation = r.rotation(n, field);
-  if (n["waypoints"] && n["swing"]) r.src.fail(field, "give either 'waypoints' or 'swing', not both");
-  if (n["swing"]) {
-    const YAML::Node s = n["swing"];
-    const std::string f = field + ".swing";
-    if (!s.IsMap()) r.src.fail(f, "expected a map");
-    r.known_keys(s, f, {"pivot", "axis", "length", "amplitude", "period", "phase"});
+  o.rotation = r.rotation(n);
+  const YamlNode swing = r.get(n, "swing"), waypoints = r.get(n, "waypoints");
+  if (swing.found && waypoints.found) r.src.fail(n, "give either 'waypoints' or 'swing', not both");
+  if (swing.found) {
+    r.src.expect_map(swing);
+    r.src.known_keys(swing, {"pivot", "axis", "length", "amplitude", "period", "phase"});
     o.swings = true;
-    o.swing.pivot = r.vec3(s["pivot"], f + ".pivot");
-    if (s["axis"]) o.swing.axis = r.vec3(s["axis"], f + ".axis");
-    const double len = norm(o.swing.axis);
-    if (!(len > 1e-9)) r.src.fail(f + ".axis", "must not be zero");
-    o.swing.axis = (1.0 / len) * o.swing.axis;
-    o.swing.length = r.positive(s["length"], f + ".length");
-    o.swing.amplitude = r.number(s["amplitude"], f + ".amplitude");
-    o.swing.period = r.positive(s["period"], f + ".period");
-    o.swing.phase = r.optional(s, "phase", 0.0, f);
-  } else if (n["waypoints"]) {
-    const YAML::Node w = n["waypoints"];
-    const std::string f = field + ".waypoints";
-    if (!w.IsSequence() || w.size() == 0) r.src.fail(f, "expected a list of [t, x, y, z]");
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      const std::string fi = f + "[" + std::to_string(i) + "]";
-      const std::vector<double> v = r.numbers(w[i], fi, 4);
-      if (!o.waypoints.times.empty() && !(v[0] > o.waypoints.times.back()))
-        r.src.fail(fi, "times must increase");
-      o.waypoints.times.push_back(v[0]);
-      o.waypoints.centres.push_back(Vec3{{v[1], v[2], v[3]}});
+    o.swing.pivot = r.position(r.get(swing, "pivot"));
+    if (const YamlNode axis = r.get(swing, "axis"); axis.found) o.swing.axis = r.direction(axis);
+    o.swing.length = r.size(r.get(swing, "length"));
+    o.swing.amplitude = r.src.number_in(r.get(swing, "amplitude"), -kTwoPi, kTwoPi, false, "rad");
+    o.swing.period = r.src.number_in(r.get(swing, "period"), kMinSwingPeriod, kT, false, "s");
+    if (const YamlNode phase = r.get(swing, "phase"); phase.found)
+      o.swing.phase = r.src.number_in(phase, -kMaxRobotValue, kMaxRobotValue, false, "rad");
+    check_speed(r, swing, o.max_speed());
+  } else if (waypoints.found) {
+    const std::size_t count = r.src.expect_list(waypoints, "a list of [t, x, y, z]");
+    if (count == 0) r.src.fail(waypoints, "empty (expected a list of [t, x, y, z])");
+    if (count > 100000) r.src.fail(waypoints, "more than 100000 keyframes");
+    for (std::size_t i = 0; i < count; ++i) {
+      const YamlNode w = r.src.item(waypoints, i);
+      const std::size_t k = r.src.expect_list(w, "[t, x, y, z]");
+      if (k != 4) r.src.fail(w, "expected 4 numbers [t, x, y, z], got " + std::to_string(k));
+      const double t = r.src.number_in(r.src.item(w, 0), -kT, kT, false, "s");
+      if (!o.waypoints.times.empty() && !(t > o.waypoints.times.back())) r.src.fail(w, "times must increase");
+      o.waypoints.times.push_back(t);
+      o.waypoints.centres.push_back(
+          Vec3{{r.length(r.src.item(w, 1)), r.length(r.src.item(w, 2)), r.length(r.src.item(w, 3))}});
+      const std::size_t j = o.waypoints.times.size() - 1;
+      if (j > 0)
+        check_speed(r, w,
+                    distance(o.waypoints.centres[j], o.waypoints.centres[j - 1]) /
+                        (o.waypoints.times[j] - o.waypoints.times[j - 1]));
     }
   } else {
-    r.src.fail(field, "missing 'waypoints' or 'swing' (how the obstacle moves)");
+    r.src.fail(n, "missing 'waypoints' or 'swing' (how the obstacle moves)");
   }
   return o;
+}
+
+void read_camera(const Reader& r, const YamlNode& c, DepthCameraParams& p) {
+  r.src.expect_map(c);
+  r.src.known_keys(c, {"position", "target", "up", "fov_y", "width", "height", "min_range", "max_range",
+                       "noise_stddev", "noise_clamp"});
+  const YamlNode position = r.get(c, "position"), target = r.get(c, "target"), up = r.get(c, "up");
+  if (position.found) p.position = r.position(position);
+  if (target.found) p.target = r.position(target);
+  if (up.found) {
+    p.up = r.position(up);
+    if (!(norm(p.up) > 1e-9)) r.src.fail(up, "must not be zero (its length must exceed 1e-9)");
+  }
+  if (!(norm(p.target - p.position) > 0.0))
+    r.src.fail(target.found     ? target
+               : position.found ? position
+                                : c,
+               "the camera's target must differ from its position");
+  if (const YamlNode n = r.get(c, "fov_y"); n.found) {
+    p.fov_y = r.src.number(n);
+    if (!(p.fov_y > 0.0 && p.fov_y < M_PI))
+      r.src.fail(n, "must be an angle in (0, pi) rad, got " + YamlSource::describe(n));
+  }
+  if (const YamlNode n = r.get(c, "width"); n.found) p.width = r.integer(n, 1, 8192);
+  if (const YamlNode n = r.get(c, "height"); n.found) p.height = r.integer(n, 1, 8192);
+  if (const YamlNode n = r.get(c, "min_range"); n.found) p.min_range = r.size(n);
+  const YamlNode max_range = r.get(c, "max_range");
+  if (max_range.found) p.max_range = r.size(max_range);
+  if (!(p.max_range > p.min_range))
+    r.src.fail(max_range.found ? max_range : c, "the camera's max_range must exceed its min_range");
+  if (const YamlNode n = r.get(c, "noise_stddev"); n.found)
+    p.noise_stddev = r.src.number_in(n, 0.0, 1.0, false, "m");
+  if (const YamlNode n = r.get(c, "noise_clamp"); n.found)
+    p.noise_clamp = r.src.number_in(n, 0.0, 100.0, true);
+  try {
+    DepthCamera check(p);
+  } catch (const Error& e) {
+    r.src.fail(c, e.what());
+  }
+}
+
+void read_variation(const Reader& r, const YamlNode& v, ScenarioVariation& var) {
+  r.src.expect_map(v);
+  r.src.known_keys(v, {"time_shift", "offset", "speed_scale", "size_scale", "joints"});
+  auto amount = [&](const char* key, double hi, const char* unit) {
+    const YamlNode n = r.get(v, key);
+    return n.found ? r.src.number_in(n, 0.0, hi, false, unit) : 0.0;
+  };
+  var.time_shift = amount("time_shift", kT, "s");
+  var.offset = amount("offset", kL, "m");
+  var.speed_scale = amount("speed_scale", 1.0, "");
+  var.size_scale = amount("size_scale", 1.0, "");
+  var.joints = amount("joints", kMaxRobotValue, "rad");
+  if (var.speed_scale >= 1.0) r.src.fail(r.get(v, "speed_scale"), "must be below 1");
+  if (var.size_scale >= 1.0) r.src.fail(r.get(v, "size_scale"), "must be below 1");
 }
 
 }  // namespace
 
 ScenarioSpec parse_scenario_yaml(const std::string& yaml, const std::string& source) {
   const Reader r{{"scenario", source}};
-  const YAML::Node root = r.src.load_map(yaml);
-  r.known_keys(root, "", {"name", "start", "goal", "duration", "static", "obstacles", "camera", "variation"});
+  const YamlNode root = r.src.load_map(yaml);
+  r.src.known_keys(root, {"name", "start", "goal", "duration", "static", "obstacles", "camera", "variation"});
   ScenarioSpec spec;
   ArmScenario& s = spec.nominal;
   s.source = source;
-  s.name = root["name"] ? root["name"].as<std::string>() : source;
-  s.start = r.numbers(root["start"], "start", 0);
-  s.goal = r.numbers(root["goal"], "goal", 0);
-  if (s.start.size() != s.goal.size()) r.src.fail("goal", "has a different number of joints than 'start'");
-  s.duration = root["duration"] ? r.positive(root["duration"], "duration") : 10.0;
-  if (root["static"]) {
-    const YAML::Node st = root["static"];
-    if (!st.IsSequence()) r.src.fail("static", "expected a list of boxes");
-    for (std::size_t i = 0; i < st.size(); ++i) {
-      const std::string f = "static[" + std::to_string(i) + "]";
-      const YAML::Node n = st[i];
-      if (!n.IsMap()) r.src.fail(f, "expected a map");
-      r.known_keys(n, f, {"name", "shape", "centre", "half_extents", "rpy"});
-      if (n["shape"] && n["shape"].as<std::string>() != "box")
-        r.src.fail(f + ".shape", "static obstacles are boxes");
+  s.name = r.name(root, source);
+  s.start = r.joints(r.get(root, "start"));
+  const YamlNode goal = r.get(root, "goal");
+  s.goal = r.joints(goal);
+  if (s.start.size() != s.goal.size()) r.src.fail(goal, "has a different number of joints than 'start'");
+  if (const YamlNode d = r.get(root, "duration"); d.found)
+    s.duration = r.src.number_in(d, 0.0, kT, true, "s");
+  if (const YamlNode st = r.get(root, "static"); st.found) {
+    const std::size_t count = r.src.expect_list(st, "a list of boxes");
+    for (std::size_t i = 0; i < count; ++i) {
+      const YamlNode n = r.src.item(st, i);
+      r.src.expect_map(n);
+      r.src.known_keys(n, {"name", "shape", "centre", "half_extents", "rpy"});
+      if (const YamlNode shape = r.get(n, "shape"); shape.found && r.src.text(shape, "box") != "box")
+        r.src.fail(shape, "static obstacles are boxes, got " + YamlSource::describe(shape));
       StaticObstacle o;
-      o.name = n["name"] ? n["name"].as<std::string>() : f;
-      o.box.centre = r.vec3(n["centre"], f + ".centre");
-      o.box.half_extents = r.vec3(n["half_extents"], f + ".half_extents");
-      for (int k = 0; k < 3; ++k)
-        if (!(o.box.half_extents[k] > 0.0)) r.src.fail(f + ".half_extents", "must be positive");
-      o.box.rotation = r.rotation(n, f);
+      o.name = r.name(n, n.field);
+      o.box.centre = r.position(r.get(n, "centre"));
+      o.box.half_extents = r.sizes(r.get(n, "half_extents"));
+      o.box.rotation = r.rotation(n);
       s.statics.push_back(o);
     }
   }
-  const YAML::Node obs = root["obstacles"];
-  if (obs && !obs.IsSequence()) r.src.fail("obstacles", "expected a list");
-  if (obs)
-    for (std::size_t i = 0; i < obs.size(); ++i)
-      s.obstacles.push_back(read_obstacle(r, obs[i], "obstacles[" + std::to_string(i) + "]"));
-  if (root["camera"]) {
-    const YAML::Node c = root["camera"];
-    if (!c.IsMap()) r.src.fail("camera", "expected a map");
-    r.known_keys(c, "camera",
-                 {"position", "target", "up", "fov_y", "width", "height", "min_range", "max_range",
-                  "noise_stddev", "noise_clamp"});
-    DepthCameraParams& p = s.camera;
-    if (c["position"]) p.position = r.vec3(c["position"], "camera.position");
-    if (c["target"]) p.target = r.vec3(c["target"], "camera.target");
-    if (c["up"]) p.up = r.vec3(c["up"], "camera.up");
-    p.fov_y = r.optional(c, "fov_y", p.fov_y, "camera");
-    p.width = static_cast<int>(r.optional(c, "width", p.width, "camera"));
-    p.height = static_cast<int>(r.optional(c, "height", p.height, "camera"));
-    p.min_range = r.optional(c, "min_range", p.min_range, "camera");
-    p.max_range = r.optional(c, "max_range", p.max_range, "camera");
-    p.noise_stddev = r.optional(c, "noise_stddev", p.noise_stddev, "camera");
-    p.noise_clamp = r.optional(c, "noise_clamp", p.noise_clamp, "camera");
-    try {
-      DepthCamera check(p);
-    } catch (const Error& e) {
-      throw Error("scenario '" + source + "': " + e.what());
-    }
+  if (const YamlNode obs = r.get(root, "obstacles"); obs.found) {
+    const std::size_t count = r.src.expect_list(obs);
+    for (std::size_t i = 0; i < count; ++i) s.obstacles.push_back(read_obstacle(r, r.src.item(obs, i)));
   }
-  if (root["variation"]) {
-    const YAML::Node v = root["variation"];
-    if (!v.IsMap()) r.src.fail("variation", "expected a map");
-    r.known_keys(v, "variation", {"time_shift", "offset", "speed_scale", "size_scale", "joints"});
-    ScenarioVariation& var = spec.variation;
-    var.time_shift = r.optional(v, "time_shift", 0.0, "variation");
-    var.offset = r.optional(v, "offset", 0.0, "variation");
-    var.speed_scale = r.optional(v, "speed_scale", 0.0, "variation");
-    var.size_scale = r.optional(v, "size_scale", 0.0, "variation");
-    var.joints = r.optional(v, "joints", 0.0, "variation");
-    for (double x : {var.time_shift, var.offset, var.speed_scale, var.size_scale, var.joints})
-      if (x < 0.0) r.src.fail("variation", "amounts must not be negative");
-    if (var.speed_scale >= 1.0) r.src.fail("variation.speed_scale", "must be below 1");
-    if (var.size_scale >= 1.0) r.src.fail("variation.size_scale", "must be below 1");
-  }
+  if (const YamlNode c = r.get(root, "camera"); c.found) read_camera(r, c, s.camera);
+  if (const YamlNode v = r.get(root, "variation"); v.found) read_variation(r, v, spec.variation);
   return spec;
 }
 

@@ -98,8 +98,16 @@ const std::vector<std::string>& builtin_scenario_names();
 // Throws replan::Error listing the built-in names when `name` is not one.
 ScenarioSpec builtin_scenario(const std::string& name);
 
+// A scenario file's bounds: durations, keyframe times (in magnitude), swing periods and time
+// shifts are at most kMaxScenarioSeconds; periods at least kMinSwingPeriod; obstacles move at
+// most kMaxObstacleSpeed; positions and sizes are at most kMaxSceneLength
+// (collision/scene_yaml.hpp), joint values kMaxRobotValue (robots/robot_model.hpp).
+inline constexpr double kMaxScenarioSeconds = 3600.0;
+inline constexpr double kMinSwingPeriod = 1e-3;     // s
+inline constexpr double kMaxObstacleSpeed = 100.0;  // m/s
+
 // A built-in name, or a scenario YAML file (see docs/arm-replanning.md). Errors name the
-// file, the field and the problem.
+// file, the line, the field and the problem; keys appear once per map.
 ScenarioSpec load_scenario(const std::string& name_or_path);
 ScenarioSpec parse_scenario_yaml(const std::string& yaml, const std::string& source);
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -17,35 +16,40 @@ namespace replan {
 
 namespace {
 
-using Ctx = YamlSource;
-
-double number(const Ctx& ctx, const YAML::Node& n, const std::string& field) { return ctx.number(n, field); }
-
-std::string text(const Ctx& ctx, const YAML::Node& n, const std::string& field) {
-  if (!n || !n.IsScalar()) ctx.fail(field, "expected a joint name");
-  return n.Scalar();
-}
+// One joint value of the request: the joint's name and value, and the node of the name.
+struct GivenJoint {
+  std::string name;
+  double value = 0.0;
+  YamlNode at;
+};
 
 // Joint name -> value, checked against the model; returns values in model order.
-std::vector<double> resolve(const Ctx& ctx, const std::vector<std::pair<std::string, double>>& given,
-                            const std::string& field, const RobotModel& model) {
+std::vector<double> resolve(const YamlSource& src, const std::vector<GivenJoint>& given, const YamlNode& list,
+                            const RobotModel& model) {
   std::map<std::string, double> by_name;
-  for (const auto& [name, value] : given) {
+  for (const GivenJoint& g : given) {
     const bool known = std::any_of(model.joints.begin(), model.joints.end(),
-                                   [&](const RobotJoint& j) { return j.name == name; });
+                                   [&](const RobotJoint& j) { return j.name == g.name; });
     if (!known) {
-      if (ignored_request_joint(name)) continue;
-      ctx.fail(field, "unknown joint '" + name + "' (robot '" + model.name + "')");
+      if (ignored_request_joint(g.name)) continue;
+      src.fail(g.at.line, list.field,
+               "unknown joint '" + printable(g.name, 60) + "' (robot '" + printable(model.name, 60) + "')");
     }
-    if (!by_name.emplace(name, value).second) ctx.fail(field, "joint '" + name + "' given twice");
+    if (!by_name.emplace(g.name, g.value).second)
+      src.fail(g.at.line, list.field, "joint '" + printable(g.name, 60) + "' given twice");
   }
   std::vector<double> out;
   for (const RobotJoint& j : model.joints) {
     auto it = by_name.find(j.name);
-    if (it == by_name.end()) ctx.fail(field, "missing joint '" + j.name + "'");
+    if (it == by_name.end()) src.fail(list, "missing joint '" + printable(j.name, 60) + "'");
     out.push_back(it->second);
   }
   return out;
+}
+
+// Joint values: finite, and on the robot file's scale.
+double joint_value(const YamlSource& src, const YamlNode& n) {
+  return src.number_in(n, -kMaxRobotValue, kMaxRobotValue);
 }
 
 }  // namespace
@@ -54,47 +58,44 @@ bool ignored_request_joint(const std::string& name) { return name.find("finger")
 
 MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
                                    const RobotModel& model) {
-  const Ctx ctx{"request", source};
-  const YAML::Node root = ctx.load_map(yaml);
+  const YamlSource src{"request", source};
+  const YamlNode root = src.load_map(yaml);
   MotionRequest r;
   r.source = source;
 
-  const YAML::Node js = root["start_state"]["joint_state"];
-  if (!js || !js.IsMap())
-    ctx.fail("start_state.joint_state", "missing (expected a map with 'name' and 'position')");
-  const YAML::Node names = js["name"], positions = js["position"];
-  if (!names || !names.IsSequence())
-    ctx.fail("start_state.joint_state.name", "expected a list of joint names");
-  if (!positions || !positions.IsSequence())
-    ctx.fail("start_state.joint_state.position", "expected a list of numbers");
-  if (names.size() != positions.size())
-    ctx.fail("start_state.joint_state.position", "expected " + std::to_string(names.size()) +
-                                                     " values (one per name), got " +
-                                                     std::to_string(positions.size()));
-  std::vector<std::pair<std::string, double>> start;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string f = "start_state.joint_state";
-    start.emplace_back(text(ctx, names[i], f + ".name[" + std::to_string(i) + "]"),
-                       number(ctx, positions[i], f + ".position[" + std::to_string(i) + "]"));
+  const YamlNode state = src.child(root, "start_state");
+  src.expect_map(state, "a map with 'joint_state'");
+  const YamlNode js = src.child(state, "joint_state");
+  src.expect_map(js, "a map with 'name' and 'position'");
+  const YamlNode names = src.child(js, "name"), positions = src.child(js, "position");
+  const std::size_t count = src.expect_list(names, "a list of joint names");
+  const std::size_t values = src.expect_list(positions, "a list of numbers");
+  if (count != values)
+    src.fail(positions,
+             "expected " + std::to_string(count) + " values (one per name), got " + std::to_string(values));
+  std::vector<GivenJoint> start;
+  for (std::size_t i = 0; i < count; ++i) {
+    const YamlNode name = src.item(names, i);
+    start.push_back({src.text(name, "a joint name"), joint_value(src, src.item(positions, i)), name});
   }
-  r.start = resolve(ctx, start, "start_state.joint_state", model);
+  r.start = resolve(src, start, js, model);
 
-  const YAML::Node goals = root["goal_constraints"];
-  if (!goals || !goals.IsSequence() || goals.size() == 0)
-    ctx.fail("goal_constraints", "missing (expected a list with one joint-space goal)");
-  if (goals.size() != 1)
-    ctx.fail("goal_constraints", "expected one goal, got " + std::to_string(goals.size()));
-  const YAML::Node jc = goals[0]["joint_constraints"];
-  if (!jc || !jc.IsSequence() || jc.size() == 0)
-    ctx.fail("goal_constraints[0].joint_constraints", "missing (expected a list of {joint_name, position})");
-  std::vector<std::pair<std::string, double>> goal;
-  for (std::size_t i = 0; i < jc.size(); ++i) {
-    const std::string f = "goal_constraints[0].joint_constraints[" + std::to_string(i) + "]";
-    if (!jc[i].IsMap()) ctx.fail(f, "expected a map with 'joint_name' and 'position'");
-    goal.emplace_back(text(ctx, jc[i]["joint_name"], f + ".joint_name"),
-                      number(ctx, jc[i]["position"], f + ".position"));
+  const YamlNode goals = src.child(root, "goal_constraints");
+  const std::size_t goal_count = src.expect_list(goals, "a list with one joint-space goal");
+  if (goal_count != 1) src.fail(goals, "expected one goal, got " + std::to_string(goal_count));
+  const YamlNode goal0 = src.item(goals, 0);
+  src.expect_map(goal0, "a map with 'joint_constraints'");
+  const YamlNode jc = src.child(goal0, "joint_constraints");
+  const std::size_t constraints = src.expect_list(jc, "a list of {joint_name, position}");
+  if (constraints == 0) src.fail(jc, "empty (expected a list of {joint_name, position})");
+  std::vector<GivenJoint> goal;
+  for (std::size_t i = 0; i < constraints; ++i) {
+    const YamlNode c = src.item(jc, i);
+    src.expect_map(c, "a map with 'joint_name' and 'position'");
+    const YamlNode name = src.child(c, "joint_name");
+    goal.push_back({src.text(name, "a joint name"), joint_value(src, src.child(c, "position")), name});
   }
-  r.goal = resolve(ctx, goal, "goal_constraints[0].joint_constraints", model);
+  r.goal = resolve(src, goal, jc, model);
   return r;
 }
 
@@ -105,7 +106,7 @@ MotionRequest load_motion_request(const std::string& path, const RobotModel& mod
 std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw Error("problems '" + dir + "': not a directory");
+  if (!fs::is_directory(dir, ec)) throw Error("problems '" + printable(dir) + "': not a directory");
   auto scan = [](const fs::path& d, const std::string& family, std::vector<MbmProblemFiles>& out) {
     for (const auto& e : fs::directory_iterator(d)) {
       const std::string name = e.path().filename().string();
@@ -113,8 +114,8 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
       const std::string id = name.substr(7, name.size() - 7 - 5);
       const fs::path scene = d / ("scene" + id + ".yaml");
       if (!fs::exists(scene))
-        throw Error("problems '" + d.string() + "': request '" + name + "' has no scene 'scene" + id +
-                    ".yaml'");
+        throw Error("problems '" + printable(d.string()) + "': request '" + printable(name) +
+                    "' has no scene 'scene" + printable(id) + ".yaml'");
       out.push_back({family, id, e.path().string(), scene.string()});
     }
   };
@@ -133,7 +134,7 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
     return a.family != b.family ? a.family < b.family : a.id < b.id;
   });
   if (out.empty())
-    throw Error("problems '" + dir + "': no requestNNNN.yaml files in it or its subdirectories");
+    throw Error("problems '" + printable(dir) + "': no requestNNNN.yaml files in it or its subdirectories");
   return out;
 }
 

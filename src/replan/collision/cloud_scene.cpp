@@ -67,12 +67,24 @@ struct Builder {
     return e;
   }
 
+  std::string largest;  // the primitive with the largest estimate, "box 3"
+  double largest_estimate = 0.0;
+
   template <class O>
-  double estimate(const O& o, const char* kind, std::size_t index) const {
-    if (!sizes_ok(o))
-      throw Error("cloud scene: " + std::string(kind) + " " + std::to_string(index) +
-                  " has a negative or non-finite size or position");
-    return estimate(o);
+  double estimate(const O& o, const char* kind, std::size_t index) {
+    const std::string name = std::string(kind) + " " + std::to_string(index);
+    if (!sizes_ok(o)) throw Error("cloud scene: " + name + " has a negative or non-finite size or position");
+    const double e = estimate(o);
+    if (!(e <= largest_estimate)) largest = name, largest_estimate = e;  // also NaN
+    return e;
+  }
+
+  // After each primitive: the estimate bounds the sampled points, but not provably; this
+  // stops a cloud that outgrows the limit anyway.
+  void check_size() const {
+    if (static_cast<double>(raw.size()) > kMaxCloudPoints)
+      throw Error("cloud scene: more than " + std::to_string(static_cast<long>(kMaxCloudPoints)) +
+                  " points sampled; use a larger spacing or fewer points per object");
   }
 
   template <class O>
@@ -126,19 +138,20 @@ CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params) 
   for (std::size_t i = 0; i < truth.cylinders.size(); ++i)
     estimate += b.estimate(truth.cylinders[i], "cylinder", i);
   for (std::size_t i = 0; i < truth.boxes.size(); ++i) estimate += b.estimate(truth.boxes[i], "box", i);
-  if (!(estimate <= kMaxCloudPoints)) {  // also NaN
+  if (!(estimate <= kMaxCloudPoints)) {  // also NaN; checked before anything is allocated
     std::ostringstream s;
-    s << "cloud scene: these parameters give about " << estimate << " points (more than " << kMaxCloudPoints
-      << "); use a larger spacing or fewer points per object";
+    s << "cloud scene: these parameters give about " << estimate << " points (" << b.largest
+      << " alone about " << b.largest_estimate << "), more than " << kMaxCloudPoints
+      << "; use a larger spacing, fewer points per object or smaller primitives";
     throw Error(s.str());
   }
 
   const Stopwatch sample;
-  b.raw.reserve(static_cast<std::size_t>(estimate / 3));
-  for (const auto& o : balls) b.add(o);
-  for (const auto& o : truth.capsules) b.add(o);
-  for (const auto& o : truth.cylinders) b.add(o);
-  for (const auto& o : truth.boxes) b.add(o);
+  b.raw.reserve(static_cast<std::size_t>(std::min(estimate / 3, kMaxCloudPoints)));
+  for (const auto& o : balls) b.add(o), b.check_size();
+  for (const auto& o : truth.capsules) b.add(o), b.check_size();
+  for (const auto& o : truth.cylinders) b.add(o), b.check_size();
+  for (const auto& o : truth.boxes) b.add(o), b.check_size();
   out.sample_seconds = sample.seconds();
 
   const Stopwatch filter;

@@ -39,10 +39,14 @@ struct CloudScene {
   double min_spacing = 0.0, max_spacing = 0.0;  // surface spacing used, over primitives
 };
 
-// Throws replan::Error for non-positive or non-finite parameters, negative or non-finite
-// primitive sizes, or a cloud of more than kMaxCloudPoints points.
-CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params);
+// The most points a cloud scene may sample: 5e6 points of 24 bytes are 120 MB, a few copies
+// (raw, filtered, the scene, CAPT's float copy) stay well under 1 GB. (CAPT's affordance sets
+// add about 40-300 entries of 12 bytes per point on top; see docs/arm-collision-checking.md.)
+inline constexpr double kMaxCloudPoints = 5e6;
 
-inline constexpr double kMaxCloudPoints = 2e7;
+// Throws replan::Error for non-positive or non-finite parameters, negative or non-finite
+// primitive sizes, or a cloud of more than kMaxCloudPoints points: estimated from each
+// primitive's area (and volume, with fill_radius) before anything is sampled.
+CloudScene make_cloud_scene(const Scene& truth, const CloudSceneParams& params);
 
 }  // namespace replan

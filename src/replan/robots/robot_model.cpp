@@ -25,19 +25,22 @@ struct Where {
   std::string kind;    // "urdf" or "srdf"
   std::string source;  // file name
   [[noreturn]] void fail(const XMLElement* e, const std::string& what) const {
-    std::string msg = kind + " '" + source + "'";
+    std::string msg = kind + " '" + printable(source) + "'";
     if (e != nullptr) msg += ": line " + std::to_string(e->GetLineNum());
     throw Error(msg + ": " + what);
   }
 };
 
+// A name from the file, for a message: on one line, cut when long.
+std::string q(const std::string& text) { return printable(text, 80); }
+
 std::string element_name(const XMLElement* e) {
-  std::string s = std::string("<") + e->Name();
-  if (const char* n = e->Attribute("name")) s += std::string(" name='") + n + "'";
+  std::string s = std::string("<") + q(e->Name());
+  if (const char* n = e->Attribute("name")) s += " name='" + q(n) + "'";
   return s + ">";
 }
 
-// Exactly `count` finite numbers separated by spaces.
+// Exactly `count` finite numbers separated by spaces, each at most kMaxRobotValue in magnitude.
 std::vector<double> parse_numbers(const Where& w, const XMLElement* e, const char* attribute,
                                   const std::string& text, std::size_t count) {
   std::vector<double> out;
@@ -50,13 +53,18 @@ std::vector<double> parse_numbers(const Where& w, const XMLElement* e, const cha
     const double v = std::strtod(p, &end);
     if (end == p || errno == ERANGE || !std::isfinite(v) ||
         (*end != '\0' && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r'))
-      w.fail(e, element_name(e) + ": attribute '" + attribute + "': bad number in '" + text + "'");
+      w.fail(e, element_name(e) + ": attribute '" + attribute + "': bad number in '" + q(text) + "'");
+    if (std::abs(v) > kMaxRobotValue)
+      w.fail(e, element_name(e) + ": attribute '" + attribute +
+                    "': " + q(std::string(p, static_cast<std::size_t>(end - p))) +
+                    " is out of range (every number in a robot file is at most " +
+                    std::to_string(static_cast<int>(kMaxRobotValue)) + " in magnitude)");
     out.push_back(v);
     p = end;
   }
   if (out.size() != count)
     w.fail(e, element_name(e) + ": attribute '" + attribute + "': expected " + std::to_string(count) +
-                  " numbers, got '" + text + "'");
+                  " numbers, got '" + q(text) + "'");
   return out;
 }
 
@@ -169,11 +177,11 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     uj.parent = required_link_attribute(w, j, "parent");
     uj.child = required_link_attribute(w, j, "child");
     if (!link_elements.count(uj.parent))
-      w.fail(j, element_name(j) + ": parent link '" + uj.parent + "' is not defined");
+      w.fail(j, element_name(j) + ": parent link '" + q(uj.parent) + "' is not defined");
     if (!link_elements.count(uj.child))
-      w.fail(j, element_name(j) + ": child link '" + uj.child + "' is not defined");
+      w.fail(j, element_name(j) + ": child link '" + q(uj.child) + "' is not defined");
     if (joint_of_child.count(uj.child))
-      w.fail(j, element_name(j) + ": link '" + uj.child + "' has two parent joints (not a tree)");
+      w.fail(j, element_name(j) + ": link '" + q(uj.child) + "' has two parent joints (not a tree)");
     joint_of_child[uj.child] = joints.size();
     children[uj.parent].push_back(joints.size());
     joints.push_back(uj);
@@ -184,7 +192,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     if (!joint_of_child.count(n)) roots.push_back(n);
   if (roots.size() != 1)
     w.fail(robot, roots.empty() ? std::string("the joints form a cycle (no root link)")
-                                : "more than one root link ('" + roots[0] + "', '" + roots[1] +
+                                : "more than one root link ('" + q(roots[0]) + "', '" + q(roots[1]) +
                                       "'): the links must form one tree");
 
   // Walk the tree from the root, folding fixed joints into their body.
@@ -210,14 +218,16 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     for (const XMLElement* c = le->FirstChildElement("collision"); c;
          c = c->NextSiblingElement("collision")) {
       const XMLElement* g = c->FirstChildElement("geometry");
-      if (g == nullptr) w.fail(c, "link '" + cur.link + "': <collision> without <geometry>");
+      if (g == nullptr) w.fail(c, "link '" + q(cur.link) + "': <collision> without <geometry>");
       const XMLElement* shape = g->FirstChildElement();
-      if (shape == nullptr) w.fail(g, "link '" + cur.link + "': empty <geometry>");
+      if (shape == nullptr) w.fail(g, "link '" + q(cur.link) + "': empty <geometry>");
       if (std::string(shape->Name()) != "sphere")
-        w.fail(shape, "link '" + cur.link + "': collision geometry <" + shape->Name() +
+        w.fail(shape, "link '" + q(cur.link) + "': collision geometry <" + q(shape->Name()) +
                           "> is not supported (a spherized URDF has only <sphere> collisions)");
       const double r = number_attribute(w, shape, "radius", 0.0, true);
-      if (!(r > 0.0)) w.fail(shape, "link '" + cur.link + "': sphere radius must be positive");
+      if (!(r > 0.0)) w.fail(shape, "link '" + q(cur.link) + "': sphere radius must be positive");
+      if (model.spheres.size() >= static_cast<std::size_t>(kMaxRobotSpheres))
+        w.fail(shape, "more than " + std::to_string(kMaxRobotSpheres) + " collision spheres");
       const RigidTransform o = parse_origin(w, c);
       model.spheres.push_back(RobotSphere{cur.pose.apply(o.translation), r, link_id});
     }
@@ -258,11 +268,12 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
         continue;
       }
       if (uj.type != "revolute" && uj.type != "prismatic" && uj.type != "continuous")
-        w.fail(uj.element, element_name(uj.element) + ": joint type '" + uj.type +
+        w.fail(uj.element, element_name(uj.element) + ": joint type '" + q(uj.type) +
                                "' is not supported (revolute, continuous, prismatic, fixed)");
       if (movable_child_of_body.count(cur.body))
-        w.fail(uj.element, element_name(uj.element) + ": not a chain: the body of link '" + cur.link +
-                               "' already carries movable joint '" + movable_child_of_body[cur.body] + "'");
+        w.fail(uj.element, element_name(uj.element) + ": not a chain: the body of link '" + q(cur.link) +
+                               "' already carries movable joint '" + q(movable_child_of_body[cur.body]) +
+                               "'");
       movable_child_of_body[cur.body] = uj.name;
       // Each body carries at most one movable joint, so bodies are numbered base to tip.
       if (cur.body != model.dof()) w.fail(uj.element, element_name(uj.element) + ": not a chain");
@@ -302,6 +313,40 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
     }
   }
 
+  // Every link must hang from the root: one that the walk did not reach has a parent chain
+  // that never gets there, so it ends in a cycle of joints (every link but the root has a parent).
+  if (model.links.size() != link_elements.size()) {
+    std::set<std::string> reached;
+    for (const RobotLink& l : model.links) reached.insert(l.name);
+    for (const std::string& name : link_order) {
+      if (reached.count(name)) continue;
+      std::vector<std::string> chain{name};  // up the parents until one repeats
+      std::map<std::string, std::size_t> position{{name, 0}};
+      while (true) {
+        const std::string& parent = joints[joint_of_child.at(chain.back())].parent;
+        const auto [at, fresh] = position.emplace(parent, chain.size());
+        if (fresh) {
+          chain.push_back(parent);
+          continue;
+        }
+        std::string cycle;
+        for (std::size_t i = at->second; i < chain.size(); ++i)
+          cycle += (cycle.empty() ? "'" : ", '") + q(chain[i]) + "'";
+        w.fail(joints[joint_of_child.at(parent)].element,
+               "link '" + q(name) + "' is not connected to the root link '" + q(roots[0]) +
+                   "': the joints of links " + cycle + " form a cycle (the links must form one tree)");
+      }
+    }
+  }
+  // Every sphere of every link was read (none is dropped with an unreached link).
+  std::size_t collisions = 0;
+  for (const auto& [name, e] : link_elements)
+    for (const XMLElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
+      ++collisions;
+  if (collisions != model.spheres.size())
+    w.fail(robot, "internal error: read " + std::to_string(model.spheres.size()) + " of " +
+                      std::to_string(collisions) + " collision spheres");
+
   if (model.joints.empty()) w.fail(robot, "no movable joint (revolute, continuous or prismatic)");
   if (model.spheres.empty()) w.fail(robot, "no collision spheres: every <collision> must hold a <sphere>");
 
@@ -333,8 +378,8 @@ void apply_srdf_text(RobotModel& model, const std::string& xml, const std::strin
       if (n == nullptr) w.fail(d, std::string("<disable_collisions>: missing attribute '") + attrs[k] + "'");
       ids[k] = model.link_index(n);
       if (ids[k] < 0)
-        w.fail(d, std::string("<disable_collisions>: attribute '") + attrs[k] + "': link '" + n +
-                      "' is not in the URDF '" + model.urdf_file + "'");
+        w.fail(d, std::string("<disable_collisions>: attribute '") + attrs[k] + "': link '" + q(n) +
+                      "' is not in the URDF '" + q(model.urdf_file) + "'");
     }
     disabled.insert({std::min(ids[0], ids[1]), std::max(ids[0], ids[1])});
   }

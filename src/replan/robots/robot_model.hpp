@@ -12,6 +12,13 @@
 
 namespace replan {
 
+// Every number read from a robot file (lengths in m: origins, sphere centres and radii; angles
+// in rad; joint limits; velocity limits) lies within +-kMaxRobotValue: a larger one is a
+// mistake, and would make float sphere tests meaningless (docs/arm-collision-checking.md).
+inline constexpr double kMaxRobotValue = 1e3;
+// At most this many collision spheres (the self-collision pairs grow with their square).
+inline constexpr int kMaxRobotSpheres = 4096;
+
 enum class JointType { revolute, prismatic };
 
 struct RobotJoint {
@@ -61,7 +68,9 @@ struct RobotModel {
 
 // Reads a spherized URDF. Without an SRDF every pair of links on different bodies is checked
 // for self collision (links on one body never move against each other). Throws replan::Error
-// naming the file, the element and the problem.
+// naming the file, the line, the element and the problem: also for numbers beyond
+// kMaxRobotValue, zero axes, empty or inverted joint limits, and links that the tree from the
+// root does not reach (cycles).
 RobotModel load_urdf(const std::string& path);
 RobotModel parse_urdf(const std::string& xml, const std::string& source);
 
