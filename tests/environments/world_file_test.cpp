@@ -3,8 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,10 +48,10 @@ TEST(WorldFile, BuiltinWorldsRoundTripExactly) {
 TEST(WorldFile, AwkwardDoublesAndVelocitiesRoundTrip) {
   World w;
   w.name = "awkward";
-  w.bounds = {{-123456789.125, -1.0 / 3.0}, {1e22, 2.0 / 3.0}};
+  w.bounds = {{-123456.789125, -1.0 / 3.0}, {kWorldMaxCoordinate, 2.0 / 3.0}};
   w.start = {0.1 + 0.2, 0.0};
-  w.goal = {1e16, -1e-7};
-  w.sensor_range = 0x1p-30;
+  w.goal = {999999.9999999999, -1e-7};
+  w.sensor_range = 0x1p-19;
   w.obstacles.push_back({{{1.0 / 7.0, 0.1}, {0.5, 0.6}}, {0.1, -0.05}});
   w.obstacles.push_back({{{-5.0, -0.3}, {-4.0, 0.3}}, {0.0, 9.999999999999999e-21}});
   w.obstacles.push_back({{{2.0, -0.3}, {3.0, 0.3}}, {}});
@@ -220,6 +223,111 @@ TEST(WorldFile, ValidateWorldUsesContext) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("generated world 'x': field 'sensor_range'"));
   }
+}
+
+// Numbers in range that would break the planners' arithmetic (squared distances of 1e154
+// overflow; OMPL fails on bounds of 1e-300): a world keeps to the scale of world_file.hpp.
+TEST(WorldFile, ScaleLimitsNameTheField) {
+  const BadCase cases[] = {
+      {"huge.toml",
+       edit("bounds = { lo = [-1.0, -1.0], hi = [1.0, 1.0] }",
+            "bounds = { lo = [-1e154, -1.0], hi = [1e154, 1.0] }"),
+       "bounds.lo[0]", "must be in [-1e+06, 1e+06] (got -1e+154)"},
+      {"max.toml", edit("hi = [1.0, 1.0] }", "hi = [1.0, 1e308] }"), "bounds.hi[1]", "(got 1e+308)"},
+      {"tiny.toml",
+       "bounds = { lo = [0.0, 0.0], hi = [1e-300, 1e-300] }\nstart = [0.0, 0.0]\ngoal = [1e-300, 1e-300]\n"
+       "sensor_range = 1e-300\n",
+       "bounds", "must extend at least 1e-06 on axis 0 (got 1e-300)"},
+      {"thin.toml", edit("hi = [0.1, 1.0]", "hi = [-0.0999999999, 1.0]"), "rectangles[0]",
+       "must extend at least 1e-06 on axis 0"},
+      {"far-box.toml", edit("lo = [-0.1, -0.5]", "lo = [-2e6, -0.5]"), "rectangles[0].lo[0]", "(got -2e+06)"},
+      {"far-start.toml", edit("start = [-0.5, 0.0]", "start = [-0.5, 1e7]"), "start[1]", "(got 1e+07)"},
+      {"far-goal.toml", edit("goal = [0.5, 0.0]", "goal = [-3e6, 0.0]"), "goal[0]", "(got -3e+06)"},
+      {"wide-range.toml", edit("sensor_range = 0.1", "sensor_range = 1e300"), "sensor_range",
+       "must be a positive number in [1e-06, 1e+07] (got 1e+300)"},
+      {"fast.toml", edit("hi = [0.1, 1.0]\n", "hi = [0.1, 1.0]\nvelocity = [0.0, -2e6]\n"),
+       "rectangles[0].velocity[1]", "must be in [-1e+06, 1e+06] (got -2e+06)"},
+      {"nan.toml", edit("start = [-0.5, 0.0]", "start = [nan, 0.0]"), "start[0]", "finite"},
+  };
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.file);
+    const std::string message = error_of(c.text, c.file);
+    EXPECT_THAT(message, HasSubstr("world file '" + std::string(c.file) + "': field '" + c.field + "': "));
+    EXPECT_THAT(message, HasSubstr(c.problem));
+  }
+  // The limits themselves are in range: the largest and the smallest world load.
+  const World big = parse_world_toml(
+      "bounds = { lo = [-1e6, -1e6], hi = [1e6, 1e6] }\nstart = [-1e6, -1e6]\ngoal = [1e6, 1e6]\n"
+      "sensor_range = 1e7\n[[rectangles]]\nlo = [-1.0, -1e6]\nhi = [1.0, 0.0]\nvelocity = [1e6, -1e6]\n",
+      "big.toml");
+  EXPECT_EQ(big.bounds.hi[0], kWorldMaxCoordinate);
+  EXPECT_EQ(big.sensor_range, kWorldMaxSensorRange);
+  const World small = parse_world_toml(
+      "bounds = { lo = [5.0, 5.0], hi = [5.000001, 5.000001] }\nstart = [5.0, 5.0]\n"
+      "goal = [5.000001, 5.000001]\nsensor_range = 1e-6\n",
+      "small.toml");
+  EXPECT_EQ(small.sensor_range, kWorldMinSensorRange);
+  // Worlds built in code meet the same limits (World.from_arrays in Python too).
+  World w = wall_gap();
+  w.goal = {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  EXPECT_THAT([&] { validate_world(w, "world from arrays"); },
+              testing::ThrowsMessage<Error>(HasSubstr("world from arrays: field 'goal[0]': must be in")));
+}
+
+// Devices and FIFOs are refused at once (never read until memory runs out, never waited on).
+TEST(WorldFile, DevicesAndFifosAreRefused) {
+  EXPECT_THAT([] { load_world_file("/dev/zero"); },
+              testing::ThrowsMessage<Error>(HasSubstr("cannot read '/dev/zero': not a regular file")));
+  const std::string fifo = ::testing::TempDir() + "replan_world_file_test_fifo.toml";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT([&] { load_world_file(fifo); },
+              testing::ThrowsMessage<Error>(HasSubstr("cannot read '" + fifo + "': not a regular file")));
+  std::filesystem::remove(fifo);
+}
+
+// toml++ recurses per dotted-key part and per header part: such files are refused, with the
+// line, before it parses them. Keys at the limit still parse (and fail as unknown keys).
+TEST(WorldFile, DeepKeysAndNestingAreRefusedBeforeParsing) {
+  auto parts = [](std::size_t n, const char* part) {
+    std::string k = part;
+    for (std::size_t i = 1; i < n; ++i) k.append(".").append(part);
+    return k;
+  };
+  EXPECT_EQ(error_of(kValid + parts(50000, "a") + " = 1\n", "key.toml"),
+            "world file 'key.toml': line 10: a dotted key of more than 64 parts");
+  EXPECT_EQ(error_of("[" + parts(100000, "t") + "]\n", "header.toml"),
+            "world file 'header.toml': line 1: a table header of more than 64 parts");
+  EXPECT_EQ(error_of("x = " + std::string(100000, '[') + std::string(100000, ']') + "\n", "arrays.toml"),
+            "world file 'arrays.toml': line 1: arrays and inline tables nested more than 64 deep");
+  EXPECT_EQ(error_of(
+                "x = { y = " +
+                    [] {
+                      std::string t;
+                      for (int i = 0; i < 70; ++i) t += "{ a = ";
+                      return t + "1" + std::string(70, '}');
+                    }() +
+                    " }\n",
+                "inline.toml"),
+            "world file 'inline.toml': line 1: arrays and inline tables nested more than 64 deep");
+  EXPECT_EQ(error_of("x = \"" + std::string(std::size_t{1} << 20, 'a') + "\"\n", "long.toml"),
+            "world file 'long.toml': line 1: a line of 1048582 bytes is longer than the 1048576 allowed");
+  EXPECT_EQ(error_of(parts(64, "a") + " = 1\n", "ok.toml"), "world file 'ok.toml': field 'a': unknown key");
+  // Dots and brackets inside strings, comments and multi-line strings are neither keys nor nesting.
+  EXPECT_EQ(error_of(edit("name = \"t\"", "name = \"" + parts(100, "n") + std::string(100, '[') + "\" # " +
+                                              parts(100, "c") + std::string(100, '{')),
+                     "strings.toml"),
+            "");
+  EXPECT_EQ(error_of(edit("name = \"t\"", "name = '''\n" + parts(100, "n") + "\n[[[['''"), "multi.toml"), "");
+  EXPECT_EQ(
+      error_of(edit("name = \"t\"", "name = \"\"\"\n" + parts(100, "n") + "\\\"\"\"\"\""), "basic.toml"), "");
+}
+
+// Every message is one line: a quoted key holding a newline is echoed escaped.
+TEST(WorldFile, ErrorsStayOnOneLine) {
+  const std::string message = error_of("\"a\\nb\" = 1\n" + kValid, "newline.toml");
+  EXPECT_EQ(message, "world file 'newline.toml': field 'a\\nb': unknown key");
+  EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ struct Reader {
   std::string source;
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw Error("world file '" + source + "': field '" + field + "': " + problem);
+    throw Error("world file '" + printable(source, 1000) + "': field '" + printable(field) + "': " + problem);
   }
 
   double number(const toml::node* n, const std::string& field) const {
@@ -91,6 +91,13 @@ std::string quoted(const std::string& text) {
   return s + "\"";
 }
 
+// A number for an error message: "1e+154", "0.5", "nan".
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string fmt(const Vec2& p) {
   std::string s = "[";  // appended piecewise: g++ 12 warns falsely on a + chain here
   s.append(fmt(p[0])).append(", ").append(fmt(p[1])).append("]");
@@ -101,25 +108,49 @@ std::string fmt(const Vec2& p) {
 
 void validate_world(const World& w, const std::string& context) {
   auto fail = [&](const std::string& field, const std::string& problem) {
-    throw Error(context + ": field '" + field + "': " + problem);
+    throw Error(context + ": field '" + printable(field) + "': " + problem);
   };
-  if (!(w.bounds.lo[0] < w.bounds.hi[0] && w.bounds.lo[1] < w.bounds.hi[1]))
-    fail("bounds", "'hi' must exceed 'lo' on both axes");
-  if (!(w.sensor_range > 0.0) || !std::isfinite(w.sensor_range))
-    fail("sensor_range", "must be a positive number");
+  auto coordinate = [&](double v, const std::string& field) {
+    if (!(std::abs(v) <= kWorldMaxCoordinate))  // also NaN
+      fail(field, "must be in [-" + fmt_g(kWorldMaxCoordinate) + ", " + fmt_g(kWorldMaxCoordinate) +
+                      "] (got " + fmt_g(v) + "): the scale of a world's coordinates");
+  };
+  auto point = [&](const Vec2& p, const std::string& field) {
+    coordinate(p[0], field + "[0]");
+    coordinate(p[1], field + "[1]");
+  };
+  // A rectangle's corners, and its extent of at least kWorldMinExtent on both axes.
+  auto box = [&](const Box2& b, const std::string& field) {
+    point(b.lo, field + ".lo");
+    point(b.hi, field + ".hi");
+    if (!(b.lo[0] < b.hi[0] && b.lo[1] < b.hi[1]))
+      fail(field, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
+    for (int a = 0; a < 2; ++a)
+      if (!(b.hi[a] - b.lo[a] >= kWorldMinExtent))
+        fail(field, "must extend at least " + fmt_g(kWorldMinExtent) + " on axis " + std::to_string(a) +
+                        " (got " + fmt_g(b.hi[a] - b.lo[a]) + "): the scale of a world's lengths");
+  };
+  box(w.bounds, "bounds");
+  if (!(w.sensor_range >= kWorldMinSensorRange && w.sensor_range <= kWorldMaxSensorRange))
+    fail("sensor_range", "must be a positive number in [" + fmt_g(kWorldMinSensorRange) + ", " +
+                             fmt_g(kWorldMaxSensorRange) + "] (got " + fmt_g(w.sensor_range) + ")");
+  point(w.start, "start");
+  point(w.goal, "goal");
   if (!w.bounds.contains(w.start)) fail("start", "outside the bounds");
   if (!w.bounds.contains(w.goal)) fail("goal", "outside the bounds");
-  const auto boxes = w.boxes_at(0.0);
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
     const std::string f = "rectangles[" + std::to_string(i) + "]";
-    if (!(boxes[i].lo[0] < boxes[i].hi[0] && boxes[i].lo[1] < boxes[i].hi[1]))
-      fail(f, "'hi' must exceed 'lo' on both axes (empty or inverted rectangle)");
-    if (!std::isfinite(w.obstacles[i].velocity[0]) || !std::isfinite(w.obstacles[i].velocity[1]))
-      fail(f + ".velocity", "must be finite");
-    if (boxes[i].contains(w.start)) fail("start", "inside " + f + " (obstacles are closed)");
-    if (boxes[i].contains(w.goal)) fail("goal", "inside " + f + " (obstacles are closed)");
+    const Obstacle& o = w.obstacles[i];
+    box(o.box, f);
+    for (int a = 0; a < 2; ++a)
+      if (!(std::abs(o.velocity[a]) <= kWorldMaxSpeed))
+        fail(f + ".velocity[" + std::to_string(a) + "]", "must be in [-" + fmt_g(kWorldMaxSpeed) + ", " +
+                                                             fmt_g(kWorldMaxSpeed) + "] (got " +
+                                                             fmt_g(o.velocity[a]) + ")");
+    if (o.box.contains(w.start)) fail("start", "inside " + f + " (obstacles are closed)");
+    if (o.box.contains(w.goal)) fail("goal", "inside " + f + " (obstacles are closed)");
   }
-  if (!path_exists(w.bounds, boxes, w.start, w.goal))
+  if (!path_exists(w.bounds, w.boxes_at(0.0), w.start, w.goal))
     fail("goal", "unreachable: no collision-free path joins start and goal");
 }
 
@@ -148,7 +179,7 @@ World parse_world_toml(const std::string& text, const std::string& source) {
       w.obstacles.push_back(o);
     }
   }
-  validate_world(w, "world file '" + source + "'");
+  validate_world(w, "world file '" + printable(source, 1000) + "'");
   return w;
 }
 
