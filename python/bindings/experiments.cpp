@@ -162,7 +162,7 @@ a master seed and the simulation options (docs/experiments.md). Every default is
       .def_readonly("runs", &ex::ExperimentConfig::runs)
       .def_readonly("budgets", &ex::ExperimentConfig::budgets)
       .def_property_readonly(
-          "total_runs", [](const ex::ExperimentConfig& c) { return ex::enumerate_runs(c).size(); },
+          "total_runs", [](const ex::ExperimentConfig& c) { return ex::total_runs(c); },
           "Runs of the whole experiment.")
       .def("to_dict", &experiment_dict, "Name, seed, runs, budgets, planners and worlds as plain Python.")
       .def_property_readonly(

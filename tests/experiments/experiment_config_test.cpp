@@ -3,13 +3,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/random.hpp"
 #include "replan/experiments/config.hpp"
 
 namespace replan::experiments {
@@ -49,7 +54,7 @@ TEST(ExperimentConfig, DefaultsFillWhatTheFileDoesNotState) {
   EXPECT_EQ(c.planners[0].params.at("range"), 0.3);  // resolved defaults
   ASSERT_EQ(c.worlds.size(), 1u);
   EXPECT_EQ(c.worlds[0].runs, 100);
-  EXPECT_EQ(enumerate_runs(c).size(), 100u);
+  EXPECT_EQ(total_runs(c), 100);
 }
 
 TEST(ExperimentConfig, PlannersByCommandLineOrDisplayNameWorldsBySeedRange) {
@@ -85,8 +90,10 @@ world = "double-enclosure"
   EXPECT_EQ(c.worlds[3].runs, 3);
   EXPECT_EQ(c.options.tau, 2.5);
   // 2 budgets x (3 worlds x 2 runs + 1 world x 3 runs) x 2 planners.
-  const auto runs = enumerate_runs(c);
-  ASSERT_EQ(runs.size(), 36u);
+  const RunIndex index(c);
+  ASSERT_EQ(index.size(), 36);
+  std::vector<RunKey> runs;
+  for (std::int64_t i = 0; i < index.size(); ++i) runs.push_back(index.key(i));
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].id, static_cast<std::int64_t>(i));
   // Run k has the same seed for every planner, world and budget: derive_seed(master, k).
   EXPECT_EQ(runs[0].seed, runs[1].seed);
@@ -104,9 +111,11 @@ TEST(ExperimentConfig, HashIdentifiesWhatRunsProduce) {
 }
 
 TEST(ExperimentConfig, ErrorsNameFileLineAndKey) {
-  EXPECT_EQ(error_of(std::string("budgetz = [0.1]\n") + kMinimal),
-            "experiment file 'exp.toml': line 1: key 'budgetz': unknown key (known: budgets, description, "
-            "max_queries, name, planners, report, robot_speed, runs, seed, sensor_range, tau, worlds)");
+  EXPECT_EQ(
+      error_of(std::string("budgetz = [0.1]\n") + kMinimal),
+      "experiment file 'exp.toml': line 1: key 'budgetz': unknown key (known: budgets, description, "
+      "max_queries, max_total_runs, name, planners, report, robot_speed, runs, seed, sensor_range, tau, "
+      "worlds)");
   EXPECT_EQ(error_of(std::string("runs = \"many\"\n") + kMinimal),
             "experiment file 'exp.toml': line 1: key 'runs': must be an integer");
   EXPECT_EQ(error_of(std::string("\nbudgets = [0.1, -1]\n") + kMinimal),
@@ -157,12 +166,158 @@ TEST(ExperimentConfig, ShardsPartitionTheRuns) {
   EXPECT_EQ(parse_shard("3/10").count, 10);
   for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "-1/2", "1/2/3"})
     EXPECT_THROW(parse_shard(bad), Error) << bad;
-  const auto runs = enumerate_runs(parse(kMinimal));
-  std::vector<int> owner(runs.size(), 0);
+  const RunIndex index(parse(kMinimal));
+  std::vector<int> owner(static_cast<std::size_t>(index.size()), 0);
   for (int k = 1; k <= 3; ++k)
-    for (const auto& r : runs)
-      if (in_shard(r, {k, 3})) ++owner[static_cast<std::size_t>(r.id)];
+    for (std::int64_t id = 0; id < index.size(); ++id)
+      if (in_shard(index.key(id), {k, 3})) ++owner[static_cast<std::size_t>(id)];
   for (const int o : owner) EXPECT_EQ(o, 1);
+}
+
+// An experiment of more runs than kDefaultMaxTotalRuns is refused unless the file allows it;
+// then the runs are still never listed: RunIndex computes any run's key from its id.
+TEST(ExperimentConfig, RunCountIsLimitedUnlessTheFileAllowsIt) {
+  const std::string big = R"toml(
+runs = 10000000
+budgets = [0.1, 0.2, 0.3]
+[[planners]]
+name = "rrt-connect"
+[[worlds]]
+world = "random-rectangles"
+seeds = { first = 1, count = 1000 }
+)toml";
+  EXPECT_EQ(
+      error_of(big),
+      "experiment file 'exp.toml': key 'max_total_runs': the experiment has 30000000000 runs (3 budgets x "
+      "1000 worlds' runs x 1 planners), more than the limit of 10000000 (the default): if that is "
+      "intended, state max_total_runs = 30000000000");
+  EXPECT_THAT(error_of("max_total_runs = 29999999999\n" + big),
+              HasSubstr("line 1: key 'max_total_runs': the experiment has 30000000000 runs"));
+  const ExperimentConfig c = parse("max_total_runs = 30000000000\n" + big);
+  const RunIndex index(c);
+  ASSERT_EQ(index.size(), 30'000'000'000);
+  EXPECT_EQ(total_runs(c), 30'000'000'000);
+  const RunKey last = index.key(index.size() - 1);
+  EXPECT_EQ(last.budget, 2);
+  EXPECT_EQ(last.world, 999);
+  EXPECT_EQ(last.run, 9'999'999);
+  EXPECT_EQ(last.planner, 0);
+  EXPECT_EQ(last.seed, derive_seed(1, 9'999'999));
+  const RunKey mid = index.key(10'000'000'000 + 3 * 10'000'000 + 17);  // budget 1, world 3, run 17
+  EXPECT_EQ(mid.budget, 1);
+  EXPECT_EQ(mid.world, 3);
+  EXPECT_EQ(mid.run, 17);
+  EXPECT_THROW((void)index.key(index.size()), std::out_of_range);
+  EXPECT_THROW((void)index.key(-1), std::out_of_range);
+  // A configuration built in code (the Python module) meets the same limit, and a count that
+  // int64 cannot hold is an error, not a wrap.
+  ExperimentConfig code = c;
+  code.max_total_runs = kDefaultMaxTotalRuns;
+  EXPECT_THROW(RunIndex{code}, Error);
+  code.max_total_runs = std::numeric_limits<std::int64_t>::max();
+  code.planners.resize(kMaxPlanners, code.planners.front());
+  code.budgets.resize(kMaxBudgets, 1.0);
+  code.worlds.resize(5000, code.worlds.front());
+  for (auto& w : code.worlds) w.runs = std::numeric_limits<int>::max();
+  EXPECT_THAT([&] { (void)total_runs(code); },
+              testing::ThrowsMessage<Error>(HasSubstr("more runs than int64 can count")));
+}
+
+// RunIndex numbers the runs budget, world, run index, planner, as nested loops would, also when
+// worlds have different run counts.
+TEST(ExperimentConfig, RunIndexMatchesTheNestedLoops) {
+  const ExperimentConfig c = parse(R"toml(
+seed = 5
+runs = 3
+budgets = [0.1, 0.2]
+[[planners]]
+name = "rrt-connect"
+[[planners]]
+name = "rrt-star"
+[[planners]]
+name = "aorrtc"
+[[worlds]]
+world = "wall-gap"
+[[worlds]]
+world = "random-rectangles"
+seeds = [4, 9]
+runs = 1
+[[worlds]]
+world = "double-enclosure"
+runs = 4
+)toml");
+  const RunIndex index(c);
+  std::int64_t id = 0;
+  for (int b = 0; b < 2; ++b)
+    for (int w = 0; w < 4; ++w)
+      for (int k = 0; k < c.worlds[static_cast<std::size_t>(w)].runs; ++k)
+        for (int p = 0; p < 3; ++p, ++id) {
+          const RunKey key = index.key(id);
+          EXPECT_EQ(key.id, id);
+          EXPECT_EQ(key.budget, b) << id;
+          EXPECT_EQ(key.world, w) << id;
+          EXPECT_EQ(key.run, k) << id;
+          EXPECT_EQ(key.planner, p) << id;
+          EXPECT_EQ(key.seed, derive_seed(5, static_cast<std::uint64_t>(k))) << id;
+        }
+  EXPECT_EQ(index.size(), id);
+  EXPECT_EQ(id, 2 * (3 + 1 + 1 + 4) * 3);
+}
+
+TEST(ExperimentConfig, SizesAndBudgetsAreBounded) {
+  EXPECT_EQ(error_of("budgets = [3601]\n" + std::string(kMinimal)),
+            "experiment file 'exp.toml': line 1: key 'budgets[0]': must be at most 3600");
+  std::string many = "budgets = [";
+  for (int i = 1; i <= 1001; ++i) many += std::to_string(i) + "e-6, ";
+  EXPECT_EQ(error_of(many + "]\n" + kMinimal),
+            "experiment file 'exp.toml': line 1: key 'budgets': more than 1000 budgets");
+  EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"random-rectangles\"\n"
+                       "seeds = { first = 1, count = 100001 }\n"),
+              HasSubstr("line 5: key 'worlds[0].seeds.count': must be in [1, 100000]"));
+  EXPECT_THAT(error_of("sensor_range = 1e300\n" + std::string(kMinimal)),
+              HasSubstr("line 1: key 'sensor_range': must be in [1e-06, 1e+07]"));
+  EXPECT_THAT(error_of("robot_speed = 1e-300\n" + std::string(kMinimal)),
+              HasSubstr("line 1: key 'robot_speed': must be in [1e-06, 1e+06]"));
+}
+
+// Every message is one line: keys and names from the file are echoed through printable().
+TEST(ExperimentConfig, ErrorsStayOnOneLine) {
+  const std::string message = error_of("\"a\\nb\" = 1\n" + std::string(kMinimal));
+  EXPECT_THAT(message,
+              testing::StartsWith("experiment file 'exp.toml': line 1: key 'a\\nb': unknown key (known: "));
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  for (const std::string text :
+       {"[[planners]]\nname = \"rrt\\nconnect\"\n[[worlds]]\nworld = \"wall-gap\"\n",
+        "[[planners]]\nname = \"rrt-connect\"\nparams = { \"x\\ny\" = 1 }\n[[worlds]]\nworld = "
+        "\"wall-gap\"\n",
+        "[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"wall\\ngap\"\n",
+        "[[planners]]\nname = \"rrt-connect\"\nlabel = \"a\\u0001b\"\n[[planners]]\nname = \"rrt-star\"\n"
+        "label = \"a\\u0001b\"\n[[worlds]]\nworld = \"wall-gap\"\n",
+        "[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"wall-gap\"\n[worlds.\"k\\r\"]\n"}) {
+    const std::string m = error_of(text);
+    EXPECT_THAT(m, testing::StartsWith("experiment file 'exp.toml': line ")) << m;
+    EXPECT_EQ(m.find_first_of("\n\r\x01"), std::string::npos) << m;
+  }
+}
+
+// A world named in an experiment file is read like any world file: no device, no FIFO.
+TEST(ExperimentConfig, WorldsThatAreDevicesOrFifosAreRefused) {
+  const std::string fifo = ::testing::TempDir() + "replan_experiment_config_test_fifo.toml";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& world : {std::string("/dev/zero"), fifo})
+    EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"" + world + "\"\n"),
+                HasSubstr("line 4: key 'worlds[0].world': cannot read '" + world + "': not a regular file"));
+  std::filesystem::remove(fifo);
+  // A path too long to look up is an unknown world, not a std::filesystem exception.
+  EXPECT_THAT(error_of("[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"" +
+                       std::string(5000, 'w') + ".toml\"\n"),
+              HasSubstr("line 4: key 'worlds[0].world': unknown world 'www"));
+  // And a deep key in an experiment file is refused before toml++ recurses on it.
+  std::string deep = "a";
+  for (int i = 0; i < 50000; ++i) deep += ".a";
+  EXPECT_EQ(error_of(deep + " = 1\n"),
+            "experiment file 'exp.toml': line 1: a dotted key of more than 64 parts");
 }
 
 }  // namespace
@@ -198,7 +353,7 @@ TEST(ExperimentConfig, ShippedExperimentFilesAreValid) {
       EXPECT_EQ(c.planners.size(), 6u);
       EXPECT_EQ(c.worlds.size(), 42u);
       EXPECT_EQ(c.budgets, std::vector<double>{0.1});
-      EXPECT_EQ(enumerate_runs(c).size(), 6u * 42u * 100u);
+      EXPECT_EQ(total_runs(c), 6 * 42 * 100);
     }
     if (stem == "paper-2-representative-50ms") {
       EXPECT_EQ(c.worlds.size(), 3u);

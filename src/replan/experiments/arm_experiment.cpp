@@ -1,6 +1,7 @@
 #include "replan/experiments/arm_experiment.hpp"
 
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <ostream>
 #include <set>
@@ -52,7 +53,7 @@ void parse_planner(const TomlReader& r, const toml::table& t, const std::string&
     p.params = r.planner_params(*params, key + ".params", *spec);
   for (const ArmExperimentPlanner& other : c.planners)
     if (other.label == p.label)
-      r.fail(t, key + ".label", "'" + p.label + "' is used twice (give each a label)");
+      r.fail(t, key + ".label", "'" + printable(p.label) + "' is used twice (give each a label)");
   c.planners.push_back(std::move(p));
 }
 
@@ -74,6 +75,9 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
   if (sn == nullptr) r.fail(root, "scenarios", "missing (e.g. scenarios = [\"box-crossing\"])");
   const toml::array& sa = r.array(*sn, "scenarios");
   if (sa.empty()) r.fail(*sn, "scenarios", "must list at least one scenario");
+  if (sa.size() > experiments::kMaxWorlds)
+    r.fail(*sn, "scenarios", "more than " + std::to_string(experiments::kMaxWorlds) + " scenarios");
+  std::set<std::string> seen;
   for (std::size_t i = 0; i < sa.size(); ++i) {
     const std::string key = "scenarios[" + std::to_string(i) + "]";
     const std::string s = resolve_scenario(r.string(*sa.get(i), key), base_dir);
@@ -82,8 +86,7 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
     } catch (const Error& e) {
       r.fail(*sa.get(i), key, e.what());
     }
-    for (const std::string& other : c.scenarios)
-      if (other == s) r.fail(*sa.get(i), key, "listed twice");
+    if (!seen.insert(s).second) r.fail(*sa.get(i), key, "listed twice");
     c.scenarios.push_back(s);
   }
 
@@ -94,12 +97,16 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
       c.first_seed = static_cast<std::uint64_t>(r.integer(*f, "seeds.first", 0, INT32_MAX));
     if (auto k = t.get("count")) c.seeds = static_cast<int>(r.integer(*k, "seeds.count", 1, 1000000));
   }
-  if (auto n = root.get("budgets")) c.budgets = r.distinct_positives(*n, "budgets", "budget");
+  if (auto n = root.get("budgets"))
+    c.budgets = r.distinct_positives(*n, "budgets", "budget", experiments::kMaxBudgetSeconds,
+                                     experiments::kMaxBudgets);
 
   const toml::node* pn = root.get("planners");
   if (pn == nullptr) r.fail(root, "planners", "missing (e.g. [[planners]] name = \"aorrtc\")");
   const toml::array& pa = r.array(*pn, "planners");
   if (pa.empty()) r.fail(*pn, "planners", "must list at least one planner");
+  if (pa.size() > experiments::kMaxPlanners)
+    r.fail(*pn, "planners", "more than " + std::to_string(experiments::kMaxPlanners) + " planners");
   for (std::size_t i = 0; i < pa.size(); ++i) {
     const std::string key = "planners[" + std::to_string(i) + "]";
     parse_planner(r, r.table(*pa.get(i), key), key, c);
@@ -115,16 +122,23 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
         r.fail(v, key, e.what());
       }
     }
+  // Every run is listed in memory when the experiment runs (enumerate_arm_runs): refuse sizes
+  // that would fill it. (double: the product of four counts cannot overflow.)
+  const double runs = static_cast<double>(c.scenarios.size()) * static_cast<double>(c.budgets.size()) *
+                      static_cast<double>(c.seeds) * static_cast<double>(c.planners.size());
+  if (runs > static_cast<double>(experiments::kDefaultMaxTotalRuns)) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(0) << "the experiment has " << runs
+      << " runs (scenarios x budgets x "
+      << "seeds.count x planners), more than the " << experiments::kDefaultMaxTotalRuns
+      << " an arm experiment may have";
+    r.fail(root.get("seeds") ? root.get("seeds")->source() : root.source(), "seeds.count", s.str());
+  }
   return c;
 }
 
 ArmExperimentConfig load_arm_experiment(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const Error&) {
-    throw Error("experiment file '" + path + "': cannot read it");
-  }
+  const std::string text = read_file(path);  // its error names the path and the reason
   return parse_arm_experiment_toml(text, path, std::filesystem::path(path).parent_path().string());
 }
 

@@ -1,11 +1,15 @@
 #include "replan/experiments/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 #include <toml++/toml.h>
 
@@ -48,6 +52,12 @@ std::string available_planners() {
 
 using Reader = TomlReader;
 
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string world_label(const std::string& builtin, std::uint64_t seed, const World& w,
                         const std::string& file) {
   if (builtin == "random-rectangles") return "random-rectangles #" + std::to_string(seed);
@@ -56,7 +66,14 @@ std::string world_label(const std::string& builtin, std::uint64_t seed, const Wo
   return std::filesystem::path(file).stem().string();
 }
 
-void parse_planner(const Reader& r, const toml::table& t, const std::string& key, ExperimentConfig& c) {
+// Labels already used, so that "listed twice" is found without comparing every pair.
+struct Seen {
+  std::set<std::string> planner_labels;
+  std::set<std::string> world_labels;
+};
+
+void parse_planner(const Reader& r, const toml::table& t, const std::string& key, ExperimentConfig& c,
+                   Seen& seen) {
   r.only_keys(t, {"name", "label", "params"}, key + ".");
   const toml::node* name = t.get("name");
   if (name == nullptr) r.fail(t, key + ".name", "missing");
@@ -75,14 +92,14 @@ void parse_planner(const Reader& r, const toml::table& t, const std::string& key
   if (const toml::node* params = t.get("params"))
     overrides = r.planner_params(*params, key + ".params", *spec);
   p.params = resolve_params(*spec, overrides);
-  for (const auto& other : c.planners)
-    if (other.label == p.label)
-      r.fail(t, key + ".label", "two planners are labelled '" + p.label + "' (give one a different 'label')");
+  if (!seen.planner_labels.insert(p.label).second)
+    r.fail(t, key + ".label",
+           "two planners are labelled '" + printable(p.label) + "' (give one a different 'label')");
   c.planners.push_back(std::move(p));
 }
 
 void parse_world(const Reader& r, const toml::table& t, const std::string& key, const std::string& base_dir,
-                 ExperimentConfig& c) {
+                 ExperimentConfig& c, Seen& seen) {
   r.only_keys(t, {"world", "seeds", "set", "representative", "runs"}, key + ".");
   const toml::node* wn = t.get("world");
   if (wn == nullptr) r.fail(t, key + ".world", "missing");
@@ -93,12 +110,14 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
   } else {
     std::filesystem::path p(spec);
     if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
-    if (!std::filesystem::exists(p)) {
+    std::error_code ec;  // a path too long to look up is "not found" too, not an exception
+    if (!std::filesystem::exists(p, ec)) {
       std::string known;
       for (const auto& n : builtin_world_names()) known += (known.empty() ? "" : ", ") + n;
       r.fail(*wn, key + ".world",
-             "unknown world '" + spec + "' (built-in: " + known +
-                 "; or a world file, relative to the experiment file)");
+             "unknown world '" + printable(spec) + "' (built-in: " + known +
+                 "; or a world file, relative to the experiment file" +
+                 (ec ? std::string(": ") + ec.message() : std::string()) + ")");
     }
     file = p.string();
   }
@@ -108,6 +127,8 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
     if (builtin != "random-rectangles")
       r.fail(*sn, key + ".seeds", "only a random-rectangles world takes seeds");
     if (const toml::array* a = sn->as_array()) {
+      if (c.worlds.size() + a->size() > kMaxWorlds)
+        r.fail(*sn, key + ".seeds", "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
       for (std::size_t i = 0; i < a->size(); ++i)
         seeds.push_back(static_cast<std::uint64_t>(
             r.integer(*a->get(i), key + ".seeds[" + std::to_string(i) + "]", 1, INT64_MAX)));
@@ -118,7 +139,10 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
       if (f == nullptr) r.fail(*st, key + ".seeds.first", "missing");
       if (n == nullptr) r.fail(*st, key + ".seeds.count", "missing");
       const auto first = r.integer(*f, key + ".seeds.first", 1, INT64_MAX / 2);
-      const auto count = r.integer(*n, key + ".seeds.count", 1, 100000);
+      const auto count = r.integer(*n, key + ".seeds.count", 1, static_cast<std::int64_t>(kMaxWorlds));
+      if (c.worlds.size() + static_cast<std::size_t>(count) > kMaxWorlds)
+        r.fail(*n, key + ".seeds.count",
+               "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
       for (std::int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(first + i));
     } else {
       r.fail(*sn, key + ".seeds", "must be an array of seeds or a table { first, count }");
@@ -126,6 +150,8 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
     if (seeds.empty()) r.fail(*sn, key + ".seeds", "must name at least one seed");
   } else {
     seeds.push_back(builtin == "random-rectangles" ? 1 : 0);
+    if (c.worlds.size() + 1 > kMaxWorlds)
+      r.fail(*wn, key + ".world", "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
   }
   int runs = c.runs;
   if (const toml::node* rn = t.get("runs"))
@@ -155,8 +181,8 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
     w.set = set;
     w.representative = !set.empty() && seed == representative;
     w.runs = runs;
-    for (const auto& other : c.worlds)
-      if (other.label == w.label) r.fail(*wn, key + ".world", "world '" + w.label + "' is listed twice");
+    if (!seen.world_labels.insert(w.label).second)
+      r.fail(*wn, key + ".world", "world '" + printable(w.label) + "' is listed twice");
     c.worlds.push_back(std::move(w));
   }
 }
@@ -173,9 +199,9 @@ const PlannerSpec& find_planner_by_any_name(const std::string& name) {
         if (s.name == cli) return s;
   for (const auto& [display, cli] : paper_planners())
     if (name == display || name == cli)
-      throw Error("planner '" + name +
+      throw Error("planner '" + printable(name) +
                   "' is not available in this build yet (available: " + available_planners() + ")");
-  throw Error("unknown planner '" + name + "' (available: " + available_planners() + ")");
+  throw Error("unknown planner '" + printable(name) + "' (available: " + available_planners() + ")");
 }
 
 ExperimentConfig parse_experiment_toml(const std::string& text, const std::string& source,
@@ -184,7 +210,7 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   const toml::table root = detail::parse_toml(text, source, "experiment file");
   r.only_keys(root,
               {"name", "description", "seed", "runs", "budgets", "max_queries", "sensor_range", "tau",
-               "robot_speed", "planners", "worlds", "report"},
+               "robot_speed", "max_total_runs", "planners", "worlds", "report"},
               "");
   ExperimentConfig c;
   c.file_path = source;
@@ -194,15 +220,29 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   if (auto n = root.get("description")) c.description = r.string(*n, "description");
   if (auto n = root.get("seed")) c.seed = static_cast<std::uint64_t>(r.integer(*n, "seed", 0, INT64_MAX));
   if (auto n = root.get("runs")) c.runs = static_cast<int>(r.integer(*n, "runs", 1, 10000000));
-  if (auto n = root.get("budgets")) c.budgets = r.distinct_positives(*n, "budgets", "budget");
+  if (auto n = root.get("budgets"))
+    c.budgets = r.distinct_positives(*n, "budgets", "budget", kMaxBudgetSeconds, kMaxBudgets);
   if (auto n = root.get("max_queries"))
     c.options.max_queries = static_cast<int>(r.integer(*n, "max_queries", 1, 100000000));
-  if (auto n = root.get("sensor_range")) c.options.sensor_range = r.positive(*n, "sensor_range");
+  if (auto n = root.get("sensor_range")) {
+    c.options.sensor_range = r.number(*n, "sensor_range");
+    if (!(c.options.sensor_range >= kWorldMinSensorRange && c.options.sensor_range <= kWorldMaxSensorRange))
+      r.fail(*n, "sensor_range",
+             "must be in [" + number_text(kWorldMinSensorRange) + ", " + number_text(kWorldMaxSensorRange) +
+                 "] (the sensor ranges a world may state)");
+  }
   if (auto n = root.get("tau")) {
     c.options.tau = r.number(*n, "tau");
     if (!(c.options.tau > 0.0)) r.fail(*n, "tau", "must be positive (inf = no horizon)");
   }
-  if (auto n = root.get("robot_speed")) c.options.robot_speed = r.positive(*n, "robot_speed");
+  if (auto n = root.get("robot_speed")) {
+    c.options.robot_speed = r.number(*n, "robot_speed");
+    if (!(c.options.robot_speed >= kMinRobotSpeed && c.options.robot_speed <= kMaxRobotSpeed))
+      r.fail(*n, "robot_speed",
+             "must be in [" + number_text(kMinRobotSpeed) + ", " + number_text(kMaxRobotSpeed) + "]");
+  }
+  if (auto n = root.get("max_total_runs"))
+    c.max_total_runs = r.integer(*n, "max_total_runs", 1, kMaxTotalRunsCeiling);
   if (auto n = root.get("report")) {
     const toml::table& t = r.table(*n, "report");
     r.only_keys(t, {"path_runs", "snapshot_queries"}, "report.");
@@ -217,9 +257,12 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   const toml::array* pa = planners->as_array();
   if (pa == nullptr || pa->empty())
     r.fail(*planners, "planners", "must be an array of tables ([[planners]])");
+  if (pa->size() > kMaxPlanners)
+    r.fail(*planners, "planners", "more than " + std::to_string(kMaxPlanners) + " planners");
+  Seen seen;
   for (std::size_t i = 0; i < pa->size(); ++i) {
     const std::string key = "planners[" + std::to_string(i) + "]";
-    parse_planner(r, r.table(*pa->get(i), key), key, c);
+    parse_planner(r, r.table(*pa->get(i), key), key, c, seen);
   }
   const toml::node* worlds = root.get("worlds");
   if (worlds == nullptr) r.fail(root.source(), "worlds", "missing (add [[worlds]] tables)");
@@ -227,9 +270,15 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   if (wa == nullptr || wa->empty()) r.fail(*worlds, "worlds", "must be an array of tables ([[worlds]])");
   for (std::size_t i = 0; i < wa->size(); ++i) {
     const std::string key = "worlds[" + std::to_string(i) + "]";
-    parse_world(r, r.table(*wa->get(i), key), key, base_dir, c);
+    parse_world(r, r.table(*wa->get(i), key), key, base_dir, c, seen);
   }
   validate(c.options);
+  try {
+    (void)total_runs(c);
+  } catch (const Error& e) {
+    const toml::node* limit = root.get("max_total_runs");
+    r.fail(limit ? limit->source() : toml::source_region{}, "max_total_runs", e.what());
+  }
   return c;
 }
 
@@ -294,21 +343,61 @@ std::string fnv1a_hex(const std::string& text) {
   return buf;
 }
 
-std::vector<RunKey> enumerate_runs(const ExperimentConfig& c) {
-  std::vector<RunKey> out;
-  std::int64_t id = 0;
-  for (int b = 0; b < static_cast<int>(c.budgets.size()); ++b)
-    for (int w = 0; w < static_cast<int>(c.worlds.size()); ++w)
-      for (int k = 0; k < c.worlds[static_cast<std::size_t>(w)].runs; ++k)
-        for (int p = 0; p < static_cast<int>(c.planners.size()); ++p)
-          out.push_back({id++, p, w, b, k, derive_seed(c.seed, static_cast<std::uint64_t>(k))});
+namespace {
+// a * b + c, or nullopt when it leaves int64.
+std::optional<std::int64_t> mul_add(std::int64_t a, std::int64_t b, std::int64_t c) {
+  std::int64_t out = 0;
+  if (__builtin_mul_overflow(a, b, &out) || __builtin_add_overflow(out, c, &out)) return std::nullopt;
   return out;
 }
+}  // namespace
+
+RunIndex::RunIndex(const ExperimentConfig& c)
+    : seed_(c.seed), planners_(static_cast<std::int64_t>(c.planners.size())) {
+  const std::string what = "the experiment has more runs than int64 can count";
+  world_first_.reserve(c.worlds.size());
+  for (const auto& w : c.worlds) {
+    world_first_.push_back(per_budget_);
+    const auto next = mul_add(static_cast<std::int64_t>(w.runs), planners_, per_budget_);
+    if (!next || w.runs < 0) throw Error(what);
+    per_budget_ = *next;
+  }
+  const auto total = mul_add(per_budget_, static_cast<std::int64_t>(c.budgets.size()), 0);
+  if (!total) throw Error(what);
+  total_ = *total;
+  if (total_ > c.max_total_runs) {
+    std::ostringstream s;
+    s << "the experiment has " << total_ << " runs (" << c.budgets.size() << " budgets x " << c.worlds.size()
+      << " worlds' runs x " << c.planners.size() << " planners), more than the limit of " << c.max_total_runs
+      << (c.max_total_runs == kDefaultMaxTotalRuns ? " (the default)" : "") << ": if that is intended, state "
+      << "max_total_runs = " << total_;
+    throw Error(s.str());
+  }
+}
+
+RunKey RunIndex::key(std::int64_t id) const {
+  if (id < 0 || id >= total_)
+    throw std::out_of_range("run id " + std::to_string(id) + " outside [0, " + std::to_string(total_) + ")");
+  RunKey k;
+  k.id = id;
+  k.budget = static_cast<int>(id / per_budget_);
+  const std::int64_t in_budget = id % per_budget_;
+  // The last world whose first run is at or before in_budget (worlds with no runs share an offset).
+  const auto it = std::upper_bound(world_first_.begin(), world_first_.end(), in_budget);
+  k.world = static_cast<int>(it - world_first_.begin()) - 1;
+  const std::int64_t in_world = in_budget - world_first_[static_cast<std::size_t>(k.world)];
+  k.run = static_cast<int>(in_world / planners_);
+  k.planner = static_cast<int>(in_world % planners_);
+  k.seed = derive_seed(seed_, static_cast<std::uint64_t>(k.run));
+  return k;
+}
+
+std::int64_t total_runs(const ExperimentConfig& c) { return RunIndex(c).size(); }
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   auto bad = [&]() -> Error {
-    return Error("option '--shard': '" + text + "' must be K/N with 1 <= K <= N (e.g. 3/10)");
+    return Error("option '--shard': '" + printable(text) + "' must be K/N with 1 <= K <= N (e.g. 3/10)");
   };
   if (slash == std::string::npos) throw bad();
   const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
@@ -321,6 +410,7 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-bool in_shard(const RunKey& run, const Shard& shard) { return run.id % shard.count == shard.index - 1; }
+bool in_shard(std::int64_t run_id, const Shard& shard) { return run_id % shard.count == shard.index - 1; }
+bool in_shard(const RunKey& run, const Shard& shard) { return in_shard(run.id, shard); }
 
 }  // namespace replan::experiments

@@ -12,6 +12,7 @@
 //   sensor_range = 0.1               # overrides every world's own sensor range
 //   tau = inf                        # retrospective horizon, robot seconds
 //   robot_speed = 1.0
+//   max_total_runs = 20000000        # allow more runs than kDefaultMaxTotalRuns
 //   [[planners]]
 //   name = "RRT-Connect"             # catalog name (rrt-connect) or display name
 //   label = "RRT-Connect r=0.2"      # optional: column heading (default: display name)
@@ -27,6 +28,7 @@
 //   snapshot_queries = 4             # panels of the intermediate-paths figure
 //
 // Parsing checks every key and throws replan::Error naming the file, the line and the key.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,6 +40,17 @@
 #include "replan/incremental/simulation.hpp"
 
 namespace replan::experiments {
+
+// An experiment file is refused when it has more runs than this (a typo such as runs = 1e10
+// would otherwise fill the disk for years); `max_total_runs = N` in the file raises the limit,
+// up to kMaxTotalRunsCeiling.
+inline constexpr std::int64_t kDefaultMaxTotalRuns = 10'000'000;
+inline constexpr std::int64_t kMaxTotalRunsCeiling = 1'000'000'000'000'000;  // 1e15
+// Sizes an experiment file may state (each list is held in memory while the experiment runs).
+inline constexpr std::size_t kMaxPlanners = 1000;
+inline constexpr std::size_t kMaxWorlds = 100'000;
+inline constexpr std::size_t kMaxBudgets = 1000;
+inline constexpr double kMaxBudgetSeconds = 3600.0;  // one planning budget (also the CLI's limit)
 
 struct PlannerConfig {
   std::string name;    // catalog (command-line) name
@@ -72,6 +85,7 @@ struct ExperimentConfig {
   std::vector<PlannerConfig> planners;
   std::vector<WorldConfig> worlds;
   ReportOptions report;
+  std::int64_t max_total_runs = kDefaultMaxTotalRuns;  // more runs than this are refused
 };
 
 ExperimentConfig load_experiment_file(const std::string& path);
@@ -101,7 +115,26 @@ struct RunKey {
   int run = 0;             // run index within its planner x world x budget cell
   std::uint64_t seed = 0;  // derive_seed(master, run): the same for every planner, world, budget
 };
-std::vector<RunKey> enumerate_runs(const ExperimentConfig& config);
+
+// The number of runs: budgets x (the sum over worlds of runs x planners), computed without
+// overflow; throws replan::Error when it exceeds config.max_total_runs (or int64).
+std::int64_t total_runs(const ExperimentConfig& config);
+
+// The runs of an experiment by id, computed arithmetically (a prefix sum per world), so that no
+// list of every run is ever held: RunIndex(c).key(id) for 0 <= id < size().
+class RunIndex {
+ public:
+  explicit RunIndex(const ExperimentConfig& config);  // throws like total_runs
+  std::int64_t size() const { return total_; }
+  RunKey key(std::int64_t id) const;  // throws std::out_of_range outside [0, size())
+
+ private:
+  std::uint64_t seed_ = 0;
+  std::int64_t planners_ = 0;
+  std::int64_t per_budget_ = 0;  // runs of one budget: sum over worlds of runs x planners
+  std::int64_t total_ = 0;
+  std::vector<std::int64_t> world_first_;  // offset of each world's first run within a budget
+};
 
 // "K/N" with 1 <= K <= N: throws replan::Error otherwise. Shard K holds the runs whose id
 // satisfies id % N == K - 1.
@@ -110,6 +143,7 @@ struct Shard {
   int count = 1;
 };
 Shard parse_shard(const std::string& text);
+bool in_shard(std::int64_t run_id, const Shard& shard);
 bool in_shard(const RunKey& run, const Shard& shard);
 
 }  // namespace replan::experiments

@@ -47,21 +47,22 @@ RunOptima compute_optima(const World& world, const RunRecord& run,
 RunnerResult run_experiment(const ExperimentConfig& config, const std::string& db_path,
                             const RunnerOptions& options) {
   if (options.jobs < 1 || options.jobs > 1024) throw Error("option '--jobs': must be in [1, 1024]");
+  if (options.shard.count < 1 || options.shard.index < 1 || options.shard.index > options.shard.count)
+    throw Error("option '--shard': must be K/N with 1 <= K <= N");
+  // Runs are found by id (RunIndex), never listed: an experiment of millions of runs keeps
+  // only the finished ids in memory.
+  const RunIndex index(config);
   ResultsDatabase db = ResultsDatabase::open_for(db_path, config);
-  const std::vector<RunKey> all = enumerate_runs(config);
   const std::set<std::int64_t> done = db.finished_run_ids();
+  const std::int64_t total = index.size();
+  const std::int64_t first = options.shard.index - 1, step = options.shard.count;  // ids first + j * step
   RunnerResult result;
-  result.runs_total = static_cast<std::int64_t>(all.size());
-  std::vector<RunKey> todo;
-  for (const auto& k : all) {
-    if (!in_shard(k, options.shard)) continue;
-    ++result.runs_in_shard;
-    if (done.count(k.id))
-      ++result.already_done;
-    else
-      todo.push_back(k);
-  }
-  if (todo.empty()) return result;
+  result.runs_total = total;
+  result.runs_in_shard = first < total ? (total - 1 - first) / step + 1 : 0;
+  for (const std::int64_t id : done)
+    if (id >= 0 && id < total && in_shard(id, options.shard)) ++result.already_done;
+  const std::int64_t todo = result.runs_in_shard - result.already_done;
+  if (todo <= 0) return result;
 
   SessionInfo info;
   info.replan_version = replan_version();
@@ -75,25 +76,27 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
 
   const auto& provider = optimal_cost_provider();
   std::map<int, std::optional<OptimalCost>> world_costs;  // computed once per world
-  std::mutex mutex;  // guards the database, world_costs, progress and errors
-  std::atomic<std::size_t> next{0};
+  std::mutex mutex;                   // guards the database, world_costs, progress and errors
+  std::atomic<std::int64_t> next{0};  // the next shard position j
   std::int64_t finished = 0;
   std::exception_ptr error;
-  Progress progress(options.progress, options.progress_bar, static_cast<std::int64_t>(todo.size()), "runs");
+  Progress progress(options.progress, options.progress_bar, todo, "runs");
   const Stopwatch watch;
 
   auto worker = [&] {
     std::vector<std::unique_ptr<QueryPlanner2D>> planners;
     for (const auto& p : config.planners) planners.push_back(make_planner(p.name, p.params));
     for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
+      const std::int64_t j = next.fetch_add(1);
+      if (j > (total - 1 - first) / step) return;
+      const std::int64_t id = first + j * step;
+      if (done.count(id)) continue;
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (error) return;
       }
       try {
-        const RunKey& k = todo[i];
+        const RunKey k = index.key(id);
         const auto& w = config.worlds[static_cast<std::size_t>(k.world)];
         SimulationOptions so = config.options;
         so.budget = config.budgets[static_cast<std::size_t>(k.budget)];

@@ -2,6 +2,8 @@
 // Typed reads from a parsed experiment file (toml++) whose errors name the file, the line and
 // the key: "experiment file 'F': line 3: key 'planners[1].name': problem". Shared by the 2D
 // experiment files (experiments/config.hpp) and the arm experiment files (experiments/arm_experiment.hpp).
+// Every message is one line: the file name, the key and the problem go through printable(), so
+// a quoted key holding a newline is echoed as "a\nb".
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -22,9 +24,9 @@ struct TomlReader {
   [[noreturn]] void fail(const toml::source_region& where, const std::string& key,
                          const std::string& problem) const {
     std::ostringstream s;
-    s << "experiment file '" << source << "': ";
+    s << "experiment file '" << printable(source, 1000) << "': ";
     if (where.begin.line > 0) s << "line " << where.begin.line << ": ";
-    s << "key '" << key << "': " << problem;
+    s << "key '" << printable(key) << "': " << printable(problem, 4000);
     throw Error(s.str());
   }
   [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& problem) const {
@@ -92,17 +94,24 @@ struct TomlReader {
     }
     return overrides;
   }
-  // A non-empty array of distinct positive numbers (planning budgets).
-  std::vector<double> distinct_positives(const toml::node& n, const std::string& key,
-                                         const std::string& what) const {
+  // A non-empty array of at most `max_count` distinct positive numbers of at most `max_value`
+  // (planning budgets).
+  std::vector<double> distinct_positives(const toml::node& n, const std::string& key, const std::string& what,
+                                         double max_value, std::size_t max_count) const {
     const toml::array& a = array(n, key);
     if (a.empty()) fail(n, key, "must list at least one " + what);
+    if (a.size() > max_count) fail(n, key, "more than " + std::to_string(max_count) + " " + what + "s");
     std::vector<double> out;
+    std::set<double> seen;
     for (std::size_t i = 0; i < a.size(); ++i) {
       const std::string k = key + "[" + std::to_string(i) + "]";
       const double v = positive(*a.get(i), k);
-      for (double other : out)
-        if (other == v) fail(*a.get(i), k, "listed twice");
+      if (v > max_value) {
+        std::ostringstream s;
+        s << "must be at most " << max_value;
+        fail(*a.get(i), k, s.str());
+      }
+      if (!seen.insert(v).second) fail(*a.get(i), k, "listed twice");
       out.push_back(v);
     }
     return out;
