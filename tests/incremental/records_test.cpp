@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "replan/catalog/planner_catalog.hpp"
@@ -97,6 +98,66 @@ TEST(Records, BrokenTraceNamesTheFile) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr(path));
   }
+  std::filesystem::remove(path);
+}
+
+// Every failure to read a trace is a replan::Error naming the file, the field (and, for what
+// the JSON parser finds, the line): never a bare nlohmann exception.
+TEST(Records, BadTraceFieldsNameTheFieldAndTheLine) {
+  std::vector<RunRecord> runs;
+  const RunSetConfig c = double_enclosure_config(runs);
+  const std::string good = trace_json(c, runs).dump(1);
+  const std::string path = temp_path("bad_fields.json");
+  auto error_of = [&](const std::string& text) -> std::string {
+    write_file_atomically(path, text);
+    try {
+      read_trace(path);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto at = s.find(from, s.find("\"runs\": ["));  // in the runs, not the config
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+  };
+  const std::string prefix = "trace file '" + path + "': ";
+  // 1e999 overflows a double: the parser's error becomes the field's, with its line.
+  const std::string overflow = replaced("\"path_length\": ", "\"path_length\": 1e999, \"was\": ");
+  const auto line =
+      1 + std::count(overflow.begin(), overflow.begin() + static_cast<long>(overflow.find("1e999")), '\n');
+  EXPECT_EQ(error_of(overflow), prefix + "line " + std::to_string(line) +
+                                    ": field 'runs[0].path_length': number overflow parsing '1e999'");
+  EXPECT_EQ(error_of(replaced("\"queries\": ", "\"queries\": 1e30, \"was\": ")),
+            prefix + "field 'runs[0].queries': must be an integer in [0, 2147483647]");
+  EXPECT_EQ(error_of(replaced("\"seed\": ", "\"seed\": -1, \"was\": ")),
+            prefix + "field 'runs[0].seed': must be an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(error_of(replaced("\"outcome\": ", "\"outcome\": 3, \"was\": ")),
+            prefix + "field 'runs[0].outcome': must be a string");
+  EXPECT_EQ(error_of(replaced("\"status\": \"", "\"status\": \"bogus\\n")),
+            prefix + "field 'runs[0].query_records[0].status': unknown status 'bogus\\n" +
+                std::string(to_string(runs[0].query_records[0].status)) + "'");
+  EXPECT_EQ(error_of(replaced("\"first_query\": 0", "\"first_query\": 5")),
+            prefix + "field 'runs[0].query_records[0].sensed.first_query': must be an integer in [0, 0]");
+  EXPECT_EQ(error_of("{\"config\": {\"world_toml\": 1}, \"runs\": []}"),
+            prefix + "field 'config.world_toml': must be a string");
+  EXPECT_EQ(error_of("{\"config\": {\"world_toml\": \"x = 1\"}}"),
+            prefix + "world file '" + path + ":config.world_toml': field 'x': unknown key");
+  EXPECT_EQ(error_of("[1, 2]"), prefix + "field '(top level)': must be an object");
+  // Nesting is bounded while parsing: a deep document would overflow the stack when copied.
+  EXPECT_EQ(
+      error_of("{\"config\":\n" + std::string(100000, '[') + std::string(100000, ']') + "}"),
+      prefix + "line 2: field 'config" +
+          [] {
+            std::string f;
+            for (int i = 0; i < 63; ++i) f += "[0]";
+            return f;
+          }() +
+          "': nested more than 64 deep");
+  EXPECT_THAT(error_of("{\"config\": tru}"),
+              HasSubstr(prefix + "line 1: field 'config': parse error at line 1"));
   std::filesystem::remove(path);
 }
 

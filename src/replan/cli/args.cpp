@@ -1,7 +1,9 @@
 #include "replan/cli/args.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "replan/core/error.hpp"
@@ -27,7 +29,8 @@ Args::Args(const std::string& command, const std::vector<std::string>& argv,
     }
     const bool is_flag = flags.count(name) > 0;
     if (!is_flag && !options.count(name))
-      throw Error(command_ + ": unknown option '--" + name + "' (see 'replan " + command_ + " --help')");
+      throw Error(command_ + ": unknown option '--" + printable(name) + "' (see 'replan " + command_ +
+                  " --help')");
     if (is_flag) {
       if (inline_value) throw Error(command_ + ": option '--" + name + "' takes no value");
       value = "1";
@@ -66,9 +69,16 @@ double Args::number(const std::string& name, double fallback) const {
   return v ? parse_number(*v, "option '--" + name + "'") : fallback;
 }
 
-std::uint64_t Args::unsigned_integer(const std::string& name, std::uint64_t fallback) const {
-  auto v = get(name);
-  return v ? parse_unsigned(*v, "option '--" + name + "'") : fallback;
+double Args::number(const std::string& name, double fallback, double lo, double hi) const {
+  const auto text = get(name);
+  if (!text) return fallback;
+  const double v = parse_number(*text, command_ + ": option '--" + name + "'");
+  if (!(v >= lo && v <= hi)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "must be in [%g, %g]", lo, hi);
+    throw Error(command_ + ": option '--" + name + "': " + buf + " (got " + printable(*text) + ")");
+  }
+  return v;
 }
 
 ParamValues Args::assignments(const std::string& name) const {
@@ -76,9 +86,9 @@ ParamValues Args::assignments(const std::string& name) const {
   for (const std::string& item : all(name)) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw Error(command_ + ": option '--" + name + "': '" + item + "' is not NAME=VALUE");
+      throw Error(command_ + ": option '--" + name + "': '" + printable(item) + "' is not NAME=VALUE");
     const std::string key = item.substr(0, eq);
-    v[key] = parse_number(item.substr(eq + 1), "option '--" + name + " " + key + "'");
+    v[key] = parse_number(item.substr(eq + 1), "option '--" + name + " " + printable(key) + "'");
   }
   return v;
 }
@@ -86,21 +96,11 @@ ParamValues Args::assignments(const std::string& name) const {
 double parse_number(const std::string& text, const std::string& what) {
   errno = 0;
   char* end = nullptr;
+  // strtod skips leading white space; a value is its whole text.
+  const bool spaced = !text.empty() && std::isspace(static_cast<unsigned char>(text.front()));
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    throw Error(what + ": '" + text + "' is not a number");
-  if (std::isnan(v)) throw Error(what + ": '" + text + "' is not a number");
-  return v;
-}
-
-std::uint64_t parse_unsigned(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  if (text.empty() || text[0] == '-' || text[0] == '+')
-    throw Error(what + ": '" + text + "' is not a non-negative integer");
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (end != text.c_str() + text.size() || errno == ERANGE)
-    throw Error(what + ": '" + text + "' is not a non-negative integer");
+  if (text.empty() || spaced || end != text.c_str() + text.size() || errno == ERANGE || std::isnan(v))
+    throw Error(what + ": '" + printable(text) + "' is not a number");
   return v;
 }
 

@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include <filesystem>
+#include <limits>
+#include <system_error>
 
 #include "replan/cli/args.hpp"
 #include "replan/cli/commands.hpp"
@@ -68,11 +70,12 @@ int demo(const std::vector<std::string>& argv) {
                {"scenario", "seed", "planner", "budget", "iterations", "period", "speed-bound", "noise",
                 "shadow", "spacing", "robot", "srdf", "summary", "trace", "html", "param", "set"},
                {"record-cloud"}, {"param", "set"});
-  if (!a.positional().empty()) throw Error("arm demo: unexpected argument '" + a.positional().front() + "'");
+  if (!a.positional().empty())
+    throw Error("arm demo: unexpected argument '" + printable(a.positional().front()) + "'");
   if (a.has("html") && !viewer_available()) (void)viewer_html("", "");  // says how to get the viewer
   const RobotModel robot = robot_from(a);
   const ScenarioSpec spec = load_scenario(a.get("scenario").value_or("box-crossing"));
-  const std::uint64_t seed = a.unsigned_integer("seed", 1);
+  const auto seed = a.integer<std::uint64_t>("seed", 1);
   ArmScenario scenario = vary_scenario(spec, seed);
   if (a.has("noise")) scenario.camera.noise_stddev = a.number("noise", 0.0);
   ArmReplanningParams p;
@@ -134,16 +137,21 @@ int experiment(const std::vector<std::string>& argv) {
     }
   const Args a("arm experiment", argv, {"db", "report", "max-runs", "robot", "srdf"}, {"quiet"});
   if (a.positional().size() != 1) throw Error("arm experiment: expected one experiment file (see --help)");
+  const long max_runs = a.integer<long>("max-runs", -1, 0, std::numeric_limits<long>::max());  // -1: all
   const ArmExperimentConfig c = load_arm_experiment(a.positional().front());
   const RobotModel robot = robot_from(a);
   const std::string db = a.get("db").value_or("results/" + c.name + ".arm.db");
   const std::string report = a.get("report").value_or("results/" + c.name + ".arm.md");
   for (const std::string& f : {db, report})
-    if (const auto dir = std::filesystem::path(f).parent_path(); !dir.empty())
-      std::filesystem::create_directories(dir);
+    if (const auto dir = std::filesystem::path(f).parent_path(); !dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec)
+        throw Error("arm experiment: cannot create the directory '" + printable(dir.string(), 1000) +
+                    "': " + ec.message());
+    }
   std::string command = "replan arm experiment";
   for (const std::string& s : argv) command += " " + s;
-  const long max_runs = a.has("max-runs") ? static_cast<long>(a.unsigned_integer("max-runs", 0)) : -1;
   const ArmExperimentProgress p =
       run_arm_experiment(c, db, robot, command, std::cout, a.has("quiet"), max_runs);
   write_file_atomically(report, arm_report_markdown(db));
@@ -197,7 +205,8 @@ int arm_command(const std::vector<std::string>& argv) {
   if (argv[0] == "report") return report(rest);
   if (argv[0] == "params") return params_list();
   if (argv[0] == "view") return arm_view_command(rest);
-  throw Error("unknown arm command '" + argv[0] + "' (demo, scenarios, experiment, report, params, view)");
+  throw Error("unknown arm command '" + printable(argv[0]) +
+              "' (demo, scenarios, experiment, report, params, view)");
 }
 
 }  // namespace replan::cli

@@ -10,6 +10,7 @@
 #include "replan/cli/commands.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/internal/json_parse.hpp"
 #include "replan/viewer/trace_check.hpp"
 #include "replan/viewer/viewer_page.hpp"
 
@@ -53,12 +54,9 @@ int arm_view_command(const std::vector<std::string>& argv) {
   const std::string out = a.require("out");
   if (!viewer_available())  // before reading: the page cannot be made anyway
     (void)viewer_html("", "");
-  nlohmann::json trace;
-  try {
-    trace = nlohmann::json::parse(read_file(file));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(file + ": not valid JSON: " + e.what());
-  }
+  // One line naming the file, the line and the field of any JSON error (1e999, depth, syntax).
+  const nlohmann::json trace =
+      detail::parse_json(read_file(file), printable(file, 1000) + ": not valid JSON");
   validate_arm_trace(trace, file);
   const std::string title = a.get("title").value_or(default_title(trace));
   write_file_atomically(

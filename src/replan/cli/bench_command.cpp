@@ -51,20 +51,17 @@ int convergence(const std::vector<std::string>& argv) {
     return 0;
   }
   if (!a.positional().empty())
-    throw Error("bench convergence: unexpected argument '" + a.positional()[0] + "'");
+    throw Error("bench convergence: unexpected argument '" + printable(a.positional()[0]) + "'");
   ConvergenceOptions o;
   if (auto p = a.get("planners")) o.planners = split_list(*p);
   for (const auto& name : o.planners) find_planner(name);  // unknown names fail here
-  o.seeds = static_cast<int>(a.unsigned_integer("seeds", 20));
+  o.seeds = a.integer<int>("seeds", 20, 1, 100000);
   o.budget = a.number("budget", 0.01);
   if (!(o.budget > 0.0) || o.budget > 3600)
     throw Error("bench convergence: option '--budget': must be in (0, 3600]");
-  if (o.seeds < 1 || o.seeds > 100000)
-    throw Error("bench convergence: option '--seeds': must be in [1, 100000]");
-  o.random_worlds = static_cast<int>(a.unsigned_integer("random-worlds", 10));
-  if (o.random_worlds > 1000) throw Error("bench convergence: option '--random-worlds': at most 1000");
-  o.seed = a.unsigned_integer("seed", 1);
-  const auto sensed = static_cast<int>(a.unsigned_integer("sensed", 2));
+  o.random_worlds = a.integer<int>("random-worlds", 10, 0, 1000);
+  o.seed = a.integer<std::uint64_t>("seed", 1);
+  const int sensed = a.integer<int>("sensed", 2, 0, 1000);
   const bool quiet = a.has("quiet");
 
   std::vector<ConvergenceQuery> queries = convergence_queries(o, sensed);
@@ -120,7 +117,7 @@ int bench_command(const std::vector<std::string>& argv) {
   if (argv[0] == "convergence") return convergence(rest);
   if (argv[0] == "vs-ompl") return bench_vs_ompl_command(rest);
   if (argv[0] == "mbm") return bench_mbm_command(rest);
-  throw Error("bench: unknown benchmark '" + argv[0] + "' (convergence, vs-ompl, mbm)");
+  throw Error("bench: unknown benchmark '" + printable(argv[0]) + "' (convergence, vs-ompl, mbm)");
 }
 
 }  // namespace replan::cli

@@ -1,6 +1,7 @@
 // `replan bench mbm`: arm planners on the MotionBenchMaker problems (benchmarks/mbm.hpp).
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -71,7 +72,8 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
     std::cout << kMbmHelp;
     return 0;
   }
-  if (!a.positional().empty()) throw Error("bench mbm: unexpected argument '" + a.positional()[0] + "'");
+  if (!a.positional().empty())
+    throw Error("bench mbm: unexpected argument '" + printable(a.positional()[0]) + "'");
   MbmOptions o;
   const std::string urdf = a.require("robot");
   const std::string srdf = a.get("srdf").value_or("");
@@ -91,21 +93,17 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   o.checker.motion_padding = a.number("motion-padding", o.checker.motion_padding);
   if (!(o.checker.motion_padding >= 0.0) || o.checker.motion_padding >= 1.0)
     throw Error("bench mbm: option '--motion-padding': must be in [0, 1) m");
-  o.fine_factor = static_cast<int>(a.unsigned_integer("fine-factor", 8));
-  if (o.fine_factor < 1 || o.fine_factor > 1000)
-    throw Error("bench mbm: option '--fine-factor': must be in [1, 1000]");
+  o.fine_factor = a.integer<int>("fine-factor", 8, 1, 1000);
   if (auto f = a.get("families")) o.families = split(*f);
-  o.limit = static_cast<int>(a.unsigned_integer("limit", 0));
-  o.seed = a.unsigned_integer("seed", 1);
-  o.repeats = static_cast<int>(a.unsigned_integer("repeats", 1));
-  if (o.repeats < 1 || o.repeats > 1000) throw Error("bench mbm: option '--repeats': must be in [1, 1000]");
+  o.limit = a.integer<int>("limit", 0, 0, std::numeric_limits<int>::max());  // 0: no limit
+  o.seed = a.integer<std::uint64_t>("seed", 1);
+  o.repeats = a.integer<int>("repeats", 1, 1, 1000);
   o.point_cloud = a.has("point-cloud");
   o.fresh_planner = a.has("fresh-planner");
   o.cloud.spacing = a.number("cloud-spacing", 0.02);
   if (!(o.cloud.spacing > 0.0) || o.cloud.spacing > 1.0)
     throw Error("bench mbm: option '--cloud-spacing': must be in (0, 1] m");
-  o.cloud.points_per_object = a.number("cloud-points", 0.0);
-  if (!(o.cloud.points_per_object >= 0.0)) throw Error("bench mbm: option '--cloud-points': must be >= 0");
+  o.cloud.points_per_object = a.integer<int>("cloud-points", 0, 0, 1000000);  // 0: by the spacing
   o.cloud.filter_spacing = a.number("cloud-filter", 0.0);
   if (!(o.cloud.filter_spacing >= 0.0) || o.cloud.filter_spacing > 1.0)
     throw Error("bench mbm: option '--cloud-filter': must be in [0, 1] m");
@@ -118,8 +116,9 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
 
   const RobotModel robot = load_robot(urdf, srdf);
   if (robot.dof() != kArmDof)
-    throw Error("bench mbm: option '--robot': '" + urdf + "' has " + std::to_string(robot.dof()) +
-                " movable joints; the arm planners need " + std::to_string(kArmDof));
+    throw Error("bench mbm: option '--robot': '" + printable(urdf, 1000) + "' has " +
+                std::to_string(robot.dof()) + " movable joints; the arm planners need " +
+                std::to_string(kArmDof));
   const MbmReport report = run_mbm(robot, o, [&](const MbmProblemResult& r) {
     if (quiet) return;
     std::cerr << "  " << r.family << "/" << r.id << ": " << r.status;

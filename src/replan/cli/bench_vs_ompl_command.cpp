@@ -46,7 +46,7 @@ std::vector<VsOmplPair> parse_pairs(const std::string& text) {
   for (std::string item; std::getline(ss, item, ',');) {
     const auto slash = item.find('/');
     if (slash == std::string::npos || slash == 0 || slash + 1 == item.size())
-      throw Error("bench vs-ompl: option '--pairs': '" + item +
+      throw Error("bench vs-ompl: option '--pairs': '" + printable(item) +
                   "' is not REPLAN/OMPL (e.g. rrt-star/ompl:RRTstar)");
     out.push_back({item.substr(0, slash), item.substr(slash + 1), ""});
   }
@@ -76,24 +76,23 @@ int bench_vs_ompl_command(const std::vector<std::string>& argv) {
     std::cout << kHelp;
     return 0;
   }
-  if (!a.positional().empty()) throw Error("bench vs-ompl: unexpected argument '" + a.positional()[0] + "'");
+  if (!a.positional().empty())
+    throw Error("bench vs-ompl: unexpected argument '" + printable(a.positional()[0]) + "'");
   const std::vector<VsOmplPair> pairs =
       a.get("pairs") ? parse_pairs(*a.get("pairs")) : vs_ompl_default_pairs();
   ConvergenceOptions o;
   o.planners = vs_ompl_planners(pairs);
   for (const auto& name : o.planners) find_planner(name);  // unknown names (or no OMPL) fail here
-  o.seeds = static_cast<int>(a.unsigned_integer("seeds", 10));
+  o.seeds = a.integer<int>("seeds", 10, 1, 100000);
   o.budget = a.number("budget", 0.02);
   if (!(o.budget > 0.0) || o.budget > 3600)
     throw Error("bench vs-ompl: option '--budget': must be in (0, 3600]");
-  if (o.seeds < 1 || o.seeds > 100000) throw Error("bench vs-ompl: option '--seeds': must be in [1, 100000]");
-  o.random_worlds = static_cast<int>(a.unsigned_integer("random-worlds", 5));
-  if (o.random_worlds > 1000) throw Error("bench vs-ompl: option '--random-worlds': at most 1000");
-  o.seed = a.unsigned_integer("seed", 1);
+  o.random_worlds = a.integer<int>("random-worlds", 5, 0, 1000);
+  o.seed = a.integer<std::uint64_t>("seed", 1);
   // The final cost: the best found by the end of the solve (a planner may return just after
   // its deadline).
   o.checkpoints = {std::numeric_limits<double>::infinity()};
-  const auto sensed = static_cast<int>(a.unsigned_integer("sensed", 1));
+  const int sensed = a.integer<int>("sensed", 1, 0, 1000);
   const bool quiet = a.has("quiet");
 
   std::vector<ConvergenceQuery> queries = convergence_queries(o, sensed);

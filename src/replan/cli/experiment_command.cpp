@@ -62,12 +62,10 @@ int run(const std::vector<std::string>& argv) {
   if (a.positional().size() != 1)
     throw Error("experiment run: expects exactly one experiment FILE (see 'replan experiment --help')");
   const std::string db = a.require("db");
-  const ex::ExperimentConfig config = ex::load_experiment_file(a.positional()[0]);
-  ex::RunnerOptions o;
-  const std::uint64_t jobs = a.unsigned_integer("jobs", 1);
-  if (jobs < 1 || jobs > 1024) throw Error("experiment run: option '--jobs': must be in [1, 1024]");
-  o.jobs = static_cast<int>(jobs);
+  ex::RunnerOptions o;  // options first, then files
+  o.jobs = a.integer<int>("jobs", 1, 1, 1024);
   if (auto s = a.get("shard")) o.shard = ex::parse_shard(*s);
+  const ex::ExperimentConfig config = ex::load_experiment_file(a.positional()[0]);
   o.command = join_command("run", argv);
   const bool quiet = a.has("quiet");
   if (!quiet) {
@@ -108,7 +106,8 @@ int report(const std::vector<std::string>& argv) {
     std::stringstream list(*f);
     for (std::string item; std::getline(list, item, ',');) {
       if (item != "png" && item != "svg" && item != "pdf")
-        throw Error("experiment report: option '--formats': '" + item + "' is not png, svg or pdf");
+        throw Error("experiment report: option '--formats': '" + printable(item) +
+                    "' is not png, svg or pdf");
       req.formats.push_back(item);
     }
     if (req.formats.empty() || req.formats.front() != "png") {
@@ -140,9 +139,11 @@ int merge(const std::vector<std::string>& argv) {
   }
   if (a.positional().empty()) throw Error("experiment merge: expects one or more shard databases");
   const std::string out = a.require("out");
-  for (const auto& in : a.positional())
-    if (fs::exists(in) && fs::exists(out) && fs::equivalent(in, out))
-      throw Error("experiment merge: '" + in + "' is the output database itself");
+  for (const auto& in : a.positional()) {
+    std::error_code ec;  // a path that cannot be looked up is not the output (opening it fails below)
+    if (fs::equivalent(in, out, ec) && !ec)
+      throw Error("experiment merge: '" + printable(in, 1000) + "' is the output database itself");
+  }
   for (const auto& in : a.positional()) ex::ResultsDatabase::open_existing(in);  // all readable first
   ex::ResultsDatabase target = ex::ResultsDatabase::create(out);
   std::int64_t total = 0;
@@ -194,7 +195,8 @@ int experiment_command(const std::vector<std::string>& argv) {
   if (argv[0] == "merge") return merge(rest);
   if (argv[0] == "export") return export_csv(rest);
   if (argv[0] == "status") return status(rest);
-  throw Error("experiment: unknown subcommand '" + argv[0] + "' (run, report, merge, export, status)");
+  throw Error("experiment: unknown subcommand '" + printable(argv[0]) +
+              "' (run, report, merge, export, status)");
 }
 
 }  // namespace replan::cli

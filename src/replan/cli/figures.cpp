@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <system_error>
 
 #include "replan/core/progress.hpp"
 
@@ -38,15 +39,21 @@ std::vector<fs::path> default_locations() {
 std::string find_figures_script(const std::optional<std::string>& given) {
   if (given) return *given;
   if (const char* env = std::getenv("REPLAN_FIGURES_SCRIPT"); env != nullptr && *env != '\0') return env;
-  for (const fs::path& candidate : default_locations())
-    if (fs::exists(candidate)) return fs::weakly_canonical(candidate).string();
+  for (const fs::path& candidate : default_locations()) {
+    std::error_code ec;
+    if (fs::exists(candidate, ec)) {
+      const fs::path canonical = fs::weakly_canonical(candidate, ec);
+      return ec ? candidate.string() : canonical.string();
+    }
+  }
   return "";
 }
 
 experiments::FigureDrawer figure_drawer(const std::string& python, const std::string& script,
                                         const std::vector<std::string>& formats, std::ostream* progress_out) {
   return [=](const std::string& figures_json, const std::string& figure_dir) -> std::string {
-    if (script.empty() || !fs::exists(script)) {
+    std::error_code ec;  // a path too long to look up is as missing as an absent one
+    if (script.empty() || !fs::exists(script, ec)) {
       std::string looked;
       for (const fs::path& p : default_locations())
         looked += (looked.empty() ? "" : ", ") + p.lexically_normal().string();

@@ -1,6 +1,7 @@
 // The replan command-line tool: `replan run` simulates incremental planning runs, `replan
 // world` exports and checks world files. Every user error ends in one line on stderr,
-// "replan: error: ...", and exit status 2.
+// "replan: error: ...", and exit status 2; anything else is a bug: "replan: internal error: ...",
+// exit status 3.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "replan/core/error.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
+#include "replan/experiments/config.hpp"
 #include "replan/incremental/records_json.hpp"
 #include "replan/incremental/trace_svg.hpp"
 
@@ -83,7 +85,7 @@ const char* kRunHelp =
 World load_world(const std::string& spec, std::uint64_t world_seed) {
   if (is_builtin_world(spec)) return make_builtin_world(spec, world_seed);
   if (spec.find('.') == std::string::npos && spec.find('/') == std::string::npos)
-    throw Error("unknown world '" + spec +
+    throw Error("unknown world '" + printable(spec) +
                 "' (built-in: wall-gap, double-enclosure, random-rectangles; or a .toml file)");
   return load_world_file(spec);
 }
@@ -105,12 +107,20 @@ std::string format_summary(const RunSetConfig& c, const Summary& s) {
   return o.str();
 }
 
-// "world: planner, budget B s" from a run set's configuration.
+// "world: planner, budget B s" from a run set's configuration (a trace's is checked by
+// read_trace; a planner this build lacks is named as written).
 std::string plot_title(const nlohmann::json& config) {
+  auto text = [&](const char* key) {
+    const auto it = config.find(key);
+    return it != config.end() && it->is_string() ? it->get<std::string>() : std::string("?");
+  };
+  std::string planner = text("planner");
+  for (const auto& p : planner_catalog())
+    if (p.name == planner) planner = p.display_name;
   std::ostringstream t;
-  t << config.at("world_name").get<std::string>() << ": "
-    << find_planner(config.at("planner").get<std::string>()).display_name << ", budget "
-    << config.at("budget").get<double>() << " s";
+  t << printable(text("world_name")) << ": " << printable(planner);
+  if (const auto b = config.find("budget"); b != config.end() && b->is_number())
+    t << ", budget " << b->get<double>() << " s";
   return t.str();
 }
 
@@ -125,25 +135,24 @@ int run_command(const std::vector<std::string>& argv) {
               << planners_help(planner_catalog());
     return 0;
   }
-  if (!a.positional().empty()) throw Error("run: unexpected argument '" + a.positional()[0] + "'");
+  if (!a.positional().empty()) throw Error("run: unexpected argument '" + printable(a.positional()[0]) + "'");
   RunSetConfig c;
   c.world_source = a.require("world");
-  c.world = load_world(c.world_source, a.unsigned_integer("world-seed", 1));
+  c.world = load_world(c.world_source, a.integer<std::uint64_t>("world-seed", 1));
   c.planner = a.require("planner");
   c.planner_params = resolve_params(find_planner(c.planner), a.assignments("param"));
   c.options.budget = a.number("budget", 0.001);
-  const std::uint64_t runs = a.unsigned_integer("runs", 1);
-  if (runs < 1 || runs > 10000000) throw Error("run: option '--runs': must be in [1, 10000000]");
-  c.runs = static_cast<int>(runs);
-  c.seed = a.unsigned_integer("seed", 1);
-  const std::uint64_t max_queries = a.unsigned_integer("max-queries", 1000);
-  if (max_queries > 100000000) throw Error("run: option '--max-queries': at most 100000000");
-  c.options.max_queries = static_cast<int>(max_queries);
-  c.options.sensor_range = a.number("sensor-range", 0.0);
-  if (a.has("sensor-range") && !(c.options.sensor_range > 0.0))
-    throw Error("run: option '--sensor-range': must be positive");
+  if (c.options.budget > experiments::kMaxBudgetSeconds)
+    throw Error("run: option '--budget': at most " +
+                std::to_string(static_cast<int>(experiments::kMaxBudgetSeconds)) + " s");
+  c.runs = a.integer<int>("runs", 1, 1, 10000000);
+  const auto runs = static_cast<std::size_t>(c.runs);
+  c.seed = a.integer<std::uint64_t>("seed", 1);
+  c.options.max_queries = a.integer<int>("max-queries", 1000, 1, 100000000);
+  // The world's scale (world_file.hpp) bounds what a run may override.
+  c.options.sensor_range = a.number("sensor-range", 0.0, kWorldMinSensorRange, kWorldMaxSensorRange);
   c.options.tau = a.number("tau", c.options.tau);
-  c.options.robot_speed = a.number("robot-speed", 1.0);
+  c.options.robot_speed = a.number("robot-speed", 1.0, kMinRobotSpeed, kMaxRobotSpeed);
   validate(c.options);
 
   auto planner = make_planner(c.planner, c.planner_params);
@@ -174,7 +183,7 @@ int world_command(const std::vector<std::string>& argv) {
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (argv[0] == "export") {
     Args a("world export", rest, {"world", "world-seed", "out"});
-    const World w = load_world(a.require("world"), a.unsigned_integer("world-seed", 1));
+    const World w = load_world(a.require("world"), a.integer<std::uint64_t>("world-seed", 1));
     const std::string text = world_to_toml(w);
     if (auto out = a.get("out"))
       write_file_atomically(*out, text);
@@ -188,7 +197,7 @@ int world_command(const std::vector<std::string>& argv) {
     std::cout << rest[0] << ": ok (" << w.obstacles.size() << " obstacles, goal reachable)\n";
     return 0;
   }
-  throw Error("world: unknown subcommand '" + argv[0] + "' (export, check)");
+  throw Error("world: unknown subcommand '" + printable(argv[0]) + "' (export, check)");
 }
 
 int plot_command(const std::vector<std::string>& argv) {
@@ -198,8 +207,8 @@ int plot_command(const std::vector<std::string>& argv) {
     return a.has("help") ? 0 : 2;
   }
   const std::string out = a.require("out");
+  const auto k = a.integer<std::uint64_t>("run", 0);  // options first, then files
   const Trace t = read_trace(a.positional()[0]);
-  const std::uint64_t k = a.unsigned_integer("run", 0);
   if (k >= t.runs.size())
     throw Error("plot: option '--run': " + std::to_string(k) + " is past the trace's " +
                 std::to_string(t.runs.size()) + " runs");
@@ -225,7 +234,7 @@ int main_impl(const std::vector<std::string>& argv) {
   if (argv[0] == "bench") return bench_command(rest);
   if (argv[0] == "experiment") return experiment_command(rest);
   if (argv[0] == "arm") return arm_command(rest);
-  throw Error("unknown command '" + argv[0] + "' (see 'replan --help')");
+  throw Error("unknown command '" + printable(argv[0]) + "' (see 'replan --help')");
 }
 
 }  // namespace
@@ -235,10 +244,11 @@ int main(int argc, char** argv) {
   try {
     return replan::cli::main_impl(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const replan::Error& e) {
-    std::cerr << "replan: error: " << e.what() << "\n";
+    // One line whatever the message echoes (a name with a newline from any reader).
+    std::cerr << "replan: error: " << replan::printable(e.what(), 8192) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "replan: internal error: " << e.what() << "\n";
+    std::cerr << "replan: internal error: " << replan::printable(e.what(), 8192) << "\n";
     return 3;
   }
 }

@@ -1,9 +1,11 @@
 #include "replan/incremental/records_json.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
+#include "replan/core/internal/json_parse.hpp"
 #include "replan/environments/world_file.hpp"
 
 #ifndef REPLAN_VERSION
@@ -28,55 +30,92 @@ std::string replan_version() { return REPLAN_VERSION; }
 
 namespace {
 
-Vec2 point_from(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
-Path<2> polyline_from(const nlohmann::json& j) {
+using detail::JsonFields;
+using nlohmann::json;
+
+Vec2 point_from(const JsonFields& f, const json& j, const std::string& field) {
+  f.array(j, field);
+  if (j.size() != 2) f.fail(field, "must be a point [x, y]");
+  return {f.number(j[0], field + "[0]"), f.number(j[1], field + "[1]")};
+}
+Path<2> polyline_from(const JsonFields& f, const json& j, const std::string& field) {
   Path<2> p;
-  for (const auto& q : j) p.push_back(point_from(q));
+  f.array(j, field);
+  for (std::size_t i = 0; i < j.size(); ++i)
+    p.push_back(point_from(f, j[i], field + "[" + std::to_string(i) + "]"));
   return p;
 }
+double non_negative(const JsonFields& f, const json& j, const std::string& field) {
+  const double v = f.number(j, field);
+  if (v < 0.0) f.fail(field, "must not be negative");
+  return v;
+}
+// An optional number (absent in older traces).
+double optional_number(const JsonFields& f, const json& o, const char* key, const std::string& field) {
+  const auto it = o.find(key);
+  return it == o.end() ? 0.0 : non_negative(f, *it, JsonFields::join(field, key));
+}
 
-RunOutcome outcome_from(const std::string& s) {
+RunOutcome outcome_from(const JsonFields& f, const json& j, const std::string& field) {
+  const std::string s = f.string(j, field);
   for (auto o :
        {RunOutcome::reached_goal, RunOutcome::planning_failed, RunOutcome::query_cap, RunOutcome::collision})
     if (to_string(o) == s) return o;
-  throw Error("unknown outcome '" + s + "'");
+  f.fail(field, "unknown outcome '" + printable(s) + "'");
 }
 
-PlanStatus status_from(const std::string& s) {
+PlanStatus status_from(const JsonFields& f, const json& j, const std::string& field) {
+  const std::string s = f.string(j, field);
   for (auto st :
        {PlanStatus::solved, PlanStatus::timeout, PlanStatus::iteration_cap, PlanStatus::invalid_start,
         PlanStatus::invalid_goal, PlanStatus::unreachable, PlanStatus::invalid_path})
     if (to_string(st) == s) return st;
-  throw Error("unknown status '" + s + "'");
+  f.fail(field, "unknown status '" + printable(s) + "'");
 }
 
-RunRecord run_from(const nlohmann::json& j) {
+// One run of a trace; `field` is where it is ("runs[3]").
+RunRecord run_from(const JsonFields& f, const json& j, const std::string& field) {
+  constexpr int kMaxInt = std::numeric_limits<int>::max();
+  const auto name = JsonFields::join;
+  auto at = [&](const json& o, const char* key, const std::string& where) -> const json& {
+    return f.at(o, key, where);
+  };
   RunRecord r;
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.outcome = outcome_from(j.at("outcome").get<std::string>());
-  r.success = j.at("success").get<bool>();
-  r.path_length = j.at("path_length").get<double>();
-  r.solution_time = j.at("solution_time").get<double>();
-  r.queries = j.at("queries").get<int>();
-  r.max_overrun = j.at("max_overrun").get<double>();
-  r.global_path = polyline_from(j.at("global_path"));
-  for (const auto& qj : j.at("query_records")) {
+  f.object(j, field);
+  r.seed = f.integer<std::uint64_t>(at(j, "seed", field), name(field, "seed"));
+  r.outcome = outcome_from(f, at(j, "outcome", field), name(field, "outcome"));
+  r.success = f.boolean(at(j, "success", field), name(field, "success"));
+  r.path_length = non_negative(f, at(j, "path_length", field), name(field, "path_length"));
+  r.solution_time = non_negative(f, at(j, "solution_time", field), name(field, "solution_time"));
+  r.queries = f.integer<int>(at(j, "queries", field), name(field, "queries"), 0, kMaxInt);
+  r.max_overrun = f.number(at(j, "max_overrun", field), name(field, "max_overrun"));
+  r.global_path = polyline_from(f, at(j, "global_path", field), name(field, "global_path"));
+  const json& records = f.array(at(j, "query_records", field), name(field, "query_records"));
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const json& qj = records[i];
+    const std::string qf = name(field, "query_records") + "[" + std::to_string(i) + "]";
+    f.object(qj, qf);
     QueryRecord q;
-    q.index = qj.at("index").get<int>();
-    q.start = point_from(qj.at("start"));
-    q.robot_time = qj.at("robot_time").get<double>();
-    q.first_sensed_query = qj.at("sensed").at("first_query").get<int>();
-    r.sensor_range = qj.at("sensed").at("radius").get<double>();
-    q.sensed_pieces = qj.at("sensed").at("pieces").get<std::size_t>();
-    q.planning_time = qj.at("planning_time").get<double>();
-    q.uncounted_time = qj.value("uncounted_time", 0.0);  // absent in older traces
-    q.setup_time = qj.value("setup_time", 0.0);          // absent in older traces
-    q.overrun = qj.at("overrun").get<double>();
-    q.status = status_from(qj.at("status").get<std::string>());
-    q.iterations = qj.at("iterations").get<std::uint64_t>();
-    q.planned = polyline_from(qj.at("planned_path"));
-    q.followed = polyline_from(qj.at("followed_path"));
-    q.followed_length = qj.at("followed_length").get<double>();
+    q.index = f.integer<int>(at(qj, "index", qf), name(qf, "index"), 0, kMaxInt);
+    if (q.index != static_cast<int>(i))
+      f.fail(name(qf, "index"), "must be " + std::to_string(i) + ", its position");
+    q.start = point_from(f, at(qj, "start", qf), name(qf, "start"));
+    q.robot_time = non_negative(f, at(qj, "robot_time", qf), name(qf, "robot_time"));
+    const json& sensed = at(qj, "sensed", qf);
+    const std::string sf = name(qf, "sensed");
+    q.first_sensed_query = f.integer<int>(at(sensed, "first_query", sf), name(sf, "first_query"), 0, q.index);
+    r.sensor_range = f.number(at(sensed, "radius", sf), name(sf, "radius"));
+    if (!(r.sensor_range > 0.0)) f.fail(name(sf, "radius"), "must be positive");
+    q.sensed_pieces = f.integer<std::size_t>(at(sensed, "pieces", sf), name(sf, "pieces"));
+    q.planning_time = non_negative(f, at(qj, "planning_time", qf), name(qf, "planning_time"));
+    q.uncounted_time = optional_number(f, qj, "uncounted_time", qf);
+    q.setup_time = optional_number(f, qj, "setup_time", qf);
+    q.overrun = f.number(at(qj, "overrun", qf), name(qf, "overrun"));
+    q.status = status_from(f, at(qj, "status", qf), name(qf, "status"));
+    q.iterations = f.integer<std::uint64_t>(at(qj, "iterations", qf), name(qf, "iterations"));
+    q.planned = polyline_from(f, at(qj, "planned_path", qf), name(qf, "planned_path"));
+    q.followed = polyline_from(f, at(qj, "followed_path", qf), name(qf, "followed_path"));
+    q.followed_length = non_negative(f, at(qj, "followed_length", qf), name(qf, "followed_length"));
     r.query_records.push_back(std::move(q));
   }
   return r;
@@ -85,18 +124,21 @@ RunRecord run_from(const nlohmann::json& j) {
 }  // namespace
 
 Trace read_trace(const std::string& path) {
-  Trace t;
   const std::string text = read_file(path);  // its error names the path already
+  const std::string prefix = "trace file '" + printable(path, 1000) + "'";
+  const JsonFields f{prefix};
+  const json j = detail::parse_json(text, prefix);
+  Trace t;
+  t.config = f.object(f.at(j, "config", ""), "config");
+  const std::string world_toml = f.string(f.at(t.config, "world_toml", "config"), "config.world_toml");
   try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    t.config = j.at("config");
-    t.world = parse_world_toml(t.config.at("world_toml").get<std::string>(), path + ":config.world_toml");
-    for (const auto& r : j.at("runs")) t.runs.push_back(run_from(r));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error("trace file '" + path + "': " + e.what());
+    t.world = parse_world_toml(world_toml, path + ":config.world_toml");
   } catch (const Error& e) {
-    throw Error("trace file '" + path + "': " + e.what());
+    throw Error(prefix + ": " + e.what());
   }
+  const json& runs = f.array(f.at(j, "runs", ""), "runs");
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    t.runs.push_back(run_from(f, runs[k], "runs[" + std::to_string(k) + "]"));
   return t;
 }
 
