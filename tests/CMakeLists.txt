@@ -59,15 +59,16 @@ add_test(NAME experiment_cli.pipeline
                  -DFIGURES=${REPLAN_TEST_FIGURES}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/experiments/experiment_pipeline.cmake)
 
-# The project builds and runs without OMPL (only where it is built with OMPL, and not under
-# sanitizers: one extra configuration of the library and CLI, Debug, a few minutes of CPU).
-if(REPLAN_OMPL_ENABLED AND NOT REPLAN_SANITIZE)
-  add_test(NAME build.without_ompl
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_ompl
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/without_ompl.cmake)
-  # COST: scheduled first, so its build overlaps the other tests instead of ending the run.
-  set_tests_properties(build.without_ompl PROPERTIES TIMEOUT 1800 COST 10000)
+# A build without OMPL or the viewer says so when asked for them (the asan preset is that build,
+# so CI proves the project builds and passes its tests without both).
+if(NOT REPLAN_OMPL_ENABLED)
+  add_test(NAME cli.without_ompl COMMAND replan_cli run --world wall-gap --planner ompl:RRTConnect --quiet)
+  set_tests_properties(cli.without_ompl PROPERTIES PASS_REGULAR_EXPRESSION "built without OMPL")
+endif()
+if(NOT REPLAN_VIEWER_ENABLED)
+  add_test(NAME cli.without_viewer COMMAND replan_cli arm view ${CMAKE_CURRENT_SOURCE_DIR}/data/arm_trace_small.json
+                                           --out ${CMAKE_CURRENT_BINARY_DIR}/without_viewer_page.html)
+  set_tests_properties(cli.without_viewer PROPERTIES PASS_REGULAR_EXPRESSION "built without the viewer")
 endif()
 
 # The arm-trace viewer page in headless Chromium (runs, reports no error, draws the robot); only

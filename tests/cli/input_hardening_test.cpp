@@ -64,7 +64,7 @@ TEST(InputHardeningCli, WorldsOutsideThePlannersScaleAreRefused) {
   write(dir / "w.toml",
         "bounds = { lo = [0.0, 0.0], hi = [1e-300, 1e-300] }\nstart = [0.0, 0.0]\ngoal = [1e-300, 1e-300]\n"
         "sensor_range = 1e-300\n");
-  expect_error("run --world " + quoted(dir / "w.toml") + " --planner ompl:RRTstar --quiet",
+  expect_error("run --world " + quoted(dir / "w.toml") + " --planner rrt-connect --quiet",
                "field 'bounds': must extend at least 1e-06 on axis 0");
   write(dir / "w.toml", "bounds = { lo = [0.0, 0.0], hi = [1.0, 1.0] }\nstart = [0.0, nan]\n");
   expect_error("world check " + quoted(dir / "w.toml"), "field 'start[1]': must be a finite number");
