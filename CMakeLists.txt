@@ -133,6 +133,7 @@ configure_file(cmake/fr3_model_data.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated
 target_include_directories(replan_collision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 include(cmake/viewer.cmake)          # the arm-trace viewer page (REPLAN_WITH_VIEWER)
 include(cmake/python.cmake)          # the Python module `replan` (REPLAN_WITH_PYTHON)
+include(cmake/fuzz.cmake)            # libFuzzer targets over the input parsers (REPLAN_FUZZ)
 
 file(GLOB REPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replan/cli/*.cpp)
 add_executable(replan_cli ${REPLAN_CLI_SOURCES})

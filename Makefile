@@ -1,7 +1,7 @@
 # The two commands of the README, and a few helpers. Each installs what it needs first.
 JOBS ?= $(shell nproc)
 
-.PHONY: run test format test-asan test-isa bench deps build clean
+.PHONY: run test format test-asan test-isa fuzz fuzz-ci bench deps build clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -27,6 +27,15 @@ test-asan: deps
 # The collision tests built for x86-64-v3 and as a portable build (every SIMD kernel).
 test-isa: deps
 	bash scripts/test-isa-levels.sh $(JOBS)
+
+# The fuzz targets (clang 14, ASan + UBSan, build/fuzz; docs/fuzzing.md): regressions replayed,
+# then each target fuzzed for 300 s (fuzz) or FUZZ_SECONDS (fuzz-ci), JOBS targets at a time.
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	bash scripts/fuzz.sh 300 $(JOBS)
+
+fuzz-ci: deps
+	bash scripts/fuzz.sh $(FUZZ_SECONDS) $(JOBS)
 
 # Formats the C++ sources with .clang-format (the test lint.clang_format checks it).
 format: deps

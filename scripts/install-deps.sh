@@ -25,6 +25,8 @@ packages=(
   libeigen3-dev          # independent forward-kinematics reference in the arm tests
   libompl-dev            # optional OMPL bridge: OMPL 1.5.2's planners as ompl:<Name> (REPLAN_WITH_OMPL)
   clang-format           # the source format check (clang-format 14, .clang-format)
+  clang                  # the fuzz build (clang 14: libFuzzer, ASan + UBSan; make fuzz, docs/fuzzing.md)
+  libfuzzer-14-dev       # libFuzzer's runtime for clang 14 (-fsanitize=fuzzer)
   chromium               # the arm-trace viewer's headless browser test (tests/viewer/viewer_headless_chromium.py)
 )
 # The arm-trace viewer (REPLAN_WITH_VIEWER) is bundled with npm at build time. A nodejs package

@@ -31,8 +31,9 @@ std::vector<double> resolve(const Ctx& ctx, const std::vector<std::pair<std::str
                             const std::string& field, const RobotModel& model) {
   std::map<std::string, double> by_name;
   for (const auto& [name, value] : given) {
+    // An init-capture: clang 14 cannot capture a structured binding (the fuzz build, docs/fuzzing.md).
     const bool known = std::any_of(model.joints.begin(), model.joints.end(),
-                                   [&](const RobotJoint& j) { return j.name == name; });
+                                   [&, &name = name](const RobotJoint& j) { return j.name == name; });
     if (!known) {
       if (ignored_request_joint(name)) continue;
       ctx.fail(field, "unknown joint '" + name + "' (robot '" + model.name + "')");

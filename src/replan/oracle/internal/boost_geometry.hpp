@@ -3,8 +3,11 @@
 // conversions from and to its own vertex lists. Polygons are counter-clockwise and closed
 // (Boost's ring repeats the first vertex at the end; ours do not).
 // Only .cpp files include this header. g++ 12 reports a false -Wmaybe-uninitialized inside
-// Boost.Geometry's rescale policy (boost/geometry/policies/robustness/rescale_policy.hpp).
+// Boost.Geometry's rescale policy (boost/geometry/policies/robustness/rescale_policy.hpp);
+// clang has no such warning (and would warn about the unknown name).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // Boost 1.74 rescales coordinates to integers inside its overlay operations by default, which
 // moves intersection points by ~1e-8 here: enough to swallow a start that keeps the 2e-9
 // clearance. Without rescaling the points are exact up to double rounding. (Later Boost
