@@ -32,6 +32,11 @@ packages=(
 if ! command -v node >/dev/null 2>&1; then packages+=(nodejs); fi
 if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
+# --fuzz: also the fuzz build's compiler (make fuzz, docs/fuzzing.md); the other builds need neither.
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libfuzzer-14-dev)  # clang 14: libFuzzer, ASan + UBSan
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
