@@ -133,7 +133,7 @@ TEST(ResultsDatabase, CorruptRunsPageIsReportedAsCorruptionNotSuccess) {
   const ExperimentConfig config = load_experiment_file(dir + "/exp.toml");
   const std::string corrupt = "results database '" + db + "': corrupt: ";
   EXPECT_THAT(error_of([&] { run_experiment(config, db, {}); }), StartsWith(corrupt));  // resume
-  EXPECT_THAT(error_of([&] { load_results(db); }), StartsWith(corrupt));  // report, status
+  EXPECT_THAT(error_of([&] { load_results(db); }), StartsWith(corrupt));                // report, status
   EXPECT_THAT(error_of([&] { export_csv(db, dir + "/csv"); }), StartsWith(corrupt));
   EXPECT_FALSE(fs::exists(dir + "/csv"));
   ResultsDatabase merged = ResultsDatabase::create(dir + "/merged.sqlite");
@@ -199,15 +199,18 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
       {"UPDATE runs SET seed = 'x1' WHERE id = 4",
        "table 'runs', row id 4, column seed: the text 'x1' is not a seed"},
       {"UPDATE worlds SET world_seed = '-1' WHERE id = 0", "table 'worlds', row id 0, column world_seed"},
-      {"UPDATE experiment SET master_seed = '18446744073709551616'", "table 'experiment', row id 1, column master_seed"},
+      {"UPDATE experiment SET master_seed = '18446744073709551616'",
+       "table 'experiment', row id 1, column master_seed"},
       {"UPDATE runs SET outcome = 'bo' || char(10) || 'gus' WHERE id = 5",
        "table 'runs', row id 5, column outcome: unknown outcome 'bo\\ngus'"},
       {"UPDATE queries SET status = 'lost' WHERE run_id = 2 AND idx = 0",
        "table 'queries', row run_id 2, idx 0, column status: unknown status 'lost'"},
       {"UPDATE runs SET path_length = 'abc' WHERE id = 5",
        "table 'runs', row id 5, column path_length: expected a number, found the text 'abc'"},
-      {"UPDATE runs SET success = 2 WHERE id = 1", "table 'runs', row id 1, column success: 2 is out of range"},
-      {"UPDATE runs SET run_index = 2 WHERE id = 0", "table 'runs', row id 0, column run_index: 2 is out of range"},
+      {"UPDATE runs SET success = 2 WHERE id = 1",
+       "table 'runs', row id 1, column success: 2 is out of range"},
+      {"UPDATE runs SET run_index = 2 WHERE id = 0",
+       "table 'runs', row id 0, column run_index: 2 is out of range"},
       {"UPDATE budgets SET seconds = 0 WHERE id = 1", "table 'budgets', row id 1, column seconds"},
       {"UPDATE budgets SET id = 5 WHERE id = 1; UPDATE runs SET budget_id = 5 WHERE budget_id = 1",
        "table 'budgets', row id 5, column id: expected id 1"},
@@ -219,7 +222,8 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
       {"DELETE FROM queries WHERE run_id = 3 AND idx = 1", "table 'runs', row id 3, column queries"},
       {"UPDATE worlds SET world_toml = 'not = [toml' WHERE id = 1",
        "table 'worlds', row id 1, column world_toml: not a valid world file: line 1"},
-      {"DELETE FROM query_setup; DELETE FROM queries; DELETE FROM runs; DELETE FROM planner_params; DELETE FROM "
+      {"DELETE FROM query_setup; DELETE FROM queries; DELETE FROM runs; DELETE FROM planner_params; DELETE "
+       "FROM "
        "planners",
        "table 'planners' is empty"},
   };
@@ -234,8 +238,9 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
   {
     const std::string copy = damaged_copy(db, "global", "UPDATE runs SET global_path = x'00' WHERE id = 0");
     const Results r = load_results(copy);  // the report's tables do not need the paths
-    EXPECT_THAT(error_of([&] { figure_data(r); }),
-                HasSubstr("'" + copy + "': table 'runs', row id 0, column global_path: a path BLOB of 1 bytes"));
+    EXPECT_THAT(
+        error_of([&] { figure_data(r); }),
+        HasSubstr("'" + copy + "': table 'runs', row id 0, column global_path: a path BLOB of 1 bytes"));
   }
   {
     const std::string copy =
@@ -243,8 +248,9 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
     // An export that fails writes no file: an older export stays as it was.
     fs::create_directories(dir + "/csv");
     write_file_atomically(dir + "/csv/runs.csv", "older\n");
-    EXPECT_THAT(error_of([&] { export_csv(copy, dir + "/csv"); }),
-                HasSubstr("table 'queries', row run_id 2, idx 0, column planned_path: a path BLOB of 2 bytes"));
+    EXPECT_THAT(
+        error_of([&] { export_csv(copy, dir + "/csv"); }),
+        HasSubstr("table 'queries', row run_id 2, idx 0, column planned_path: a path BLOB of 2 bytes"));
     EXPECT_EQ(read_file(dir + "/csv/runs.csv"), "older\n");
     EXPECT_FALSE(fs::exists(dir + "/csv/queries.csv"));
   }
@@ -380,14 +386,15 @@ TEST(ResultsDatabase, ReadOnlyCopyIsReportedExportedAndMerged) {
 TEST(ResultsDatabase, ShardsStartingTogetherOnANewFileStoreEveryRunOnce) {
   const std::string dir = scratch("together");
   const std::string experiment = std::string(REPLAN_SOURCE_DIR) + "/tests/data/experiment_tiny.toml";
-  const std::int64_t runs = static_cast<std::int64_t>(enumerate_runs(load_experiment_file(experiment)).size());
+  const std::int64_t runs =
+      static_cast<std::int64_t>(enumerate_runs(load_experiment_file(experiment)).size());
   // Before the busy timeout and the one-transaction start, about 1 try in 20 failed.
   for (int attempt = 0; attempt < 20; ++attempt) {
     const std::string db = dir + "/r" + std::to_string(attempt) + ".sqlite";
     std::vector<FILE*> shards;
     for (int k = 1; k <= 4; ++k)
-      shards.push_back(::popen(("'" + std::string(REPLAN_CLI) + "' experiment run '" + experiment + "' --db '" +
-                                db + "' --shard " + std::to_string(k) + "/4 --quiet 2>&1")
+      shards.push_back(::popen(("'" + std::string(REPLAN_CLI) + "' experiment run '" + experiment +
+                                "' --db '" + db + "' --shard " + std::to_string(k) + "/4 --quiet 2>&1")
                                    .c_str(),
                                "r"));
     for (FILE* p : shards) {
@@ -467,9 +474,10 @@ TEST(ReportEscaping, UserTextCannotBreakMarkdownOrLatexTables) {
   EXPECT_THAT(report, HasSubstr("# Experiment report: two lines\n"));
 
   const std::string tex = table_latex(r, 0);
-  EXPECT_THAT(tex, HasSubstr("& a|b c\\textbackslash{} & R\\&D 50\\% \\$x\\$ \\#1 a\\_b \\{c\\} "
-                             "\\textasciitilde{}d \\textasciicircum{} e \\textbackslash{}f RRT\\textsuperscript{X} "
-                             "\\\\\n"));
+  EXPECT_THAT(
+      tex, HasSubstr("& a|b c\\textbackslash{} & R\\&D 50\\% \\$x\\$ \\#1 a\\_b \\{c\\} "
+                     "\\textasciitilde{}d \\textasciicircum{} e \\textbackslash{}f RRT\\textsuperscript{X} "
+                     "\\\\\n"));
   EXPECT_THAT(tex, HasSubstr("\\textbf{wall|gap}"));
   EXPECT_THAT(tex, HasSubstr("% Table I layout: experiment 'two lines'"));
   // Every row between the rules has the same columns: 2 + 2 planners, 3 unescaped '&'.
