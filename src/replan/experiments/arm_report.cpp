@@ -10,6 +10,7 @@
 
 #include "replan/core/error.hpp"
 #include "replan/experiments/arm_experiment.hpp"
+#include "replan/experiments/internal/markdown_text.hpp"
 #include "replan/experiments/sqlite.hpp"
 #include "replan/experiments/statistics.hpp"
 
@@ -21,30 +22,8 @@ using experiments::CheckedRow;
 using experiments::Connection;
 using experiments::Statement;
 
-// User text (planner labels, scenario names) in a Markdown table cell: '|' ends a cell, a
-// newline the row, and a backslash could escape the '|' after it.
-std::string md_cell(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char ch = s[i];
-    if (ch == '|' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (ch == '\r' || ch == '\n') {
-      if (ch == '\r' && i + 1 < s.size() && s[i + 1] == '\n') ++i;
-      out += "<br>";
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-// User text on one Markdown line (a heading): newlines become spaces.
-std::string md_line(std::string s) {
-  for (char& ch : s)
-    if (ch == '\r' || ch == '\n') ch = ' ';
-  return s;
-}
+using experiments::detail::md_cell;
+using experiments::detail::md_line;
 
 struct RunRow {
   bool reached = false;

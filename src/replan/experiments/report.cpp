@@ -14,6 +14,7 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
 #include "replan/experiments/database.hpp"
+#include "replan/experiments/internal/markdown_text.hpp"
 
 namespace replan::experiments {
 
@@ -21,31 +22,8 @@ namespace {
 
 constexpr const char* kInfMd = "∞";
 
-// User text (labels, names from experiment files) in a Markdown table cell: a '|' would end
-// the cell and a newline the row, and a backslash could escape the '|' that ends the cell.
-std::string md_cell(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char ch = s[i];
-    if (ch == '|' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (ch == '\r' || ch == '\n') {
-      if (ch == '\r' && i + 1 < s.size() && s[i + 1] == '\n') ++i;
-      out += "<br>";
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-// User text on one Markdown line outside tables (headings, list items): newlines become spaces.
-std::string md_line(const std::string& s) {
-  std::string out = s;
-  for (char& ch : out)
-    if (ch == '\r' || ch == '\n') ch = ' ';
-  return out;
-}
+using detail::md_cell;
+using detail::md_line;
 
 std::string fmt(const char* f, double v) {
   char buf[64];
