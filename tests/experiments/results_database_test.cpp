@@ -386,8 +386,7 @@ TEST(ResultsDatabase, ReadOnlyCopyIsReportedExportedAndMerged) {
 TEST(ResultsDatabase, ShardsStartingTogetherOnANewFileStoreEveryRunOnce) {
   const std::string dir = scratch("together");
   const std::string experiment = std::string(REPLAN_SOURCE_DIR) + "/tests/data/experiment_tiny.toml";
-  const std::int64_t runs =
-      static_cast<std::int64_t>(enumerate_runs(load_experiment_file(experiment)).size());
+  const std::int64_t runs = total_runs(load_experiment_file(experiment));
   // Before the busy timeout and the one-transaction start, about 1 try in 20 failed.
   for (int attempt = 0; attempt < 20; ++attempt) {
     const std::string db = dir + "/r" + std::to_string(attempt) + ".sqlite";
