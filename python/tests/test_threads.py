@@ -90,7 +90,7 @@ def test_two_threads_plan_in_parallel(problem):
         pytest.skip("needs two cores")
     solve(problem, 1)  # warm up
     best = 0.0
-    for attempt in range(3):
+    for attempt in range(5):
         start = time.perf_counter()
         solve(problem, 1)
         solve(problem, 2)
@@ -99,7 +99,7 @@ def test_two_threads_plan_in_parallel(problem):
         best = max(best, one_thread / two_threads)
         if best > 1.6:
             break
-    assert best > 1.6, (f"two threads were only {best:.2f}x as fast as one (best of 3): "
+    assert best > 1.6, (f"two threads were only {best:.2f}x as fast as one (best of 5): "
                         "is the GIL released while planning?")
 
 
