@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets (the "fuzz" preset: clang 14, ASan + UBSan, build/fuzz) and runs each
 # for SECONDS on a copy of its seed corpus, JOBS targets at a time (docs/fuzzing.md).
-#   usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 20)] [JOBS (default 1)]
+#   usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 20; 0: replay the regressions only)] [JOBS (default 1)]
 #   FUZZ_TARGETS="urdf srdf"  only these targets (default: all of tests/fuzz/CMakeLists.txt)
 #   FUZZ_STRICT=1             known, unfixed regressions (tests/fuzz/regressions/known.txt) fail too
 #   FUZZ_KEEP_GOING=1         fuzz on past findings (libFuzzer -fork=1 -ignore_crashes ...): every
@@ -51,6 +51,7 @@ why() {
   awk '/^(SUMMARY: |==[0-9]+== ?ERROR: |replan fuzz: invalid object|terminate called)|runtime error: / {
          line = $0; if ($0 ~ /^terminate called/ && (getline next_line) > 0 && next_line ~ /what\(\)/) {
            sub(/^ *what\(\): */, "", next_line); line = line ": " next_line }
+         if (length(line) > 240) line = substr(line, 1, 240) "..."
          print line; found = 1; exit }
        END { if (!found) exit 1 }' "$1" || echo "exit status $2, see $1"
 }
@@ -90,6 +91,10 @@ fuzz_one() {
   replay "$n" "$work"
   # The seeds join the work corpus (entries found earlier stay); libFuzzer writes only there.
   cp -n "$src/corpus/$n"/* "$work/corpus/" 2>/dev/null || true
+  if [ "$seconds" -eq 0 ]; then  # regressions only
+    printf '%-20s %10s\n' "$n" "not fuzzed" >"$work/result.txt"
+    return 0
+  fi
   if [ "${dict[$n]}" != "-" ]; then args+=("-dict=$src/${dict[$n]}.dict"); fi
   if [ "${FUZZ_KEEP_GOING:-0}" = 1 ]; then args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1); fi
   touch "$work/started"
