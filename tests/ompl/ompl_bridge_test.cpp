@@ -50,6 +50,40 @@ SensedView full_view(const World& w) {
   return v;
 }
 
+// Parameters whose cost OMPL cannot interrupt have ranges that keep it to milliseconds:
+// samples_per_batch = 1e6 overran a 1 ms budget by 16.7 s (1e9 never returned), so BIT*,
+// ABIT* and AIT* take at most 1000; number_sampling_attempts at most 10000; discrete_resolution
+// at least 1e-4. The overruns at the range ends are measured by
+// tests/planners/deadline_property_test.cpp.
+TEST(OmplBridge, UninterruptibleParametersHaveBoundedRanges) {
+  for (const std::string name : {"ompl:BITstar", "ompl:ABITstar", "ompl:AITstar"}) {
+    EXPECT_NO_THROW(make_planner(name, {{"samples_per_batch", 1000}})) << name;
+    for (const double n : {1001.0, 1e6, 1e9}) {
+      try {
+        make_planner(name, {{"samples_per_batch", n}});
+        ADD_FAILURE() << name << " accepted samples_per_batch = " << n;
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("must be an integer in [1, 1000]"), std::string::npos)
+            << e.what();
+      }
+    }
+  }
+  for (const std::string name : {"ompl:RRTstar", "ompl:InformedRRTstar", "ompl:RRTXstatic"}) {
+    EXPECT_NO_THROW(make_planner(name, {{"number_sampling_attempts", 10000}})) << name;
+    EXPECT_THROW(make_planner(name, {{"number_sampling_attempts", 10001}}), Error) << name;
+  }
+  // OMPL's discrete motion validator at 1e-6 of the space's extent: ~10 ms per motion check.
+  EXPECT_NO_THROW(
+      make_planner("ompl:RRTConnect", {{"exact_motion_check", 0}, {"discrete_resolution", 1e-4}}));
+  EXPECT_THROW(make_planner("ompl:RRTConnect", {{"exact_motion_check", 0}, {"discrete_resolution", 1e-5}}),
+               Error);
+  // OMPL throws for a resolution of 1 (std::terminate in a query): the range stops below it.
+  EXPECT_THROW(make_planner("ompl:RRTConnect", {{"exact_motion_check", 0}, {"discrete_resolution", 1.0}}),
+               Error);
+  EXPECT_NO_THROW(
+      make_planner("ompl:RRTConnect", {{"exact_motion_check", 0}, {"discrete_resolution", 0.99}}));
+}
+
 TEST(OmplBridge, CatalogListsEveryPlannerAndRejectsUnknownNames) {
   for (const auto& name : kOmpl) EXPECT_EQ(find_planner(name).name, name);
   const std::string e = error_of("ompl:Foo");

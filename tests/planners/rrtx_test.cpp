@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "exact_checker.hpp"
+#include "overrun_probe.hpp"
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/sensed_view.hpp"
@@ -425,6 +427,142 @@ TEST(RrtX, AnyCheckerAnyDimensionObstaclesAppearAndVanish) {
   const PlanResult<3> third = rrtx.solve(problem, world, Deadline::never(), rng);
   check(third);
   EXPECT_LE(third.cost, second.cost + 1e-9);
+}
+
+// --- The repair is interruptible ---------------------------------------------------------------
+// RRT^X's overruns used to grow with the budget (16 / 49 / 240 ms at 1 / 10 / 100 ms on
+// double-enclosure), in queries that drew no sample: orphaning a large subtree ran to the end
+// whatever the deadline. A graph of 6000 samples between two corners, then a wall across the
+// world (open at its right end) that cuts most of the tree: the repair orphans most of it.
+const std::vector<Box2> kBeforeTheWall{{{-0.5, 0.3}, {-0.3, 0.5}}, {{0.2, -0.6}, {0.4, -0.4}}};
+std::vector<Box2> with_the_wall() {
+  std::vector<Box2> b = kBeforeTheWall;
+  b.push_back({{-1.0, -0.02}, {0.6, 0.02}});
+  return b;
+}
+SensedView known(const std::vector<Box2>& boxes) {
+  SensedView v;
+  v.sense(boxes, Disc{{0.0, 0.0}, 100.0});
+  return v;
+}
+const Problem<2> kAcrossTheWall{EuclideanSpace<2>(Box2{{-1.0, -1.0}, {1.0, 1.0}}), {-0.8, -0.8}, {0.8, 0.8}};
+
+struct Grown {
+  Planner planner;
+  Rng rng;
+};
+Grown grown_before_the_wall() {
+  Grown g{Planner(capped(6000)), Rng(21)};
+  const SensedView view = known(kBeforeTheWall);
+  EXPECT_TRUE(g.planner.solve(kAcrossTheWall, view, Deadline::never(), g.rng).solved());
+  g.planner.set_params(capped(300));  // the query after the wall: the repair, then 300 samples
+  return g;
+}
+
+// A query whose deadline comes in the middle of the repair returns without a path; the repair
+// resumes where it stopped (here in slices, between queries) and the next query ends exactly as
+// one that repaired without interruption: the same graph, the same path.
+TEST(RrtX, AnInterruptedRepairResumesAndEndsAsAnUninterruptedOne) {
+  Grown a = grown_before_the_wall();
+  Grown b = grown_before_the_wall();
+  const SensedView walled = known(with_the_wall());
+  const PlanResult<2> ra = a.planner.solve(kAcrossTheWall, walled, Deadline::never(), a.rng);
+  EXPECT_TRUE(ra.solved());
+  EXPECT_FALSE(a.planner.repair_pending());
+
+  const PlanResult<2> cut = b.planner.solve(kAcrossTheWall, walled, Deadline::in(0.0), b.rng);
+  EXPECT_EQ(cut.status, PlanStatus::timeout);
+  EXPECT_EQ(cut.iterations, 0u);
+  EXPECT_TRUE(cut.path.empty());
+  ASSERT_TRUE(b.planner.repair_pending());
+  int slices = 0;  // each call does a slice of the work before it looks at the (passed) deadline
+  while (!b.planner.continue_repair(walled, Deadline::in(0.0))) ASSERT_LT(++slices, 1000000);
+  EXPECT_GT(slices, 10) << "the repair was short: nothing was interrupted";
+  EXPECT_FALSE(b.planner.repair_pending());
+
+  const PlanResult<2> rb = b.planner.solve(kAcrossTheWall, walled, Deadline::never(), b.rng);
+  EXPECT_EQ(rb.status, ra.status);
+  EXPECT_EQ(rb.iterations, ra.iterations);
+  EXPECT_EQ(rb.path, ra.path);
+  ASSERT_EQ(b.planner.size(), a.planner.size());
+  std::size_t differ = 0;
+  for (std::uint32_t v = 0; v < a.planner.size(); ++v)
+    differ += a.planner.g(v) != b.planner.g(v) || a.planner.lmc(v) != b.planner.lmc(v) ||
+              a.planner.parent(v) != b.planner.parent(v);
+  EXPECT_EQ(differ, 0u) << "vertices whose cost or parent differ";
+  expect_consistent(b.planner, walled, kAcrossTheWall, rb, 0.0);
+}
+
+// Queries of 0.1 ms during that repair return at their deadline (the bound of every replan
+// planner, deadline_property_test.cpp), without a path, until the repair is done; then they
+// plan on a consistent graph. The overrun is measured on copies of the same state, best of 3,
+// without the change detection (not counted by default, as the simulator does not count it).
+TEST(RrtX, QueriesDuringALongRepairReturnAtTheirDeadline) {
+  constexpr double kBudget = 1e-4, kBound = 0.2e-3;
+  const Grown grown = grown_before_the_wall();
+  const SensedView walled = known(with_the_wall());
+  Planner planner = grown.planner;
+  Rng rng = grown.rng;
+  int interrupted = 0;
+  double worst = 0.0;
+  for (int q = 0; q < 20000; ++q) {
+    if (q == 0 || q == 3) {  // the first query holds the whole repair; the fourth resumes it
+      Planner copy = planner;
+      Rng copy_rng = rng;
+      const auto best = testing_overrun::best_overrun(
+          kBudget, kBound,
+          [&] {
+            copy = planner;
+            copy_rng = rng;
+          },
+          [&](const Deadline& d) {
+            return copy.solve(kAcrossTheWall, walled, d, copy_rng).uncounted_seconds;
+          });
+      worst = std::max(worst, best.best());
+      EXPECT_LT(best.best(), kBound) << "query " << q << ": wall " << best.wall * 1e3 << " ms, cpu bound "
+                                     << best.cpu * 1e3 << " ms";
+    }
+    const PlanResult<2> r = planner.solve(kAcrossTheWall, walled, Deadline::in(kBudget), rng);
+    if (!planner.repair_pending()) {  // done in this query: the robot moved, the queue shrank
+      expect_consistent(planner, walled, kAcrossTheWall, r, 0.0);
+      break;
+    }
+    ++interrupted;
+    EXPECT_EQ(r.status, PlanStatus::timeout) << "query " << q;
+    EXPECT_TRUE(r.path.empty()) << "query " << q;
+    EXPECT_EQ(r.iterations, 0u) << "query " << q;
+  }
+  EXPECT_GT(interrupted, 3) << "the repair fit in a few budgets: nothing was interrupted";
+  EXPECT_FALSE(planner.repair_pending());
+  std::printf("  repair spread over %d queries of %g ms; worst overrun measured %.3f ms\n", interrupted,
+              kBudget * 1e3, worst * 1e3);
+  // Planning on: a path through the opening, valid in the view.
+  planner.set_params(capped(2000));
+  const PlanResult<2> r = planner.solve(kAcrossTheWall, walled, Deadline::never(), rng);
+  ASSERT_TRUE(r.solved());
+  expect_consistent(planner, walled, kAcrossTheWall, r, 0.0);
+  EXPECT_FALSE(exact::path_hits_boxes(r.path, with_the_wall()));
+}
+
+// With count_change_detection the rechecks count against the budget and are interrupted too.
+TEST(RrtX, CountedChangeDetectionIsInterruptedAndResumed) {
+  Grown a = grown_before_the_wall();
+  Grown b = grown_before_the_wall();
+  RrtXParams counted = capped(300);
+  counted.count_change_detection = true;
+  b.planner.set_params(counted);
+  const SensedView walled = known(with_the_wall());
+  const PlanResult<2> ra = a.planner.solve(kAcrossTheWall, walled, Deadline::never(), a.rng);
+  EXPECT_EQ(b.planner.solve(kAcrossTheWall, walled, Deadline::in(0.0), b.rng).status, PlanStatus::timeout);
+  ASSERT_TRUE(b.planner.repair_pending());
+  const std::size_t first_slice = b.planner.last_rechecked_edges();
+  while (!b.planner.continue_repair(walled, Deadline::in(0.0))) {
+  }
+  EXPECT_LT(first_slice, b.planner.last_rechecked_edges()) << "the rechecks were not interrupted";
+  const PlanResult<2> rb = b.planner.solve(kAcrossTheWall, walled, Deadline::never(), b.rng);
+  EXPECT_EQ(rb.path, ra.path);
+  EXPECT_EQ(rb.uncounted_seconds, 0.0);
+  expect_consistent(b.planner, walled, kAcrossTheWall, rb, 0.0);
 }
 
 TEST(RrtX, CatalogEntries) {

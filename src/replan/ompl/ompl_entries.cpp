@@ -57,15 +57,34 @@ ParamSpec flag(const char* name, bool def, const char* doc) {
   return {name, def ? 1.0 : 0.0, 0, 1, ParamType::boolean, doc};
 }
 
+// Parameters whose cost OMPL cannot interrupt (it checks the termination condition between
+// iterations and batches only) have ranges that keep one iteration or batch to a few
+// milliseconds, so a query overruns its budget by about that at worst
+// (tests/planners/deadline_property_test.cpp measures every parameter extreme).
+// - samples_per_batch (BIT*, ABIT*, AIT*): a batch is sampled, checked and inserted into the
+//   nearest-neighbour structure in one go, ~3 us per sample in 2D: 1e6 samples overran a 1 ms
+//   budget by 16.7 s, 1e9 never returned and took 1 GB every 5 s. At most kMaxSamplesPerBatch.
+// - number_sampling_attempts (RRT* family, RRTXstatic): the draws of one iteration's
+//   rejection sampling, ~0.1 us each. At most kMaxSamplingAttempts.
+// - discrete_resolution (with exact_motion_check = 0): one motion check tests a state every
+//   resolution x the space's extent; at 1e-6 a check took ~10 ms (a million states for a motion
+//   across the space). At least kMinResolution (10,000 states across the space, < 1 ms).
+constexpr double kMaxSamplesPerBatch = 1000;
+constexpr double kMaxSamplingAttempts = 10000;
+constexpr double kMinResolution = 1e-4;
+// OMPL throws for a resolution of 1 or more ("less than 1"): the query would abort.
+constexpr double kMaxResolution = 0.99;
+
 std::vector<ParamSpec> common_params() {
   return {
       {kExact, 1, 0, 1, ParamType::boolean,
        "1 = replan's exact segment test as OMPL's motion validator; 0 = OMPL's default "
        "DiscreteMotionValidator (states at discrete_resolution), which can miss obstacles: "
        "replan's check then rejects such paths (invalid_path)"},
-      {kResolution, 0.01, 1e-6, 1, ParamType::real,
+      {kResolution, 0.01, kMinResolution, kMaxResolution, ParamType::real,
        "with exact_motion_check = 0: OMPL's state validity checking resolution, a fraction of "
-       "the space's extent (OMPL's default 0.01)"},
+       "the space's extent (OMPL's default 0.01); at least 1e-4 (OMPL cannot interrupt a motion "
+       "check) and below 1 (OMPL's limit)"},
   };
 }
 
@@ -89,13 +108,24 @@ ParamSpec rewire_param(double def) {
           "scales the number (k-nearest) or radius of neighbours relative to the RGG minimum"};
 }
 ParamSpec k_nearest_param() { return flag("use_k_nearest", true, "1 = k nearest neighbours, 0 = a radius"); }
+
 ParamSpec attempts_param() {
   return {"number_sampling_attempts",
           100,
           1,
-          1e9,
+          kMaxSamplingAttempts,
           ParamType::integer,
-          "samples tried per iteration when rejecting samples (informed / rejection sampling)"};
+          "samples tried per iteration when rejecting samples (informed / rejection sampling); at most "
+          "10000: OMPL cannot interrupt one iteration's attempts"};
+}
+ParamSpec batch_param() {
+  return {"samples_per_batch",
+          100,
+          1,
+          kMaxSamplesPerBatch,
+          ParamType::integer,
+          "samples added per batch; at most 1000: OMPL samples a whole batch without looking at the "
+          "deadline (~3 ms for 1000 samples)"};
 }
 
 std::vector<ParamSpec> rrt_star_params(bool informed) {
@@ -136,7 +166,7 @@ std::vector<ParamSpec> rrtx_params() {
 
 std::vector<ParamSpec> bit_star_params() {
   return {rewire_param(1.1),
-          {"samples_per_batch", 100, 1, 1e9, ParamType::integer, "samples added per batch"},
+          batch_param(),
           k_nearest_param(),
           flag("use_graph_pruning", true, "prune samples and vertices that cannot improve the solution"),
           {"prune_threshold_as_fractional_cost_change", 0.05, 0, 1, ParamType::real,
@@ -158,9 +188,7 @@ std::vector<ParamSpec> abit_star_params() {
 }
 
 std::vector<ParamSpec> ait_star_params() {
-  return {rewire_param(1.0),
-          {"samples_per_batch", 100, 1, 1e9, ParamType::integer, "samples added per batch"},
-          k_nearest_param(),
+  return {rewire_param(1.0), batch_param(), k_nearest_param(),
           flag("use_graph_pruning", true, "prune samples and vertices that cannot improve the solution"),
           flag("find_approximate_solutions", true,
                "track approximate solutions (an approximate one counts as no solution here)")};

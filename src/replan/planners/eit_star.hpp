@@ -20,6 +20,13 @@
 //   neighbours k = ceil(f * (e + e/d) * ln n) is recomputed (f = radius factor).
 // - It returns at once when the solution reaches the straight-line cost.
 // The returned path consists only of fully checked edges: it is always valid.
+//
+// Deadline: every loop polls it, so solve() returns within one step of it whatever the
+// parameters: batch sampling (every 16 samples), pruning and rebuilding the neighbour index
+// (every 256 states), the reverse search (every pop and every 16 relaxed neighbours), the
+// forward search (every pop and every 64 pushed edges) and sparse checks longer than 64
+// points (every 64 points). A sparse check is replaced by the full check when that costs no
+// more (sparse checks per edge above its motion_effort): exact, and no dearer.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -68,6 +75,10 @@ class EitStar {
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   static constexpr double inf = std::numeric_limits<double>::infinity();
   static constexpr std::uint32_t start_id = 0, goal_id = 1;
+  // Sparse checks longer than this poll the deadline between chunks of this many points.
+  static constexpr int kSparseChunk = 64;
+  // Repairs grow the sparse checks up to this (beyond every edge's full effort in practice).
+  static constexpr int kMaxSparseChecks = 1 << 30;
 
   struct ForwardEdge {
     double key1, key2;
@@ -94,7 +105,7 @@ class EitStar {
     const Stopwatch& clock;
     InformedSampler<D> sampler{problem.space, problem.start, problem.goal};
     double c_best = inf;
-    int sparse = std::max(1, p.params_.initial_sparse_checks);
+    int sparse = std::clamp(p.params_.initial_sparse_checks, 1, kMaxSparseChecks);
     std::size_t k = 1;
     std::uint32_t batch = 0;
     bool out_of_time = false;
@@ -117,14 +128,20 @@ class EitStar {
       if (!out_of_time && termination.expired()) out_of_time = true;
       return out_of_time;
     }
+    // expired(), polled at every `period`-th value of a step counter only.
+    bool poll_every(std::uint64_t count, std::uint64_t period) {
+      return out_of_time || (count % period == 0 && expired());
+    }
 
     // Prunes what cannot improve the solution, adds a batch of valid informed samples,
     // rebuilds the neighbour index. False when the deadline passed first.
     bool add_batch() {
       ++batch;
       if (std::isfinite(c_best))
-        for (std::uint32_t i = 2; i < p.x_.size(); ++i)
+        for (std::uint32_t i = 2; i < p.x_.size(); ++i) {
+          if (poll_every(i, 256)) return false;
           if (p.alive_[i] && p.vertex_[i] == none && !sampler.can_improve(p.x_[i], c_best)) p.alive_[i] = 0;
+        }
       for (int added = 0, attempts = 0; added < p.params_.batch_size; ++attempts) {
         // A sample and its state check cost little more than a clock read: poll every 16.
         if (termination.expired_every(static_cast<std::uint64_t>(attempts), 16)) {
@@ -140,11 +157,13 @@ class EitStar {
       }
       p.index_.clear();
       std::size_t n = 0;
-      for (std::uint32_t i = 0; i < p.x_.size(); ++i)
+      for (std::uint32_t i = 0; i < p.x_.size(); ++i) {
+        if (poll_every(i + 1, 256)) return false;
         if (p.alive_[i]) {
           p.index_.insert(p.x_[i], i);
           ++n;
         }
+      }
       k = static_cast<std::size_t>(
           std::ceil(p.params_.radius_factor * eit_star_k_constant(D) * std::log(double(n))));
       p.neighbours_.clear();  // neighbour lists are per batch
@@ -168,6 +187,39 @@ class EitStar {
 
     double full_effort(std::uint32_t a, std::uint32_t b) const {
       return motion_effort(checker, p.x_[a], p.x_[b], p.params_.effort_resolution);
+    }
+
+    enum class Sparse { valid, invalid, out_of_time };
+    // The reverse search's check of edge i-j (the motion from j to i) at `sparse` evenly
+    // spaced points. When the full check costs no more (motion_effort below `sparse`), the
+    // edge gets the full check instead, and a valid edge is then known valid. A long sparse
+    // check polls the deadline every kSparseChunk points.
+    Sparse sparse_check(std::uint32_t i, std::uint32_t j) {
+      const Vec<D>& a = p.x_[j];
+      const Vec<D>& b = p.x_[i];
+      if (sparse > full_effort(i, j)) {
+        if (!checker.motion_valid(a, b)) return Sparse::invalid;
+        p.valid_.insert(i, j);
+        return Sparse::valid;
+      }
+      if (sparse <= kSparseChunk)
+        return sparse_motion_valid(checker, a, b, sparse) ? Sparse::valid : Sparse::invalid;
+      // Points first..last of the `sparse` points t = m / (sparse + 1), m = 1..sparse.
+      const double step = 1.0 / (sparse + 1);
+      for (int first = 1; first <= sparse; first += kSparseChunk) {
+        if (expired()) return Sparse::out_of_time;
+        const int last = std::min(sparse, first + kSparseChunk - 1);
+        bool free = true;
+        if constexpr (requires { checker.motion_valid_at(a, b, last); }) {
+          // The chunk's points are the interior points of the sub-motion around them.
+          free = sparse_motion_valid(checker, lerp(a, b, step * (first - 1)), lerp(a, b, step * (last + 1)),
+                                     last - first + 1);
+        } else {
+          for (int m = first; m <= last && free; ++m) free = checker.state_valid(lerp(a, b, step * m));
+        }
+        if (!free) return Sparse::invalid;
+      }
+      return Sparse::valid;
     }
 
     // Effort still needed to certify edge a-b once it passed the sparse check.
@@ -209,14 +261,20 @@ class EitStar {
         }
         const auto [first, last] = neighbours(i);
         for (const std::uint32_t* it = first; it != last; ++it) {
+          // With a large radius factor a state has thousands of neighbours, each a check.
+          if (poll_every(static_cast<std::uint64_t>(it - first) + 1, 16)) return;
           const std::uint32_t j = *it;
           const double h = p.h_[i] + distance(p.x_[i], p.x_[j]);
           if (h >= p.h_[j]) continue;
           if (distance(p.x_[j], problem.start) + h >= c_best) continue;  // cannot improve
           if (p.invalid_.contains(i, j)) continue;
-          if (!p.valid_.contains(i, j) && !sparse_motion_valid(checker, p.x_[j], p.x_[i], sparse)) {
-            p.invalid_.insert(i, j);
-            continue;
+          if (!p.valid_.contains(i, j)) {
+            const Sparse check = sparse_check(i, j);
+            if (check == Sparse::out_of_time) return;
+            if (check == Sparse::invalid) {
+              p.invalid_.insert(i, j);
+              continue;
+            }
           }
           p.h_[j] = h;
           p.e_[j] = p.e_[i] + remaining_effort(i, j);
@@ -235,6 +293,7 @@ class EitStar {
       const std::uint32_t parent = p.tree_.parent(vs);
       const auto [first, last] = neighbours(s);
       for (const std::uint32_t* it = first; it != last; ++it) {
+        if (poll_every(static_cast<std::uint64_t>(it - first) + 1, 64)) return;
         const std::uint32_t t = *it;
         if (!std::isfinite(p.h_[t])) continue;  // the reverse search found no way on from t
         if (parent != CostTree<D>::none && p.tree_state_[parent] == t) continue;
@@ -310,7 +369,8 @@ class EitStar {
     // A reverse-tree edge was invalid: densify the sparse checks, rerun the reverse search
     // and reorder the forward queue by the repaired heuristic.
     void repair() {
-      sparse = std::max(sparse + 1, static_cast<int>(std::ceil(p.params_.repair_factor * sparse)));
+      const double grown = std::max(sparse + 1.0, std::ceil(p.params_.repair_factor * sparse));
+      sparse = static_cast<int>(std::min(grown, static_cast<double>(kMaxSparseChecks)));
       start_reverse_search();
       refill_forward_queue();
     }

@@ -110,12 +110,28 @@ class KdTree {
       }
     };
     // When k is a large part of the tree the walk visits most buckets anyway: scan them all
-    // (RRT*'s k ~ 32.6 ln n is such a case up to n ~ 1000).
-    if (size_ <= 4 * k) {
+    // (RRT*'s k ~ 32.6 ln n is such a case up to n ~ 1000). For large k the insertion above
+    // would cost O(n k) (4 ms for n = k = 4000, at RRT*'s rewire_factor 1000): every point is
+    // taken and stably sorted instead, O(n log n), which keeps the same points in the same
+    // order (ties in scan order).
+    if (size_ <= 4 * k && k > kSortAllAbove) {
+      for (const Bucket& b : buckets_)
+        for (int i = 0; i < b.count; ++i) out.push_back({squared_distance(b.point[i], q), b.id[i]});
+      keep_nearest(out, k);
+    } else if (size_ <= 4 * k) {
       for (const Bucket& b : buckets_) scan(b);
     } else {
       search(q, bound, scan);
     }
+  }
+
+  // Beyond this k, a k-nearest query that reads every point sorts them (see k_nearest).
+  static constexpr std::size_t kSortAllAbove = 32;
+  // `all` (in scan order) becomes its k nearest, closest first, ties in scan order: what the
+  // insertion in k_nearest keeps.
+  static void keep_nearest(std::vector<Neighbour>& all, std::size_t k) {
+    std::stable_sort(all.begin(), all.end());
+    if (all.size() > k) all.resize(k);
   }
 
   // Every point within distance r (closed), in no particular order, written to `out`.

@@ -67,6 +67,12 @@ class LinearIndex {
   void k_nearest(const Vec<K>& q, std::size_t k, std::vector<Neighbour>& out) const {
     out.clear();
     if (k == 0) return;
+    if (k > KdTree<K>::kSortAllAbove) {  // O(n log n), not O(n k): as KdTree::k_nearest
+      for (std::size_t i = 0; i < points_.size(); ++i)
+        out.push_back({squared_distance(points_[i], q), ids_[i]});
+      KdTree<K>::keep_nearest(out, k);
+      return;
+    }
     double bound = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const double d = squared_distance(points_[i], q);

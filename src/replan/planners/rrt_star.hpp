@@ -87,9 +87,15 @@ class RrtStar {
       for (const auto& nb : neighbours_)
         candidates_.push_back({tree_.cost(nb.id) + std::sqrt(nb.squared_distance), nb.id});
       std::sort(candidates_.begin(), candidates_.end());
+      // With a large rewire factor k is every vertex: both loops poll the deadline every 16
+      // checks. Past it, x keeps the best parent found so far (the nearest vertex, whose motion
+      // is valid, at worst) and rewiring stops: the tree stays valid.
       std::uint32_t parent = near;
+      std::uint64_t checks = 0;
       for (const auto& c : candidates_) {
-        if (c.id == near || checker.motion_valid(tree_.state(c.id), x)) {
+        if (c.id == near) break;
+        if (termination.expired_every(++checks, 16)) break;
+        if (checker.motion_valid(tree_.state(c.id), x)) {
           parent = c.id;
           break;
         }
@@ -102,7 +108,9 @@ class RrtStar {
         const std::uint32_t u = nb.id;
         if (u == parent) continue;
         const double via = tree_.cost(v) + std::sqrt(nb.squared_distance);
-        if (via < tree_.cost(u) && checker.motion_valid(x, tree_.state(u))) tree_.rewire(u, v);
+        if (via >= tree_.cost(u)) continue;
+        if (termination.expired_every(++checks, 16)) break;
+        if (checker.motion_valid(x, tree_.state(u))) tree_.rewire(u, v);
       }
       if (goal_vertex == CostTree<D>::none && x == problem.goal) goal_vertex = v;
       if (goal_vertex != CostTree<D>::none && tree_.cost(goal_vertex) < best) {

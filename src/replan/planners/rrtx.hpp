@@ -37,6 +37,18 @@
 // extended by that time, so it does not count against the budget. count_change_detection
 // counts it instead.
 //
+// Repairs are interruptible. The work an obstacle change causes grows with the graph (a wall
+// that cuts the tree near the goal orphans most of it), so every step of it polls the deadline:
+// rechecking the edges near the changes (when counted, count_change_detection), marking the
+// orphans, walking their subtrees, requeueing their neighbours, resetting them, and lowering
+// the costs of freed edges. Edge flags change as soon as an edge is rechecked; the rest of the
+// repair is a queue of work kept in the planner. A query whose deadline comes before the
+// repair is done returns `timeout` without a path (no sample drawn, the robot vertex not
+// moved), and the next query resumes the repair where it stopped, after adding the changes it
+// finds itself. Only a completed repair lets the robot move, the queue be reduced and a path
+// be returned, so every returned path follows edges free in the query's view; an uninterrupted
+// repair does exactly what one pass did (the same work in the same order).
+//
 // A new vertex enters with g = inf, rewires its in-neighbours, and is then made consistent
 // (g = lmc: its lmc is already the minimum over its out-neighbours); the robot vertex too.
 // reduce_inconsistency polls the deadline, so a long rewiring cascade does not overrun the
@@ -44,6 +56,7 @@
 // always free (a collision orphans the subtree before anything else runs) and lmc only falls
 // except by orphaning, so parent chains never cycle.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -105,17 +118,26 @@ class RrtX {
     if (fresh_ || !(problem.goal == goal_state_) || !(problem.space.bounds() == bounds_)) reset(problem);
 
     const Stopwatch detect;
-    find_changes(checker);
+    note_changes(checker);
+    // Uncounted (the default), the rechecks run to completion outside the budget.
+    const bool counted = params_.count_change_detection;
+    if (!counted) recheck_changes(checker, Termination(Deadline::never()));
     const double detect_seconds = detect.seconds();
     last_change_detection_seconds_ = detect_seconds;
     Deadline budget = deadline;
-    if (!params_.count_change_detection) {
+    if (!counted) {
       result.uncounted_seconds = detect_seconds;
       if (deadline.end() != Clock::time_point::max())
         budget = Deadline::in(seconds_between(Clock::now(), deadline.end()) + detect_seconds);
     }
     const Termination termination = Termination::for_problem(problem, budget, params_.max_iterations);
-    apply_changes();
+    if (counted) {
+      const Stopwatch recheck;
+      const bool done = recheck_changes(checker, termination);
+      last_change_detection_seconds_ += recheck.seconds();
+      if (!done) return unfinished_repair(result);
+    }
+    if (!propagate_changes(termination)) return unfinished_repair(result);
     move_robot(problem.start, checker);
     reduce_inconsistency(termination);
 
@@ -147,7 +169,7 @@ class RrtX {
       if (d == 0.0) continue;  // a vertex is there already
       const Vec<D> x = d <= params_.range ? sample : lerp(state_[from], sample, params_.range / d);
       if (x == state_[robot_] || !checker.state_valid(x)) continue;
-      const std::uint32_t v = extend(x, checker, false);
+      const std::uint32_t v = extend(x, checker, false, &termination);
       if (v == none) continue;
       rewire_neighbours(v);
       set_g(v, lmc_[v]);
@@ -162,6 +184,14 @@ class RrtX {
       result.status = termination.capped(result.iterations) ? PlanStatus::iteration_cap : PlanStatus::timeout;
     }
     return result;
+  }
+
+  // Works on the repair a query left unfinished until it is done or the deadline passes, e.g.
+  // while the robot moves between queries; true when it is done. It does not look for new
+  // obstacle changes (the next solve() does) and every call progresses, even past the deadline.
+  bool continue_repair(const Checker& checker, const Deadline& deadline) {
+    const Termination t(deadline);
+    return recheck_changes(checker, t) && propagate_changes(t);
   }
 
   // Inspection, for tests and benchmarks.
@@ -182,6 +212,12 @@ class RrtX {
   double last_change_detection_seconds() const { return last_change_detection_seconds_; }
   // Edges whose validity the last query rechecked.
   std::size_t last_rechecked_edges() const { return rechecked_; }
+  // Whether the repair after obstacle changes is still unfinished (a query ran out of time
+  // in it; the next query resumes it).
+  bool repair_pending() const {
+    return region_at_ < regions_.size() || recheck_all_ || mark_at_ < pending_blocked_.size() ||
+           stage_ != Repair::mark || free_at_ < pending_free_.size();
+  }
 
  private:
   struct QueueKey {
@@ -236,6 +272,7 @@ class RrtX {
     queue_.clear();
     index_.clear();
     known_.clear();
+    clear_repair();
     max_edge_ = 0.0;
     robot_ = add_vertex(problem.goal);  // vertex 0: the root
     g_[0] = lmc_[0] = 0.0;
@@ -345,13 +382,17 @@ class RrtX {
   }
 
   // Inserts a vertex at x with its best parent and every valid edge to its neighbours. Without
-  // `force`, a state no neighbour can lead to the goal from is dropped (returns none).
-  std::uint32_t extend(const Vec<D>& x, const Checker& checker, bool force) {
+  // `force`, a state no neighbour can lead to the goal from is dropped (returns none), and so is
+  // x when the deadline passes during its motion checks (polled every 16: with a large rewire
+  // factor a vertex has thousands of neighbours).
+  std::uint32_t extend(const Vec<D>& x, const Checker& checker, bool force,
+                       const Termination* termination = nullptr) {
     near(x);
     valid_.clear();
     double best = inf;
     std::uint32_t parent_at = none;
     for (std::size_t i = 0; i < near_.size(); ++i) {
+      if (termination != nullptr && termination->expired_every(i + 1, 16)) return none;
       const std::uint32_t u = near_[i].id;
       const bool ok = checker.motion_valid(x, state_[u]);
       valid_.push_back(ok);
@@ -438,16 +479,12 @@ class RrtX {
   }
 
   // --- obstacle changes ---------------------------------------------------------------------
-  // Timed apart (the uncounted part): which edges changed validity, into now_blocked_ and
-  // now_free_.
-  void find_changes(const Checker& checker) {
-    now_blocked_.clear();
-    now_free_.clear();
+  // Which pieces appeared or disappeared since the last query: their regions join the regions
+  // still to recheck (a checker that lists no pieces: every edge is to be rechecked). Cheap:
+  // O(m log m) in the m pieces past the unchanged prefix.
+  void note_changes(const Checker& checker) {
     rechecked_ = 0;
-    regions_.clear();
-    bool everything = true;
     if constexpr (D == 2 && PieceListView<Checker>) {
-      everything = false;
       const std::size_t n = checker.piece_count();
       current_.clear();
       for (std::size_t i = 0; i < n; ++i) {
@@ -456,6 +493,7 @@ class RrtX {
       }
       std::size_t same = 0;  // a static world only appends pieces
       while (same < known_.size() && same < n && known_[same] == current_[same]) ++same;
+      const std::size_t before = regions_.size();
       const auto region = [&](const KnownPiece& p) {
         Box2 b = p.whole ? p.rect : intersection(p.rect, p.disc.bounds());
         for (int i = 0; i < 2; ++i) {  // room for rounding: the recheck itself is exact
@@ -464,39 +502,99 @@ class RrtX {
         }
         regions_.push_back(b);
       };
-      const auto contains = [](const std::vector<KnownPiece>& list, std::size_t from, const KnownPiece& p) {
-        return std::find(list.begin() + static_cast<std::ptrdiff_t>(from), list.end(), p) != list.end();
-      };
+      // The pieces of one list past `same` that the other lacks, in list order.
+      if (same < known_.size()) {
+        sorted_tail(current_, same, sorted_current_);
+        sorted_tail(known_, same, sorted_known_);
+      }
       for (std::size_t i = same; i < known_.size(); ++i)
-        if (!contains(current_, same, known_[i])) region(known_[i]);  // removed
+        if (!in_sorted(current_, sorted_current_, known_[i])) region(known_[i]);  // removed
       for (std::size_t i = same; i < n; ++i)
-        if (same == known_.size() || !contains(known_, same, current_[i])) region(current_[i]);
+        if (same == known_.size() || !in_sorted(known_, sorted_known_, current_[i])) region(current_[i]);
       std::swap(known_, current_);
+      if (regions_.size() > before) next_epoch();  // rechecks of older regions do not count
+    } else {
+      recheck_all_ = true;  // from the first edge again: the obstacles may have changed since
+      recheck_all_at_ = 0;
     }
-    if (edges_.empty()) return;
+  }
+
+  static bool piece_less(const KnownPiece& a, const KnownPiece& b) {
+    const auto key = [](const KnownPiece& p) {
+      return std::array<double, 8>{p.rect.lo[0],     p.rect.lo[1],     p.rect.hi[0],  p.rect.hi[1],
+                                   p.disc.center[0], p.disc.center[1], p.disc.radius, p.whole ? 1.0 : 0.0};
+    };
+    return key(a) < key(b);
+  }
+  // The indices of list[from...], ordered by piece_less.
+  static void sorted_tail(const std::vector<KnownPiece>& list, std::size_t from,
+                          std::vector<std::uint32_t>& out) {
+    out.clear();
+    for (std::size_t i = from; i < list.size(); ++i) out.push_back(static_cast<std::uint32_t>(i));
+    std::sort(out.begin(), out.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return piece_less(list[a], list[b]); });
+  }
+  static bool in_sorted(const std::vector<KnownPiece>& list, const std::vector<std::uint32_t>& sorted,
+                        const KnownPiece& p) {
+    const auto it =
+        std::lower_bound(sorted.begin(), sorted.end(), p,
+                         [&](std::uint32_t i, const KnownPiece& q) { return piece_less(list[i], q); });
+    return it != sorted.end() && list[*it] == p;
+  }
+
+  void next_epoch() {
     if (++epoch_ == 0) {
       for (std::size_t e = 0; e < edges_.size(); ++e) edges_[e].stamp = 0;
       epoch_ = 1;
     }
-    const auto recheck = [&](std::uint32_t e) {
-      edges_[e].stamp = epoch_;
-      ++rechecked_;
-      const bool free = checker.motion_valid(state_[edges_[e].a], state_[edges_[e].b]);
-      if (free && edges_[e].blocked) now_free_.push_back(e);
-      if (!free && !edges_[e].blocked) now_blocked_.push_back(e);
-    };
-    if (everything) {
-      for (std::uint32_t e = 0; e < edges_.size(); ++e) recheck(e);
-      return;
+  }
+
+  // Rechecks edge e: when its validity changed, its flag changes now and it joins the edges
+  // whose consequences propagate_changes works out.
+  void recheck(const Checker& checker, std::uint32_t e) {
+    edges_[e].stamp = epoch_;
+    ++rechecked_;
+    const bool free = checker.motion_valid(state_[edges_[e].a], state_[edges_[e].b]);
+    if (free && edges_[e].blocked) {
+      edges_[e].blocked = 0;
+      pending_free_.push_back(e);
+    } else if (!free && !edges_[e].blocked) {
+      edges_[e].blocked = 1;
+      pending_blocked_.push_back(e);
     }
-    for (const Box<D>& box : regions_) {
-      // An edge meeting the box has both ends within (half diagonal + longest edge) of its
-      // centre; each edge is listed once, among its original vertex's edges.
-      const Vec<D> c = box.center();
-      const double reach = 0.5 * distance(box.lo, box.hi) + max_edge_;
-      index_.within(c, reach, candidates_);
-      for (const auto& nb : candidates_) {
-        const std::uint32_t a = nb.id;
+  }
+
+  // Rechecks the edges near the regions noted (timed apart: the uncounted part by default).
+  // False when the deadline passed first: the rest waits for the next query.
+  bool recheck_changes(const Checker& checker, const Termination& termination) {
+    RepairWork work{termination};
+    if (edges_.empty()) {
+      regions_.clear();
+      region_at_ = 0;
+      recheck_all_ = false;
+      return true;
+    }
+    if (recheck_all_) {
+      for (; recheck_all_at_ < edges_.size(); ++recheck_all_at_) {
+        if (work.spend(1)) return false;
+        recheck(checker, static_cast<std::uint32_t>(recheck_all_at_));
+      }
+      recheck_all_ = false;
+    }
+    for (; region_at_ < regions_.size(); ++region_at_) {
+      const Box<D>& box = regions_[region_at_];
+      if (!candidates_ready_) {
+        if (work.spend(16)) return false;
+        // An edge meeting the box has both ends within (half diagonal + longest edge) of its
+        // centre; each edge is listed once, among its original vertex's edges.
+        index_.within(box.center(), 0.5 * distance(box.lo, box.hi) + max_edge_, candidates_);
+        candidate_at_ = 0;
+        candidates_ready_ = true;
+      }
+      for (; candidate_at_ < candidates_.size(); ++candidate_at_) {
+        // A candidate's original edges: a few dozen box tests and the checks of those meeting it.
+        if (work.spend(4)) return false;
+        const std::uint32_t a = candidates_[candidate_at_].id;
         double gap = 0.0;  // squared distance from a to the box: no shorter edge reaches it
         for (int i = 0; i < D; ++i) {
           const double d = std::max({box.lo[i] - state_[a][i], 0.0, state_[a][i] - box.hi[i]});
@@ -510,57 +608,131 @@ class RrtX {
           bool meets = true;
           for (int i = 0; i < D && meets; ++i)
             meets = std::min(p[i], q[i]) <= box.hi[i] && std::max(p[i], q[i]) >= box.lo[i];
-          if (meets) recheck(e);
+          if (meets) recheck(checker, e);
         }
+      }
+      candidates_ready_ = false;
+    }
+    regions_.clear();
+    region_at_ = 0;
+    return true;
+  }
+
+  // addNewObstacle / removeObstacle / propogateDescendants on the edges rechecked so far, as a
+  // resumable sequence of stages: mark the vertices whose parent edge is now blocked (orphans),
+  // add their descendants, requeue their remaining neighbours with g = inf (so they offer
+  // themselves again), reset the orphans, then let the ends of freed edges take them. False
+  // when the deadline passed first; the stage and its position are kept for the next query.
+  // Blocked edges noted while a later stage runs are marked after it, in another round.
+  bool propagate_changes(const Termination& t) {
+    RepairWork work{t};
+    for (;;) {
+      switch (stage_) {
+        case Repair::mark:
+          for (; mark_at_ < pending_blocked_.size(); ++mark_at_) {
+            if (work.spend(1)) return false;
+            const std::uint32_t e = pending_blocked_[mark_at_];
+            if (!edges_[e].blocked) continue;  // freed again since it was noted
+            for (const std::uint32_t v : {edges_[e].a, edges_[e].b})
+              if (parent_edge_[v] == e && !orphan_[v]) make_orphan(v);
+          }
+          stage_ = orphans_.empty() ? Repair::free : Repair::descend;
+          break;
+        case Repair::descend:
+          for (; descend_at_ < orphans_.size(); ++descend_at_) {
+            if (work.spend(1)) return false;
+            for (std::uint32_t c = first_child_[orphans_[descend_at_]]; c != none; c = next_sibling_[c])
+              if (!orphan_[c]) make_orphan(c);
+          }
+          stage_ = Repair::requeue;
+          break;
+        case Repair::requeue: {
+          const auto requeue = [&](std::uint32_t u) {
+            if (u == none || orphan_[u]) return;
+            set_g(u, inf);
+            verify_queue(u);
+          };
+          for (; requeue_at_ < orphans_.size(); ++requeue_at_) {
+            if (work.spend(16)) return false;  // each visits its out-neighbours
+            const std::uint32_t v = orphans_[requeue_at_];
+            for_each_out(v, [&](std::uint32_t u, std::uint32_t) { requeue(u); });
+            requeue(parent_[v]);
+          }
+          stage_ = Repair::reset;
+          break;
+        }
+        case Repair::reset:
+          for (; reset_at_ < orphans_.size(); ++reset_at_) {
+            if (work.spend(1)) return false;
+            const std::uint32_t v = orphans_[reset_at_];
+            orphan_[v] = 0;
+            g_[v] = lmc_[v] = inf;
+            unlink(v);
+          }
+          orphans_.clear();
+          descend_at_ = requeue_at_ = reset_at_ = 0;
+          stage_ = Repair::free;
+          break;
+        case Repair::free:
+          for (; free_at_ < pending_free_.size(); ++free_at_) {
+            if (work.spend(16)) return false;  // each visits its ends' neighbours
+            const std::uint32_t e = pending_free_[free_at_];
+            if (edges_[e].blocked) continue;  // blocked again since: its cost is infinite
+            for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
+              update_lmc(v);
+              if (lmc_[v] != g_[v]) verify_queue(v);
+            }
+          }
+          pending_free_.clear();
+          free_at_ = 0;
+          stage_ = Repair::mark;
+          if (mark_at_ < pending_blocked_.size()) break;  // blocked meanwhile: another round
+          pending_blocked_.clear();
+          mark_at_ = 0;
+          return true;
       }
     }
   }
 
-  // addNewObstacle / removeObstacle / propogateDescendants, with the changes found.
-  void apply_changes() {
+  // The deadline, polled once per 64 units of repair work (a unit: about one edge visited or
+  // one vertex marked): at most ~64 edge visits past the deadline, and every call, even past
+  // the deadline, does that much work first, so a repair always progresses from query to query.
+  struct RepairWork {
+    const Termination& termination;
+    std::uint32_t done = 0;
+    bool spend(std::uint32_t units) {
+      done += units;
+      if (done < 64) return false;
+      done = 0;
+      return termination.expired();
+    }
+  };
+
+  void make_orphan(std::uint32_t v) {
+    orphan_[v] = 1;
+    queue_remove(v);
+    orphans_.push_back(v);
+  }
+
+  void clear_repair() {
+    regions_.clear();
+    region_at_ = 0;
+    candidates_ready_ = false;
+    recheck_all_ = false;
+    recheck_all_at_ = 0;
+    pending_blocked_.clear();
+    pending_free_.clear();
+    for (const std::uint32_t v : orphans_)
+      if (v < orphan_.size()) orphan_[v] = 0;
     orphans_.clear();
-    for (const std::uint32_t e : now_blocked_) {
-      edges_[e].blocked = 1;
-      for (const std::uint32_t v : {edges_[e].a, edges_[e].b})
-        if (parent_edge_[v] == e && !orphan_[v]) {
-          orphan_[v] = 1;
-          queue_remove(v);
-          orphans_.push_back(v);
-        }
-    }
-    if (!orphans_.empty()) propagate_descendants();
-    for (const std::uint32_t e : now_free_) {
-      edges_[e].blocked = 0;
-      for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
-        update_lmc(v);
-        if (lmc_[v] != g_[v]) verify_queue(v);
-      }
-    }
+    stage_ = Repair::mark;
+    mark_at_ = descend_at_ = requeue_at_ = reset_at_ = free_at_ = 0;
   }
 
-  void propagate_descendants() {
-    for (std::size_t i = 0; i < orphans_.size(); ++i)
-      for (std::uint32_t c = first_child_[orphans_[i]]; c != none; c = next_sibling_[c])
-        if (!orphan_[c]) {
-          orphan_[c] = 1;
-          queue_remove(c);
-          orphans_.push_back(c);
-        }
-    // Their remaining neighbours must offer themselves again: make them look inconsistent.
-    const auto requeue = [&](std::uint32_t u) {
-      if (u == none || orphan_[u]) return;
-      set_g(u, inf);
-      verify_queue(u);
-    };
-    for (const std::uint32_t v : orphans_) {
-      for_each_out(v, [&](std::uint32_t u, std::uint32_t) { requeue(u); });
-      requeue(parent_[v]);
-    }
-    for (const std::uint32_t v : orphans_) {
-      orphan_[v] = 0;
-      g_[v] = lmc_[v] = inf;
-      unlink(v);
-    }
+  // A query whose deadline came during the repair: no path this time.
+  static PlanResult<D>& unfinished_repair(PlanResult<D>& result) {
+    result.status = PlanStatus::timeout;
+    return result;
   }
 
   // --- the robot ----------------------------------------------------------------------------
@@ -628,8 +800,19 @@ class RrtX {
   IndexedHeap<QueueKey, KeyLess> queue_;
   // Change detection.
   std::vector<KnownPiece> known_, current_;
+  std::vector<std::uint32_t> sorted_known_, sorted_current_;
+  // The repair still to do (resumable; see propagate_changes): regions to recheck (from
+  // region_at_; candidate_at_ within the current one), every edge from recheck_all_at_, blocked
+  // edges to mark from mark_at_, the orphans of the current round, freed edges from free_at_.
+  enum class Repair : std::uint8_t { mark, descend, requeue, reset, free };
   std::vector<Box<D>> regions_;
-  std::vector<std::uint32_t> now_blocked_, now_free_, orphans_;
+  std::size_t region_at_ = 0, candidate_at_ = 0;
+  bool candidates_ready_ = false;
+  bool recheck_all_ = false;
+  std::size_t recheck_all_at_ = 0;
+  std::vector<std::uint32_t> pending_blocked_, pending_free_, orphans_;
+  Repair stage_ = Repair::mark;
+  std::size_t mark_at_ = 0, descend_at_ = 0, requeue_at_ = 0, reset_at_ = 0, free_at_ = 0;
   std::uint32_t epoch_ = 0;
   std::size_t rechecked_ = 0;
   double last_change_detection_seconds_ = 0.0;

@@ -2,7 +2,8 @@
 // Path simplification shared by all planners: shortcutting to a fixed point, then optional
 // corner cutting (Chaikin's scheme, whose limit is the quadratic B-spline of the path).
 // Every segment the simplifier creates is checked with the validator; an unchecked segment
-// never enters a path. Both steps only shorten the path and stop at the deadline.
+// never enters a path. Both steps only shorten the path and return within one motion check of
+// the deadline.
 #include <cstddef>
 
 #include "replan/core/deadline.hpp"
@@ -15,8 +16,16 @@ struct SimplifierParams {
   double cut_fraction = 0.25;  // each corner is cut this fraction along its two segments
 };
 
+// The most vertices corner cutting makes: each pass nearly doubles them (n -> 2n - 2), so
+// smoothing_passes = 64 would otherwise ask for 2^64. A pass that would exceed this is not run
+// (2^16 vertices are 1 MiB in 2D; a 10-vertex path reaches it after 13 passes, long after the
+// passes stop changing the path visibly: they converge to its quadratic B-spline).
+inline constexpr std::size_t kMaxSmoothedVertices = std::size_t{1} << 16;
+
 // Greedy shortcutting: from each kept vertex jump to the farthest later vertex it can reach
-// with a valid motion; repeat until a pass removes nothing. Works in place.
+// with a valid motion; repeat until a pass removes nothing. Works in place. The deadline is
+// polled before every motion check; when it has passed, the rest of the path is kept as it
+// is (every kept segment is valid) and the function returns at once.
 template <int D, MotionValidator<D> Checker>
 void shortcut_path(Path<D>& path, const Checker& checker, const Deadline& deadline) {
   for (bool changed = true; changed && path.size() > 2;) {
@@ -25,36 +34,50 @@ void shortcut_path(Path<D>& path, const Checker& checker, const Deadline& deadli
     while (i + 1 < path.size()) {
       std::size_t j = path.size() - 1;
       // j = i + 1 is an edge of the valid input path: no check needed.
-      while (j > i + 1 && (deadline.expired() || !checker.motion_valid(path[i], path[j]))) --j;
+      for (; j > i + 1; --j) {
+        if (deadline.expired()) {
+          for (std::size_t k = i + 1; k < path.size(); ++k) path[out++] = path[k];
+          path.resize(out);
+          return;
+        }
+        if (checker.motion_valid(path[i], path[j])) break;
+      }
       if (j > i + 1) changed = true;
       path[out++] = path[j];
       i = j;
     }
     path.resize(out);
-    if (deadline.expired()) return;
   }
 }
 
 // Corner cutting: replace corner v (between u and w) by v + f(u - v) and v + f(w - v) when the
 // new segment between them is valid; the two shortened old segments are parts of valid ones.
+// The deadline is polled before every corner; when it has passed, the corners not reached
+// keep their vertices and the function returns at once. Passes stop at kMaxSmoothedVertices.
 template <int D, MotionValidator<D> Checker>
 void smooth_corners(Path<D>& path, const Checker& checker, const SimplifierParams& p,
                     const Deadline& deadline, Path<D>& scratch) {
   for (int pass = 0; pass < p.smoothing_passes && path.size() > 2; ++pass) {
+    if (2 * path.size() - 2 > kMaxSmoothedVertices) return;
     scratch.clear();
     scratch.push_back(path.front());
-    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    std::size_t i = 1;
+    for (; i + 1 < path.size(); ++i) {
+      if (deadline.expired()) break;
       const Vec<D> a = lerp(path[i], path[i - 1], p.cut_fraction);
       const Vec<D> b = lerp(path[i], path[i + 1], p.cut_fraction);
-      if (!deadline.expired() && checker.motion_valid(a, b)) {
+      if (checker.motion_valid(a, b)) {
         scratch.push_back(a);
         scratch.push_back(b);
       } else {
         scratch.push_back(path[i]);
       }
     }
-    scratch.push_back(path.back());
+    const bool out_of_time = i + 1 < path.size();
+    // The last cut point lies on the segment to path[i]: the rest of the path joins it validly.
+    for (; i < path.size(); ++i) scratch.push_back(path[i]);
     path.swap(scratch);
+    if (out_of_time) return;
   }
 }
 
