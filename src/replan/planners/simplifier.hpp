@@ -60,6 +60,9 @@ void smooth_corners(Path<D>& path, const Checker& checker, const SimplifierParam
   for (int pass = 0; pass < p.smoothing_passes && path.size() > 2; ++pass) {
     if (2 * path.size() - 2 > kMaxSmoothedVertices) return;
     scratch.clear();
+    // Room for the whole pass up front: the copy of the rest at the deadline never allocates
+    // (a fresh 512 KB block costs ~0.4 ms of page faults after the deadline).
+    scratch.reserve(2 * path.size() - 2);
     scratch.push_back(path.front());
     std::size_t i = 1;
     for (; i + 1 < path.size(); ++i) {
