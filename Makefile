@@ -18,8 +18,10 @@ run: build
 test: build
 	ctest --preset release -j $(JOBS)
 
-# The same tests under AddressSanitizer and UndefinedBehaviorSanitizer.
-test-asan: deps
+# The same tests under AddressSanitizer and UndefinedBehaviorSanitizer (clang 14, build/asan),
+# with every fuzz target's seeds and regressions replayed (tests fuzz.*).
+test-asan:
+	bash scripts/install-deps.sh --clang
 	cmake --preset asan >/dev/null
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
@@ -28,15 +30,15 @@ test-asan: deps
 test-isa: deps
 	bash scripts/test-isa-levels.sh $(JOBS)
 
-# The fuzz targets (clang 14, ASan + UBSan, build/fuzz; docs/fuzzing.md): regressions replayed,
-# then each target fuzzed for 300 s (fuzz) or FUZZ_SECONDS (fuzz-ci), JOBS targets at a time.
+# The fuzz targets (the asan build: clang 14, ASan + UBSan; docs/fuzzing.md): regressions
+# replayed, then each target fuzzed for 300 s (fuzz) or FUZZ_SECONDS (fuzz-ci), JOBS at a time.
 FUZZ_SECONDS ?= 20
 fuzz:
-	bash scripts/install-deps.sh --fuzz
+	bash scripts/install-deps.sh --clang
 	bash scripts/fuzz.sh 300 $(JOBS)
 
 fuzz-ci:
-	bash scripts/install-deps.sh --fuzz
+	bash scripts/install-deps.sh --clang
 	bash scripts/fuzz.sh $(FUZZ_SECONDS) $(JOBS)
 
 # Formats the C++ sources with .clang-format (the test lint.clang_format checks it).

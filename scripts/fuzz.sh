@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the fuzz targets (the "fuzz" preset: clang 14, ASan + UBSan, build/fuzz) and runs each
+# Builds the fuzz targets (in the "asan" preset: clang 14, ASan + UBSan, build/asan) and runs each
 # for SECONDS on a copy of its seed corpus, JOBS targets at a time (docs/fuzzing.md).
 #   usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 20; 0: replay the regressions only)] [JOBS (default 1)]
 #   FUZZ_TARGETS="urdf srdf"  only these targets (default: all of tests/fuzz/CMakeLists.txt)
@@ -9,8 +9,8 @@
 # First each target replays its regressions, tests/fuzz/regressions/<target>/*, one file at a
 # time; a failing file listed in known.txt is reported as KNOWN and does not fail the run (its
 # fix has not landed), one not listed is a REGRESSION. Then the fuzzing: the corpus grows in
-# build/fuzz/work/<target>/corpus (never in the source tree), reproducers land in
-# build/fuzz/findings/<target>/. Exits non-zero on any regression or finding (crash, timeout,
+# build/asan/work/<target>/corpus (never in the source tree), reproducers land in
+# build/asan/findings/<target>/. Exits non-zero on any regression or finding (crash, timeout,
 # out-of-memory, leak). Per input: at most 1 s (-timeout), 256 MB RSS and 256 MB per malloc.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,16 +20,16 @@ if ! [[ $seconds =~ ^[0-9]+$ && $jobs =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [JOBS]" >&2
   exit 2
 fi
-build=build/fuzz
+build=build/asan
 src=tests/fuzz
 limits=(-timeout=1 -rss_limit_mb=256 -malloc_limit_mb=256)
 
 command -v clang++-14 >/dev/null 2>&1 || {
-  echo "fuzz.sh: clang++-14 not found (apt-get install clang libfuzzer-14-dev; scripts/install-deps.sh does)" >&2
+  echo "fuzz.sh: clang++-14 not found (apt-get install clang libfuzzer-14-dev; scripts/install-deps.sh --clang does)" >&2
   exit 2
 }
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${FUZZ_BUILD_JOBS:-$jobs}"
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target replan_fuzz -j "${FUZZ_BUILD_JOBS:-$jobs}"
 
 # name executable dict, one target a line (written by tests/fuzz/CMakeLists.txt).
 declare -A exe dict

@@ -32,8 +32,9 @@ packages=(
 if ! command -v node >/dev/null 2>&1; then packages+=(nodejs); fi
 if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
-# --fuzz: also the fuzz build's compiler (make fuzz, docs/fuzzing.md); the other builds need neither.
-if [ "${1:-}" = "--fuzz" ]; then
+# --clang: also the sanitizer build's compiler and libFuzzer (the asan preset: make test-asan,
+# make fuzz, docs/fuzzing.md); the other builds need neither.
+if [ "${1:-}" = "--clang" ]; then
   packages+=(clang libfuzzer-14-dev)  # clang 14: libFuzzer, ASan + UBSan
 fi
 

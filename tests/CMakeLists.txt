@@ -28,6 +28,9 @@ add_dependencies(replan_tests replan_cli)
 gtest_discover_tests(replan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+if(REPLAN_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
+endif()
 
 # The installed package works for another project: install into a scratch prefix, build
 # examples/ against it with find_package(replan), run the example; the installed CLI uses the

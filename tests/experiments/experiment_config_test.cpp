@@ -280,6 +280,35 @@ TEST(ExperimentConfig, SizesAndBudgetsAreBounded) {
               HasSubstr("line 1: key 'robot_speed': must be in [1e-06, 1e+06]"));
 }
 
+// A caller may lower the world limit (the fuzz target does); it never rises above kMaxWorlds.
+TEST(ExperimentConfig, WorldLimitCanBeLowered) {
+  const std::string text =
+      "[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"random-rectangles\"\n"
+      "seeds = { first = 1, count = 3 }\n[[worlds]]\nworld = \"wall-gap\"\n";
+  EXPECT_EQ(parse_experiment_toml_with_world_limit(text, "exp.toml", "", 4).worlds.size(), 4u);
+  try {
+    parse_experiment_toml_with_world_limit(text, "exp.toml", "", 3);
+    FAIL() << "four worlds accepted with a limit of three";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("key 'worlds[1].world': more than 3 worlds in the experiment"));
+  }
+  try {
+    parse_experiment_toml_with_world_limit(text, "exp.toml", "", 2);
+    FAIL() << "three seeds accepted with a limit of two";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("key 'worlds[0].seeds.count': must be in [1, 2]"));
+  }
+  const std::string huge =
+      "[[planners]]\nname = \"rrt-connect\"\n[[worlds]]\nworld = \"random-rectangles\"\n"
+      "seeds = { first = 1, count = 100001 }\n";
+  try {
+    parse_experiment_toml_with_world_limit(huge, "exp.toml", "", kMaxWorlds * 2);
+    FAIL() << "the limit rose above kMaxWorlds";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("must be in [1, 100000]"));
+  }
+}
+
 // Every message is one line: keys and names from the file are echoed through printable().
 TEST(ExperimentConfig, ErrorsStayOnOneLine) {
   const std::string message = error_of("\"a\\nb\" = 1\n" + std::string(kMinimal));

@@ -2,7 +2,8 @@
 # REPLAN_FUZZ=ON. Each entry NAME:LIBRARY:DICT makes the executable NAME_fuzz from NAME_fuzz.cpp,
 # linked to the library it exercises; DICT names tests/fuzz/DICT.dict ("-": none). The seeds are
 # tests/fuzz/corpus/NAME/, the regressions tests/fuzz/regressions/NAME/. scripts/fuzz.sh reads
-# the list from <build>/tests/fuzz/fuzz_targets.txt; target replan_fuzz builds them all.
+# the list from <build>/tests/fuzz/fuzz_targets.txt; target replan_fuzz builds them all. The ctest
+# tests fuzz.<name> (tests/fuzz/fuzz_tests.cmake) replay each seed corpus and its regressions.
 set(REPLAN_FUZZ_TARGETS
   world_toml:replan_simulation:toml
   experiment_toml:replan_experiments:toml
@@ -31,5 +32,6 @@ foreach(entry IN LISTS REPLAN_FUZZ_TARGETS)
   target_compile_definitions(${name}_fuzz PRIVATE REPLAN_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_dependencies(replan_fuzz ${name}_fuzz)
   string(APPEND manifest "${name} $<TARGET_FILE:${name}_fuzz> ${dict}\n")
+  set_property(GLOBAL APPEND PROPERTY REPLAN_FUZZ_TARGET_NAMES ${name})
 endforeach()
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt CONTENT "${manifest}")

@@ -31,7 +31,7 @@ namespace {
 using testing_overrun::best_overrun;
 using testing_overrun::Overrun;
 
-constexpr double kReplanBound = 0.2e-3;
+constexpr double kReplanBound = 0.2e-3 * testing_overrun::kInstrumentationSlowdown;
 // OMPL 1.5.2's planners check their termination condition once per iteration or batch, and
 // some steps of theirs cannot be interrupted: BIT*/ABIT*/AIT* sample and connect a batch (the
 // bridge bounds samples_per_batch to 1000, ompl_entries.cpp), the RRT* family rewires over up

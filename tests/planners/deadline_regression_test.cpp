@@ -26,7 +26,8 @@ namespace {
 
 using testing_overrun::best_overrun;
 
-constexpr double kBound = 0.2e-3;  // replan's planners (deadline_property_test.cpp)
+constexpr double kBound =
+    0.2e-3 * testing_overrun::kInstrumentationSlowdown;  // as deadline_property_test.cpp
 
 // One box between start and goal: every planner finds a path at once, then keeps working
 // (simplifying, improving) until the deadline.

@@ -66,10 +66,12 @@ std::string world_label(const std::string& builtin, std::uint64_t seed, const Wo
   return std::filesystem::path(file).stem().string();
 }
 
-// Labels already used, so that "listed twice" is found without comparing every pair.
+// Labels already used, so that "listed twice" is found without comparing every pair; and the
+// number of worlds the file may make.
 struct Seen {
   std::set<std::string> planner_labels;
   std::set<std::string> world_labels;
+  std::size_t max_worlds = kMaxWorlds;
 };
 
 void parse_planner(const Reader& r, const toml::table& t, const std::string& key, ExperimentConfig& c,
@@ -127,8 +129,9 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
     if (builtin != "random-rectangles")
       r.fail(*sn, key + ".seeds", "only a random-rectangles world takes seeds");
     if (const toml::array* a = sn->as_array()) {
-      if (c.worlds.size() + a->size() > kMaxWorlds)
-        r.fail(*sn, key + ".seeds", "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
+      if (c.worlds.size() + a->size() > seen.max_worlds)
+        r.fail(*sn, key + ".seeds",
+               "more than " + std::to_string(seen.max_worlds) + " worlds in the experiment");
       for (std::size_t i = 0; i < a->size(); ++i)
         seeds.push_back(static_cast<std::uint64_t>(
             r.integer(*a->get(i), key + ".seeds[" + std::to_string(i) + "]", 1, INT64_MAX)));
@@ -139,10 +142,10 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
       if (f == nullptr) r.fail(*st, key + ".seeds.first", "missing");
       if (n == nullptr) r.fail(*st, key + ".seeds.count", "missing");
       const auto first = r.integer(*f, key + ".seeds.first", 1, INT64_MAX / 2);
-      const auto count = r.integer(*n, key + ".seeds.count", 1, static_cast<std::int64_t>(kMaxWorlds));
-      if (c.worlds.size() + static_cast<std::size_t>(count) > kMaxWorlds)
+      const auto count = r.integer(*n, key + ".seeds.count", 1, static_cast<std::int64_t>(seen.max_worlds));
+      if (c.worlds.size() + static_cast<std::size_t>(count) > seen.max_worlds)
         r.fail(*n, key + ".seeds.count",
-               "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
+               "more than " + std::to_string(seen.max_worlds) + " worlds in the experiment");
       for (std::int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(first + i));
     } else {
       r.fail(*sn, key + ".seeds", "must be an array of seeds or a table { first, count }");
@@ -150,8 +153,9 @@ void parse_world(const Reader& r, const toml::table& t, const std::string& key, 
     if (seeds.empty()) r.fail(*sn, key + ".seeds", "must name at least one seed");
   } else {
     seeds.push_back(builtin == "random-rectangles" ? 1 : 0);
-    if (c.worlds.size() + 1 > kMaxWorlds)
-      r.fail(*wn, key + ".world", "more than " + std::to_string(kMaxWorlds) + " worlds in the experiment");
+    if (c.worlds.size() + 1 > seen.max_worlds)
+      r.fail(*wn, key + ".world",
+             "more than " + std::to_string(seen.max_worlds) + " worlds in the experiment");
   }
   int runs = c.runs;
   if (const toml::node* rn = t.get("runs"))
@@ -206,6 +210,11 @@ const PlannerSpec& find_planner_by_any_name(const std::string& name) {
 
 ExperimentConfig parse_experiment_toml(const std::string& text, const std::string& source,
                                        const std::string& base_dir) {
+  return parse_experiment_toml_with_world_limit(text, source, base_dir, kMaxWorlds);
+}
+
+ExperimentConfig parse_experiment_toml_with_world_limit(const std::string& text, const std::string& source,
+                                                        const std::string& base_dir, std::size_t max_worlds) {
   Reader r{source};
   const toml::table root = detail::parse_toml(text, source, "experiment file");
   r.only_keys(root,
@@ -260,6 +269,7 @@ ExperimentConfig parse_experiment_toml(const std::string& text, const std::strin
   if (pa->size() > kMaxPlanners)
     r.fail(*planners, "planners", "more than " + std::to_string(kMaxPlanners) + " planners");
   Seen seen;
+  seen.max_worlds = std::min(max_worlds, kMaxWorlds);
   for (std::size_t i = 0; i < pa->size(); ++i) {
     const std::string key = "planners[" + std::to_string(i) + "]";
     parse_planner(r, r.table(*pa->get(i), key), key, c, seen);

@@ -92,6 +92,11 @@ ExperimentConfig load_experiment_file(const std::string& path);
 // `source` names the file in errors; relative world files resolve against `base_dir`.
 ExperimentConfig parse_experiment_toml(const std::string& text, const std::string& source,
                                        const std::string& base_dir);
+// The same with at most `max_worlds` worlds (<= kMaxWorlds): each random-rectangles world is made
+// and proven solvable while parsing, so a caller with a time limit per file (the fuzz target)
+// lowers the count instead.
+ExperimentConfig parse_experiment_toml_with_world_limit(const std::string& text, const std::string& source,
+                                                        const std::string& base_dir, std::size_t max_worlds);
 
 // The resolved configuration as JSON (every default filled in, worlds as world-file TOML), and
 // a hash of it that identifies the experiment in a results database.
