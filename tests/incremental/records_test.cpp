@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <limits>
 
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/core/atomic_file.hpp"
@@ -63,6 +66,78 @@ TEST(Records, TraceReadsBackExactly) {
     // The picture rebuilt from the trace is the picture of the original run.
     EXPECT_EQ(run_to_svg(c.world, a, "t"), run_to_svg(t.world, b, "t"));
   }
+}
+
+// The trace written run by run is, byte for byte, the trace built whole, and reads back as
+// the runs; a writer dropped before commit() leaves nothing behind.
+TEST(Records, TraceWrittenRunByRunIsTheWholeTrace) {
+  std::vector<RunRecord> runs;
+  const RunSetConfig c = double_enclosure_config(runs);
+  const std::filesystem::path dir = temp_path("stream");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "trace.json").string();
+  {
+    TraceWriter w(path, c);
+    for (const RunRecord& r : runs) w.add(r);
+    EXPECT_FALSE(std::filesystem::exists(path)) << "the file appears whole, at commit()";
+    w.commit();
+  }
+  EXPECT_EQ(read_file(path), trace_json(c, runs).dump() + "\n");
+  const Trace t = read_trace(path);
+  EXPECT_EQ(t.config, config_json(c));
+  ASSERT_EQ(t.runs.size(), runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) EXPECT_EQ(run_json(t.runs[k]), run_json(runs[k]));
+  {
+    TraceWriter empty(path + ".empty", c);
+    empty.commit();
+  }
+  EXPECT_EQ(read_file(path + ".empty"), trace_json(c, {}).dump() + "\n");
+  {
+    TraceWriter dropped((dir / "dropped.json").string(), c);
+    dropped.add(runs[0]);
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2) << "no temporary file is left";
+  EXPECT_THROW(TraceWriter((dir / "no-such-dir" / "t.json").string(), c), Error);
+  std::filesystem::remove_all(dir);
+}
+
+// Summarized one run at a time, the summary is bit for bit the one of the whole set, computed
+// here as summarize() did from every record.
+TEST(Records, SummaryBuiltRunByRunIsTheWholeSetSummary) {
+  std::vector<RunRecord> runs;
+  double_enclosure_config(runs);
+  runs[1].success = false;  // a failure among the successes: infinite values in the medians
+  SummaryBuilder b;
+  for (const RunRecord& r : runs) b.add(r);
+  const Summary s = b.finish();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> lengths, times, queries, query_times, overruns;
+  int successes = 0, total_queries = 0;
+  double max_overrun = 0.0;
+  for (const RunRecord& r : runs) {
+    successes += r.success ? 1 : 0;
+    lengths.push_back(r.success ? r.path_length : inf);
+    times.push_back(r.success ? r.solution_time : inf);
+    queries.push_back(r.success ? r.queries : inf);
+    total_queries += r.queries;
+    max_overrun = std::max(max_overrun, r.max_overrun);
+    for (const QueryRecord& q : r.query_records) {
+      query_times.push_back(q.planning_time);
+      overruns.push_back(q.overrun);
+    }
+  }
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  EXPECT_EQ(s.runs, 3);
+  EXPECT_EQ(s.successes, successes);
+  EXPECT_TRUE(same(s.success_rate, static_cast<double>(successes) / 3));
+  EXPECT_TRUE(same(s.median_path_length, median(lengths)));
+  EXPECT_TRUE(same(s.median_solution_time, median(times)));
+  EXPECT_TRUE(same(s.median_queries, median(queries)));
+  EXPECT_EQ(s.total_queries, total_queries);
+  EXPECT_TRUE(same(s.median_query_time, median(query_times)));
+  EXPECT_TRUE(same(s.max_overrun, max_overrun));
+  EXPECT_TRUE(same(s.p99_overrun, quantile(overruns, 0.99)));
 }
 
 // Wall-clock fields removed, two traces of the same configuration and seed are identical.

@@ -2,6 +2,7 @@
 // Running the `replan` binary from a test: its exit status and stdout, a scratch directory per
 // test, JSON files. REPLAN_CLI is the binary's path (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -37,6 +38,36 @@ inline CliResult run_cli(const std::string& args) {
 }
 inline CliResult run_cli_stderr(const std::string& args) {
   return run_shell(std::string("'") + REPLAN_CLI + "' " + args + " 2>&1 >/dev/null");
+}
+
+// Peak-memory checks mean nothing under AddressSanitizer: its quarantine keeps freed memory
+// resident.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kMeasuresMemory = false;
+#else
+inline constexpr bool kMeasuresMemory = true;
+#endif
+
+// `replan ARGS` (output dropped): its exit status and its peak resident set, KiB.
+struct CliPeak {
+  int status = -1;
+  long max_rss_kib = 0;
+};
+inline CliPeak run_cli_peak_rss(const std::string& args) {
+  CliPeak r;
+  const std::string cmd = std::string("exec '") + REPLAN_CLI + "' " + args + " >/dev/null 2>&1";
+  const pid_t pid = ::fork();
+  if (pid < 0) return r;
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int raw = 0;
+  struct rusage use {};
+  if (::wait4(pid, &raw, 0, &use) != pid) return r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.max_rss_kib = use.ru_maxrss;
+  return r;
 }
 
 inline std::filesystem::path scratch_dir() {

@@ -123,10 +123,12 @@ int demo(const std::vector<std::string>& argv) {
 }
 
 constexpr const char* kExperimentHelp =
-    "usage: replan arm experiment FILE.toml [--db FILE.db] [--report FILE.md] [--max-runs N] [--quiet]\n\n"
+    "usage: replan arm experiment FILE.toml [--db FILE.db] [--report FILE.md] [--max-runs N]\n"
+    "                             [--shard K/N] [--quiet]\n\n"
     "Runs every scenario x planner x budget x seed of the experiment file that the results\n"
     "database lacks (an interrupted experiment resumes), then writes the report, rebuilt from the\n"
     "database. Defaults: --db results/<name>.arm.db, --report results/<name>.arm.md.\n"
+    "--shard K/N runs only run i with i % N == K - 1; shards may run into one --db at once.\n"
     "The file format is in docs/arm-replanning.md.\n";
 
 int experiment(const std::vector<std::string>& argv) {
@@ -135,9 +137,11 @@ int experiment(const std::vector<std::string>& argv) {
       std::cout << kExperimentHelp;
       return 0;
     }
-  const Args a("arm experiment", argv, {"db", "report", "max-runs", "robot", "srdf"}, {"quiet"});
+  const Args a("arm experiment", argv, {"db", "report", "max-runs", "shard", "robot", "srdf"}, {"quiet"});
   if (a.positional().size() != 1) throw Error("arm experiment: expected one experiment file (see --help)");
   const long max_runs = a.integer<long>("max-runs", -1, 0, std::numeric_limits<long>::max());  // -1: all
+  const experiments::Shard shard =
+      a.has("shard") ? experiments::parse_shard(a.require("shard")) : experiments::Shard{};
   const ArmExperimentConfig c = load_arm_experiment(a.positional().front());
   const RobotModel robot = robot_from(a);
   const std::string db = a.get("db").value_or("results/" + c.name + ".arm.db");
@@ -153,7 +157,7 @@ int experiment(const std::vector<std::string>& argv) {
   std::string command = "replan arm experiment";
   for (const std::string& s : argv) command += " " + s;
   const ArmExperimentProgress p =
-      run_arm_experiment(c, db, robot, command, std::cout, a.has("quiet"), max_runs);
+      run_arm_experiment(c, db, robot, command, std::cout, a.has("quiet"), max_runs, shard);
   write_file_atomically(report, arm_report_markdown(db));
   std::cout << "arm experiment '" << c.name << "': " << p.ran << " runs now, " << p.already_done
             << " already in the database, " << (p.total - p.ran - p.already_done) << " left, of " << p.total

@@ -4,6 +4,7 @@
 // exit status 3.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -146,7 +147,6 @@ int run_command(const std::vector<std::string>& argv) {
     throw Error("run: option '--budget': at most " +
                 std::to_string(static_cast<int>(experiments::kMaxBudgetSeconds)) + " s");
   c.runs = a.integer<int>("runs", 1, 1, 10000000);
-  const auto runs = static_cast<std::size_t>(c.runs);
   c.seed = a.integer<std::uint64_t>("seed", 1);
   c.options.max_queries = a.integer<int>("max-queries", 1000, 1, 100000000);
   // The world's scale (world_file.hpp) bounds what a run may override.
@@ -157,19 +157,26 @@ int run_command(const std::vector<std::string>& argv) {
 
   auto planner = make_planner(c.planner, c.planner_params);
   const bool quiet = a.has("quiet");
-  std::vector<RunRecord> records;
-  records.reserve(runs);
+  // Each run is summarized and traced as it finishes, then dropped: what stays is a few numbers
+  // per run and per query, whatever --runs is. The trace appears whole at the end, or not at all.
+  SummaryBuilder summary;
+  std::optional<TraceWriter> trace;
+  if (auto f = a.get("trace")) trace.emplace(*f, c);
+  std::optional<RunRecord> first_run;  // for --svg
   for (int k = 0; k < c.runs; ++k) {
-    records.push_back(simulate_run(c.world, *planner, c.options, derive_seed(c.seed, k)));
+    RunRecord r = simulate_run(c.world, *planner, c.options, derive_seed(c.seed, k));
+    summary.add(r);
+    if (trace) trace->add(r);
+    if (k == 0 && a.has("svg")) first_run = std::move(r);
     if (!quiet && c.runs >= 10 && (k + 1) % std::max(1, c.runs / 10) == 0)
       std::cerr << "  " << (k + 1) << "/" << c.runs << " runs\n";
   }
-  const Summary s = summarize(records);
+  const Summary s = summary.finish();
   std::cout << format_summary(c, s) << "\n";
   if (auto f = a.get("summary")) write_file_atomically(*f, summary_json(c, s).dump(2) + "\n");
-  if (auto f = a.get("trace")) write_file_atomically(*f, trace_json(c, records).dump() + "\n");
+  if (trace) trace->commit();
   if (auto f = a.get("svg"))
-    write_file_atomically(*f, run_to_svg(c.world, records.front(), plot_title(config_json(c))));
+    write_file_atomically(*f, run_to_svg(c.world, *first_run, plot_title(config_json(c))));
   return 0;
 }
 

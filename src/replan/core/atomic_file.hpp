@@ -6,11 +6,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "replan/core/error.hpp"
 
@@ -47,6 +50,74 @@ inline void write_file_atomically(const std::string& path, const std::string& co
     throw Error("cannot write '" + path + "': " + why);
   }
 }
+
+// A result file written piece by piece, whole or not at all, for output too large to build
+// as one string: the pieces go to a temporary file beside `path` (a name of its own, so that
+// write_file_atomically of the same path meanwhile cannot clash), and commit() flushes it and
+// renames it onto `path`; a writer destroyed before commit() removes it. A path that names
+// something else that can be written (/dev/null, a FIFO) is written directly, and a directory
+// is refused, as by write_file_atomically. Errors are replan::Error naming the path.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path) : path_(std::move(path)) {
+    struct stat st {};
+    if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      if (S_ISDIR(st.st_mode)) throw Error("cannot write '" + path_ + "': it is a directory");
+      f_ = std::fopen(path_.c_str(), "wb");
+      if (f_ == nullptr) fail();
+      return;
+    }
+    // Created like fopen's files (0666 less the umask), unlike mkstemp's 0600.
+    static std::atomic<unsigned> serial{0};
+    int fd = -1;
+    do {
+      tmp_ = path_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial.fetch_add(1));
+      fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    } while (fd < 0 && errno == EEXIST);
+    if (fd < 0) {
+      tmp_.clear();
+      fail();
+    }
+    f_ = ::fdopen(fd, "wb");
+    if (f_ == nullptr) {
+      const int e = errno;
+      ::close(fd);
+      std::remove(tmp_.c_str());
+      errno = e;
+      fail();
+    }
+  }
+  ~AtomicFileWriter() {
+    if (f_ != nullptr) std::fclose(f_);
+    if (!tmp_.empty()) std::remove(tmp_.c_str());
+  }
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view text) {
+    if (f_ == nullptr) throw Error("cannot write '" + path_ + "': already committed");
+    if (std::fwrite(text.data(), 1, text.size(), f_) != text.size()) fail();
+  }
+  void commit() {
+    if (f_ == nullptr) throw Error("cannot write '" + path_ + "': already committed");
+    const bool ok = std::fflush(f_) == 0 && (tmp_.empty() || ::fsync(::fileno(f_)) == 0);
+    const int e = errno;
+    const bool closed = std::fclose(f_) == 0;
+    f_ = nullptr;
+    if (!ok || !closed) {
+      if (!ok) errno = e;
+      fail();
+    }
+    if (tmp_.empty()) return;
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail();
+    tmp_.clear();
+  }
+
+ private:
+  [[noreturn]] void fail() const { throw Error("cannot write '" + path_ + "': " + std::strerror(errno)); }
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+};
 
 // Reads a whole input file; throws replan::Error naming the path when it cannot be read, is
 // not a regular file, or is larger than kMaxInputFileBytes. Every reader of user files (world,

@@ -6,6 +6,8 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -122,8 +124,10 @@ ArmExperimentConfig parse_arm_experiment_toml(const std::string& text, const std
         r.fail(v, key, e.what());
       }
     }
-  // Every run is listed in memory when the experiment runs (enumerate_arm_runs): refuse sizes
-  // that would fill it. (double: the product of four counts cannot overflow.)
+  // Runs are found by index, never listed, but every run is a database row with its per-cycle
+  // times and a resumed experiment reads the keys of the finished ones: refuse a size (a typo
+  // such as count = 1e9) that would fill the disk and that set, or run for years. (double: the
+  // product of four counts cannot overflow.)
   const double runs = static_cast<double>(c.scenarios.size()) * static_cast<double>(c.budgets.size()) *
                       static_cast<double>(c.seeds) * static_cast<double>(c.planners.size());
   if (runs > static_cast<double>(experiments::kDefaultMaxTotalRuns)) {
@@ -161,14 +165,29 @@ nlohmann::json arm_experiment_identity(const ArmExperimentConfig& c) {
           {"replanning", replanning}};
 }
 
-std::vector<ArmRunKey> enumerate_arm_runs(const ArmExperimentConfig& c) {
-  std::vector<ArmRunKey> out;
-  for (std::size_t s = 0; s < c.scenarios.size(); ++s)
-    for (std::size_t b = 0; b < c.budgets.size(); ++b)
-      for (int k = 0; k < c.seeds; ++k)
-        for (std::size_t p = 0; p < c.planners.size(); ++p)
-          out.push_back({s, p, b, c.first_seed + static_cast<std::uint64_t>(k)});
-  return out;
+ArmRunIndex::ArmRunIndex(const ArmExperimentConfig& c)
+    : planners_(c.planners.size()),
+      seeds_(c.seeds > 0 ? static_cast<std::size_t>(c.seeds) : 0),
+      budgets_(c.budgets.size()),
+      first_seed_(c.first_seed) {
+  std::size_t n = c.scenarios.size();
+  for (const std::size_t f : {budgets_, seeds_, planners_})
+    if (__builtin_mul_overflow(n, f, &n)) throw Error("arm experiment: too many runs to count");
+  total_ = n;
+}
+
+ArmRunKey ArmRunIndex::key(std::size_t index) const {
+  if (index >= total_)
+    throw std::out_of_range("arm run " + std::to_string(index) + " of " + std::to_string(total_));
+  // index = ((scenario * budgets + budget) * seeds + k) * planners + planner
+  ArmRunKey k;
+  k.planner = index % planners_;
+  index /= planners_;
+  k.seed = first_seed_ + static_cast<std::uint64_t>(index % seeds_);
+  index /= seeds_;
+  k.budget = index % budgets_;
+  k.scenario = index / budgets_;
+  return k;
 }
 
 namespace {
@@ -196,24 +215,31 @@ CREATE TABLE IF NOT EXISTS arm_runs (
 
 std::string scenario_label(const std::string& s) { return std::filesystem::path(s).stem().string(); }
 
-// Opens or creates the database and checks that it holds this experiment.
+// Opens or creates the database and checks that it holds this experiment. Shards may do so
+// on one new file at the same moment: the journal-mode switch is retried (SQLite returns
+// SQLITE_BUSY at once there), and the schema and the experiment row are made in one
+// BEGIN IMMEDIATE transaction, so that exactly one of them creates them.
 std::unique_ptr<Connection> open_arm_db(const ArmExperimentConfig& c, const std::string& path) {
   auto db = std::make_unique<Connection>(path, Connection::Mode::read_write_create);
-  db->exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
-  db->exec(kArmSchema);
+  db->exec_retrying("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
   const std::string identity = arm_experiment_identity(c).dump();
   const std::string hash = experiments::fnv1a_hex(identity);
-  Statement q(*db, "SELECT config_hash, file_path FROM arm_experiment WHERE id = 1");
-  if (q.step()) {
-    if (q.text(0) != hash)
-      throw Error("results database '" + path + "' holds another arm experiment (from '" + q.text(1) +
-                  "', configuration hash " + q.text(0) + ", this file's is " + hash +
-                  "): give another --db, or delete it to start again");
-    return db;
+  experiments::Transaction tx(*db);
+  db->exec(kArmSchema);
+  {
+    Statement q(*db, "SELECT config_hash, file_path FROM arm_experiment WHERE id = 1");
+    if (q.step()) {
+      if (q.text(0) != hash)
+        throw Error("results database '" + path + "' holds another arm experiment (from '" + q.text(1) +
+                    "', configuration hash " + q.text(0) + ", this file's is " + hash +
+                    "): give another --db, or delete it to start again");
+    } else {
+      Statement ins(*db, "INSERT INTO arm_experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
+      ins.bind(1, c.name).bind(2, c.description).bind(3, c.file_path).bind(4, c.file_text).bind(5, identity);
+      ins.bind(6, hash).bind(7, experiments::utc_now()).run();
+    }
   }
-  Statement ins(*db, "INSERT INTO arm_experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
-  ins.bind(1, c.name).bind(2, c.description).bind(3, c.file_path).bind(4, c.file_text).bind(5, identity);
-  ins.bind(6, hash).bind(7, experiments::utc_now()).run();
+  tx.commit();
   return db;
 }
 
@@ -221,35 +247,48 @@ std::unique_ptr<Connection> open_arm_db(const ArmExperimentConfig& c, const std:
 
 ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std::string& db_path,
                                          const RobotModel& robot, const std::string& command,
-                                         std::ostream& log, bool quiet, long max_runs) {
+                                         std::ostream& log, bool quiet, long max_runs,
+                                         const experiments::Shard& shard) {
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+    throw Error("option '--shard': must be K/N with 1 <= K <= N");
+  const ArmRunIndex runs(c);
   std::unique_ptr<Connection> db = open_arm_db(c, db_path);
   std::set<std::tuple<std::string, std::string, double, std::int64_t>> done;
   {
     Statement q(*db, "SELECT scenario, label, budget, seed FROM arm_runs");
     while (q.step()) done.insert({q.text(0), q.text(1), q.real(2), q.integer(3)});
   }
-  Statement session(*db,
-                    "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
-                    "VALUES (?, ?, ?, 1, '', ?)");
-  session.bind(1, experiments::utc_now())
-      .bind(2, replan_version())
-      .bind(3, experiments::machine_description());
-  session.bind(4, command).run();
-  const std::int64_t session_id = db->last_insert_rowid();
+  std::int64_t session_id = 0;
+  {
+    experiments::Transaction tx(*db);
+    Statement session(*db,
+                      "INSERT INTO sessions (started_utc, replan_version, machine, jobs, shard, command) "
+                      "VALUES (?, ?, ?, 1, ?, ?)");
+    session.bind(1, experiments::utc_now())
+        .bind(2, replan_version())
+        .bind(3, experiments::machine_description());
+    session
+        .bind(4, shard.count > 1 ? std::to_string(shard.index) + "/" + std::to_string(shard.count)
+                                 : std::string())
+        .bind(5, command)
+        .run();
+    session_id = db->last_insert_rowid();
+    tx.commit();
+  }
 
   std::vector<ScenarioSpec> specs;
   for (const std::string& s : c.scenarios) specs.push_back(load_scenario(s));
-  const std::vector<ArmRunKey> runs = enumerate_arm_runs(c);
+  const auto first = static_cast<std::size_t>(shard.index - 1), step = static_cast<std::size_t>(shard.count);
   ArmExperimentProgress progress;
-  progress.total = runs.size();
+  progress.total = first < runs.size() ? (runs.size() - 1 - first) / step + 1 : 0;
   Statement ins(*db,
                 "INSERT INTO arm_runs (scenario, planner, label, budget, seed, reached_goal, collisions, "
                 "time_to_goal, stopped_time, path_length, planning_p50, planning_p99, cycle_p50, cycle_p99, "
                 "cycle_max, capt_p50, min_clearance, cycles, failed_plans, cycle_times, plan_times, "
                 "summary_json, session_id, finished_utc) "
                 "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const ArmRunKey& k = runs[i];
+  for (std::size_t i = first; i < runs.size(); i += step) {
+    const ArmRunKey k = runs.key(i);
     const std::string scenario = scenario_label(c.scenarios[k.scenario]);
     const ArmExperimentPlanner& planner = c.planners[k.planner];
     const double budget = c.budgets[k.budget];
@@ -269,7 +308,8 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
       cycle_times.push_back(cy.cycle_seconds);
       if (cy.planned) plan_times.push_back(cy.plan_seconds);
     }
-    db->exec("BEGIN");
+    // BEGIN IMMEDIATE, retried: another shard may be committing its run.
+    experiments::Transaction tx(*db);
     ins.bind(1, scenario).bind(2, planner.name).bind(3, planner.label).bind(4, budget);
     ins.bind(5, static_cast<std::int64_t>(k.seed)).bind(6, r.reached_goal ? 1 : 0);
     ins.bind(7, static_cast<std::int64_t>(r.audit.collisions))
@@ -280,7 +320,7 @@ ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std
     ins.bind(18, static_cast<std::int64_t>(r.cycles)).bind(19, static_cast<std::int64_t>(r.failed_plans));
     ins.bind_blob(20, cycle_times).bind_blob(21, plan_times).bind(22, arm_summary_json(r, p).dump());
     ins.bind(23, session_id).bind(24, experiments::utc_now()).run();
-    db->exec("COMMIT");
+    tx.commit();
     ++progress.ran;
     if (!quiet)
       log << "[" << (i + 1) << "/" << runs.size() << "] " << scenario << " seed " << k.seed << " "

@@ -17,7 +17,8 @@
 //   control_period = 0.02
 //
 // A run is stored in one transaction once it has finished, so an interrupted experiment
-// resumes where it stopped; a database holds one experiment (its configuration hash).
+// resumes where it stopped; a database holds one experiment (its configuration hash), and
+// shards of it may run into one database at once.
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -26,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "replan/arm/replanning.hpp"
+#include "replan/experiments/config.hpp"
 
 namespace replan {
 
@@ -56,17 +58,34 @@ struct ArmRunKey {
   std::size_t scenario = 0, planner = 0, budget = 0;
   std::uint64_t seed = 0;
 };
-std::vector<ArmRunKey> enumerate_arm_runs(const ArmExperimentConfig& c);
+
+// The runs in the order scenario, budget, seed, planner (so that a partial experiment covers
+// the planners evenly), computed from their index: no list of every run is held.
+// ArmRunIndex(c).key(i) for 0 <= i < size().
+class ArmRunIndex {
+ public:
+  explicit ArmRunIndex(const ArmExperimentConfig& c);  // throws replan::Error when size() overflows
+  std::size_t size() const { return total_; }
+  ArmRunKey key(std::size_t index) const;  // throws std::out_of_range outside [0, size())
+
+ private:
+  std::size_t planners_ = 0, seeds_ = 0, budgets_ = 0, total_ = 0;
+  std::uint64_t first_seed_ = 0;
+};
 
 struct ArmExperimentProgress {
   std::size_t total = 0, already_done = 0, ran = 0;
 };
 
-// Runs every run the database at db_path lacks (creating it when absent), at most max_runs
-// of them when max_runs >= 0, printing one line per run to `log` unless quiet.
+// Runs every run of the shard (run i when i % N == K - 1; all of them by default) that the
+// database at db_path lacks (creating it when absent), at most max_runs of them when
+// max_runs >= 0, printing one line per run to `log` unless quiet. Shards may write into one
+// database at the same time (WAL, busy timeout, retried transactions); progress counts the
+// shard's runs.
 ArmExperimentProgress run_arm_experiment(const ArmExperimentConfig& c, const std::string& db_path,
                                          const RobotModel& robot, const std::string& command,
-                                         std::ostream& log, bool quiet, long max_runs = -1);
+                                         std::ostream& log, bool quiet, long max_runs = -1,
+                                         const experiments::Shard& shard = {});
 
 // The report, rebuilt from the database alone: per scenario, the planners side by side.
 std::string arm_report_markdown(const std::string& db_path);

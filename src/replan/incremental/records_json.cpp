@@ -223,4 +223,21 @@ nlohmann::json trace_json(const RunSetConfig& c, const std::vector<RunRecord>& r
   return {{"config", config_json(c)}, {"runs", a}};
 }
 
+// The dump of {"config": ..., "runs": [...]} piece by piece: nlohmann::json orders an object's
+// keys, and its compact dump of an array is its elements' dumps joined by commas.
+TraceWriter::TraceWriter(const std::string& path, const RunSetConfig& config) : file_(path) {
+  file_.write("{\"config\":" + config_json(config).dump() + ",\"runs\":[");
+}
+
+void TraceWriter::add(const RunRecord& run) {
+  if (!first_) file_.write(",");
+  first_ = false;
+  file_.write(run_json(run).dump());
+}
+
+void TraceWriter::commit() {
+  file_.write("]}\n");
+  file_.commit();
+}
+
 }  // namespace replan

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replan/core/atomic_file.hpp"
 #include "replan/environments/world.hpp"
 #include "replan/incremental/summary.hpp"
 
@@ -27,6 +28,20 @@ nlohmann::json config_json(const RunSetConfig& config);
 nlohmann::json summary_json(const RunSetConfig& config, const Summary& summary);
 nlohmann::json run_json(const RunRecord& run);
 nlohmann::json trace_json(const RunSetConfig& config, const std::vector<RunRecord>& runs);
+
+// trace_json(config, runs).dump() + "\n" written to `path` one run at a time, so that a run
+// set of any size is traced without holding its runs: the file appears whole at commit() and
+// not at all when the writer is destroyed before (core/atomic_file.hpp).
+class TraceWriter {
+ public:
+  TraceWriter(const std::string& path, const RunSetConfig& config);
+  void add(const RunRecord& run);
+  void commit();
+
+ private:
+  AtomicFileWriter file_;
+  bool first_ = true;
+};
 
 // A trace read back: its configuration (as written), the world it ran in and its runs.
 struct Trace {

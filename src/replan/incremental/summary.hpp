@@ -22,6 +22,19 @@ struct Summary {
   double p99_overrun = 0.0;
 };
 
+// summarize() one run at a time: add() keeps only the numbers the medians need (three per run
+// and two per query), not the runs' paths and query records, so that a run set of any size
+// is summarized without holding its runs. finish() equals summarize() of the runs added.
+class SummaryBuilder {
+ public:
+  void add(const RunRecord& run);
+  Summary finish() const;
+
+ private:
+  Summary s_;
+  std::vector<double> lengths_, times_, queries_, query_times_, overruns_;
+};
+
 Summary summarize(const std::vector<RunRecord>& runs);
 
 }  // namespace replan
