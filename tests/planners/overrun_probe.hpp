@@ -25,23 +25,14 @@
 #include <type_traits>
 
 #include "replan/core/deadline.hpp"
+#include "sanitizers.hpp"
 
 namespace replan::testing_overrun {
 
 // Under AddressSanitizer every instruction after the deadline costs several times more (shadow
 // checks, instrumented allocation and freeing), so a bound on the code's own overrun scales by
 // this factor there. The faults these tests guard against overran by 16 ms to 17 s.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr double kInstrumentationSlowdown = 20.0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr double kInstrumentationSlowdown = 20.0;
-#else
-inline constexpr double kInstrumentationSlowdown = 1.0;
-#endif
-#else
-inline constexpr double kInstrumentationSlowdown = 1.0;
-#endif
+inline constexpr double kInstrumentationSlowdown = testing_support::kUnderAddressSanitizer ? 20.0 : 1.0;
 
 inline double cpu_seconds(clockid_t clock) {
   timespec ts{};

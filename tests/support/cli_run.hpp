@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sanitizers.hpp"
+
 namespace testing_cli {
 
 struct CliResult {
@@ -42,11 +44,7 @@ inline CliResult run_cli_stderr(const std::string& args) {
 
 // Peak-memory checks mean nothing under AddressSanitizer: its quarantine keeps freed memory
 // resident.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kMeasuresMemory = false;
-#else
-inline constexpr bool kMeasuresMemory = true;
-#endif
+inline constexpr bool kMeasuresMemory = !replan::testing_support::kUnderAddressSanitizer;
 
 // `replan ARGS` (output dropped): its exit status and its peak resident set, KiB.
 struct CliPeak {
