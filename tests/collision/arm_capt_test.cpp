@@ -6,7 +6,9 @@
 
 #include "replan/collision/capt.hpp"
 #include "replan/collision/capt_simd.hpp"
+#include "replan/collision/cloud_scene.hpp"
 #include "replan/collision/point_cloud.hpp"
+#include "replan/collision/surface_cover.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/random.hpp"
 
@@ -97,6 +99,112 @@ TEST(ArmCapt, MatchesBruteForceWithNoFalseNegatives) {
               k.queries, k.colliding, k.false_negative, k.false_positive, fp_rate);
   // Exact up to float rounding: false positives only for queries within ~1e-6 of contact.
   EXPECT_LT(fp_rate, 1e-3);
+}
+
+// Queries at the contact distance of the nearest point, where only that point decides: the
+// sets must keep it (or one as near) for every centre of the cell.
+void run_contact(const std::vector<Vec3>& pts, double r_min, double r_max, double pr, Rng& rng, Counts& k) {
+  const Capt capt(pts, r_min, r_max, pr);
+  Vec3 lo = pts[0], hi = pts[0];
+  for (const auto& p : pts)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+  for (int i = 0; i < 3000; ++i) {
+    Vec3 c;
+    for (int d = 0; d < 3; ++d)
+      c[d] = static_cast<float>(rng.uniform(lo[d] - 0.5 * r_max, hi[d] + 0.5 * r_max));
+    double near = 1e300;
+    for (const auto& p : pts) near = std::min(near, distance(p, c));
+    const double r = near - pr + (i % 2 == 0 ? -1.0 : 1.0) * rng.uniform(1e-5, 1e-3);
+    if (r < r_min || r > r_max) continue;
+    const float rf = static_cast<float>(r);
+    const bool want = brute(pts, c, rf, pr);
+    const bool got =
+        capt.collides(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), rf);
+    ++k.queries;
+    k.colliding += want;
+    if (want && !got) ++k.false_negative;
+    if (!want && got) ++k.false_positive;
+  }
+}
+
+TEST(ArmCapt, DenseCloudsMatchBruteForce) {
+  // Dense clouds, where most points within reach of a cell are shadowed: lattices (exact
+  // ties), random surfaces, repeated points, a plane, a line, one point many times.
+  Rng rng(23);
+  Counts k, contact;
+  std::vector<std::vector<Vec3>> clouds(6);
+  cover_surface(BoxObstacle{Vec3{{0.1, 0.0, 0.2}}, rotation_from_rpy(0.0, 0.0, 0.0), Vec3{{0.3, 0.2, 0.1}}},
+                0.01, clouds[0]);
+  cover_surface(CylinderObstacle{Vec3{{0.5, 0.0, 0.1}}, Vec3{{0, 0, 1}}, 0.1, 0.05}, 0.006, clouds[0]);
+  Scene s;
+  s.boxes.push_back(
+      BoxObstacle{Vec3{{0.5, 0.0, 0.3}}, rotation_from_rpy(0.2, 0.1, 0.7), Vec3{{0.2, 0.3, 0.01}}});
+  s.spheres.push_back(SphereObstacle{Vec3{{0.2, 0.3, 0.4}}, 0.07});
+  clouds[1] = sample_scene_surface(s, 0.008, rng);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p{{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 0.05)}};
+    for (int copy = 0; copy < 3; ++copy) clouds[2].push_back(p);
+  }
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 80; ++j) clouds[3].push_back(Vec3{{0.004 * i, 0.004 * j, 0.0}});
+  for (int i = 0; i < 2000; ++i) clouds[4].push_back(Vec3{{0.001 * i, 0.0005 * i, 0.2}});
+  clouds[5].assign(500, Vec3{{0.1, 0.2, 0.3}});
+  for (const auto& pts : clouds) {
+    run(pts, 0.012, 0.08, 0.0, rng, k);
+    run(pts, 0.02, 0.1, 0.005, rng, k);
+    run_contact(pts, 0.012, 0.08, 0.0, rng, contact);
+    run_contact(pts, 0.02, 0.1, 0.005, rng, contact);
+  }
+  std::printf(
+      "CAPT, dense clouds: %ld + %ld contact queries, %ld + %ld colliding, %ld + %ld false negatives\n",
+      k.queries, contact.queries, k.colliding, contact.colliding, k.false_negative, contact.false_negative);
+  EXPECT_EQ(k.false_negative, 0) << "of " << k.colliding << " colliding queries";
+  EXPECT_EQ(contact.false_negative, 0) << "of " << contact.colliding << " colliding contact queries";
+  EXPECT_GT(contact.colliding, contact.queries / 4);
+  EXPECT_GT(contact.queries - contact.colliding, contact.queries / 4);
+  EXPECT_LT(static_cast<double>(k.false_positive + contact.false_positive),
+            1e-3 * static_cast<double>(k.queries));
+}
+
+// A table with legs and objects on it, about 200k points at 3.6 mm.
+Scene table_scene() {
+  Scene s;
+  const Mat3 id = rotation_from_rpy(0.0, 0.0, 0.0);
+  s.boxes.push_back(BoxObstacle{Vec3{{0.0, 0.0, 0.7}}, id, Vec3{{0.6, 0.4, 0.02}}});
+  for (double x : {-0.55, 0.55})
+    for (double y : {-0.35, 0.35})
+      s.boxes.push_back(BoxObstacle{Vec3{{x, y, 0.34}}, id, Vec3{{0.02, 0.02, 0.34}}});
+  s.boxes.push_back(
+      BoxObstacle{Vec3{{0.2, 0.1, 0.8}}, rotation_from_rpy(0.0, 0.0, 0.5), Vec3{{0.05, 0.1, 0.08}}});
+  s.cylinders.push_back(CylinderObstacle{Vec3{{-0.2, 0.0, 0.82}}, Vec3{{0, 0, 1}}, 0.1, 0.04});
+  s.spheres.push_back(SphereObstacle{Vec3{{0.0, -0.2, 0.78}}, 0.06});
+  return s;
+}
+
+TEST(ArmCapt, MemoryIsLinearInThePoints) {
+  // The same scene at two densities, 4x the points apart. Stored without shadowing, a leaf
+  // keeps every point within r_max of it, so bytes per point grow with the density (here
+  // 188 and 567 entries per point, 2.2 and 6.8 kB); shadowed, a leaf keeps its own 4-8
+  // points, the patch of surface it faces (a few times as many) and the padding to 16 lanes
+  // (at most 2-4 entries per point): measured 9.4 and 10.4 entries. Deterministic (the cover
+  // patterns and the build), so the bounds cannot flake.
+  double per_point[2];
+  std::size_t points[2];
+  for (int i = 0; i < 2; ++i) {
+    const CloudScene cloud = make_cloud_scene(table_scene(), {.spacing = i == 0 ? 0.0072 : 0.0036});
+    const Capt capt(cloud.scene.points, 0.012 + cloud.padding, 0.08 + cloud.padding);
+    points[i] = capt.size();
+    per_point[i] = static_cast<double>(capt.memory_bytes()) / static_cast<double>(capt.size());
+    std::printf("CAPT: %zu points, %.1f entries and %.0f bytes per point\n", capt.size(),
+                static_cast<double>(capt.afforded_total()) / static_cast<double>(capt.size()), per_point[i]);
+  }
+  EXPECT_GT(points[1], 150000u);
+  EXPECT_GT(points[1], 3 * points[0]);
+  // 16 entries of 12 bytes per point: the most a build keeps without shadowing, 1.5x the
+  // measured 126 bytes, and 35x below the unshadowed 6.8 kB.
+  EXPECT_LT(per_point[1], 192.0);
+  // Linear: 4x the density costs at most 1.5x the bytes per point (not 4x).
+  EXPECT_LT(per_point[1], 1.5 * per_point[0]);
 }
 
 TEST(ArmCapt, EmptyCloudAndBadParameters) {

@@ -17,19 +17,21 @@ inline bool capt_collides(const CaptLayout& t, float x, float y, float z, float 
   if (x < t.lo[0] - reach || y < t.lo[1] - reach || z < t.lo[2] - reach || x > t.hi[0] + reach ||
       y > t.hi[1] + reach || z > t.hi[2] + reach)
     return false;
-  const float c[5] = {x, y, z, x, y};  // c[level % 3], c[level % 3 + 1] without a modulo
+  // The centre's coordinate on the split's axis by selects, not an indexed load.
+  auto up = [x, y, z](float s) {
+    const int d = capt_split_dim(s);
+    return static_cast<std::uint32_t>((d == 0 ? x : d == 1 ? y : z) >= s);
+  };
   std::uint32_t node = 0;
-  int level = 0, dim = 0;
-  // Two levels per step: the node's split and both children's splits load together, so the
-  // chain of dependent loads is half as long.
+  int level = 0;
+  // Two levels per step: the node's split and both children's splits load and compare
+  // together, so the chain of dependent loads is half as long.
   for (; level + 1 < t.depth; level += 2) {
     const float s = t.splits[node], s0 = t.splits[2 * node + 1], s1 = t.splits[2 * node + 2];
-    const bool up = c[dim] >= s;
-    const std::uint32_t child = 2 * node + 1 + static_cast<std::uint32_t>(up);
-    node = 2 * child + 1 + static_cast<std::uint32_t>(c[dim + 1] >= (up ? s1 : s0));
-    dim = dim == 0 ? 2 : dim - 1;  // (dim + 2) % 3
+    const std::uint32_t u = up(s), u0 = up(s0), u1 = up(s1);
+    node = 2 * (2 * node + 1 + u) + 1 + (u ? u1 : u0);
   }
-  if (level < t.depth) node = 2 * node + 1 + static_cast<std::uint32_t>(c[dim] >= t.splits[node]);
+  if (level < t.depth) node = 2 * node + 1 + up(t.splits[node]);
   const std::uint32_t leaf = node - static_cast<std::uint32_t>(t.leaves - 1);
   using F = simd::F<W>;
   const float rr = reach * reach;

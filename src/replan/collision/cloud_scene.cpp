@@ -59,11 +59,16 @@ struct Builder {
     return a > 0 ? std::sqrt(a / p.points_per_object) : 1.0;  // zero area: one point whatever the spacing
   }
 
+  // The surface patterns emit at most 1.33 area / spacing^2 points (coarse curved ones; about
+  // 1.0-1.1 at fine spacings), so 1.5x is an upper bound that still lets a 2 M point cloud pass.
   template <class O>
   double estimate(const O& o) const {
     const double s = spacing_for(o);
-    double e = 3 * surface_area(o) / (s * s) + 64;
-    if (p.fill_radius > 0) e += 3 * volume(o) / (s * s * s);
+    double e = 1.5 * surface_area(o) / (s * s) + 64;
+    // The core's spacing is about fill_radius + the surface's covering radius (add() below);
+    // these bounds on it keep 3x its volume count an upper bound.
+    const double core = std::max(0.7 * s, 0.75 * p.fill_radius);
+    if (p.fill_radius > 0) e += 3 * volume(o) / (core * core * core);
     return e;
   }
 

@@ -40,8 +40,8 @@ struct CloudScene {
 };
 
 // The most points a cloud scene may sample: 5e6 points of 24 bytes are 120 MB, a few copies
-// (raw, filtered, the scene, CAPT's float copy) stay well under 1 GB. (CAPT's affordance sets
-// add about 40-300 entries of 12 bytes per point on top; see docs/arm-collision-checking.md.)
+// (raw, filtered, the scene, CAPT's float copy) stay well under 1 GB. (CAPT adds about 100-400
+// bytes per point; see docs/measurements.md.)
 inline constexpr double kMaxCloudPoints = 5e6;
 
 // Throws replan::Error for non-positive or non-finite parameters, negative or non-finite
