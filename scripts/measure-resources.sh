@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 replan=$build/replan
-cloud_bench=$build/bench/replan_cloud_scale
+bench=$build/bench/replan_bench
 [ -x "$replan" ] || { echo "measure-resources: no $replan (build first: make build)" >&2; exit 2; }
 if [ -n "${2:-}" ]; then
   work=$2
@@ -63,9 +63,9 @@ echo "| case | wall s | CPU s | peak MB |"
 echo "|---|---:|---:|---:|"
 row "world of 10,000 rectangles: \`world check\` (bounds, overlaps, exact path existence)" \
   "$replan" world check "$work/grid-10000.toml"
-row "world of 10,000 rectangles: one run of AORRTC at 1 ms" \
-  "$replan" run --world "$work/grid-10000.toml" --planner aorrtc --budget 0.001 --quiet
-row "a run of 1000+ queries (Wall Gap, sensor range 0.0003), with \`--trace\`" \
+row "world of 10,000 rectangles: one run of AORRTC at 100 ms per query" \
+  "$replan" run --world "$work/grid-10000.toml" --planner aorrtc --budget 0.1 --quiet
+row "one run of about 2900 queries (Wall Gap, sensor range 0.0003), with \`--trace\`" \
   "$replan" run --world wall-gap --planner rrt-connect --sensor-range 0.0003 --max-queries 100000 \
   --trace "$work/trace.json" --quiet
 row "10,000 runs of RRT-Connect at 0.1 ms with \`--trace\`" \
@@ -77,6 +77,7 @@ row "experiment of 100,000 runs: \`experiment run\` again (resume: nothing left)
   "$replan" experiment run "$work/runs-100000.toml" --db "$work/runs.sqlite" --quiet
 row "experiment of 100,000 runs: \`experiment report --no-figures\`" \
   "$replan" experiment report "$work/runs.sqlite" --out "$work/report" --no-figures --quiet
-if [ -x "$cloud_bench" ]; then
-  row "2,000,000-point cloud: CAPT build and 1M sphere queries" "$cloud_bench" 2000000
+if [ -x "$bench" ]; then
+  row "2,000,000-point cloud (a table scene at 1.9 mm): sample, filter, CAPT build, 4M sphere queries" \
+    "$bench" --benchmark_filter='CaptHugeCloud/cloud:0/points:2000000'
 fi
