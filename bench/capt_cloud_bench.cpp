@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "shared_data.hpp"
+#include "table_scene.hpp"
 
 #include <sys/resource.h>
 
@@ -44,14 +45,7 @@ bool cloud_truth(int kind, double points, Scene& s, double& spacing) {
   const Mat3 id = rotation_from_rpy(0.0, 0.0, 0.0);
   switch (kind) {
     case 0:
-      s.boxes.push_back(BoxObstacle{Vec3{{0.0, 0.0, 0.7}}, id, Vec3{{0.6, 0.4, 0.02}}});
-      for (double x : {-0.55, 0.55})
-        for (double y : {-0.35, 0.35})
-          s.boxes.push_back(BoxObstacle{Vec3{{x, y, 0.34}}, id, Vec3{{0.02, 0.02, 0.34}}});
-      s.boxes.push_back(
-          BoxObstacle{Vec3{{0.2, 0.1, 0.8}}, rotation_from_rpy(0.0, 0.0, 0.5), Vec3{{0.05, 0.1, 0.08}}});
-      s.cylinders.push_back(CylinderObstacle{Vec3{{-0.2, 0.0, 0.82}}, Vec3{{0, 0, 1}}, 0.1, 0.04});
-      s.spheres.push_back(SphereObstacle{Vec3{{0.0, -0.2, 0.78}}, 0.06});
+      s = testing_support::table_scene();
       spacing = 0.0072 * std::sqrt(55081.0 / points);
       return true;
     case 1:  // 0.7 M points at 100 m long

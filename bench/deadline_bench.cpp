@@ -9,19 +9,17 @@
 //   preemption by other processes: measure on an idle machine);
 // - cpu_overrun_med_us / cpu_overrun_max_us: a bound on the CPU time the planner spent after
 //   the deadline, read by a watcher thread woken at the deadline (plus how late it woke), which
-//   preemption does not inflate (tests/planners/overrun_probe.hpp does the same for the tests);
+//   preemption does not inflate (tests/support/overrun_probe.hpp, shared with the tests);
 //   watcher_late_max_us is its slack (how late the watcher read, at worst).
 // The oracle ignores the budget by design and is left out.
 #include <benchmark/benchmark.h>
-#include <pthread.h>
-#include <sys/prctl.h>
-#include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "overrun_probe.hpp"
+#include "unsolvable_problem.hpp"
 
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/builtin_worlds.hpp"
@@ -30,49 +28,11 @@
 namespace replan {
 namespace {
 
-double cpu_seconds(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Overrun {
-  double wall = 0.0, cpu = 0.0, late = 0.0, query = 0.0;
-};
-
-// f(deadline) returns the seconds it did not count against the budget (uncounted_seconds:
-// RRT^X's change detection, the OMPL bridge's teardown), taken off as the simulator does.
-template <class F>
-Overrun measure(double budget, F&& f) {
-  clockid_t caller{};
-  pthread_getcpuclockid(pthread_self(), &caller);
-  const Stopwatch query;
-  const Deadline deadline = Deadline::in(budget);
-  double cpu_at_wake = 0.0, late = 0.0;
-  std::thread watcher([&] {
-    // Asleep until shortly before the deadline (timer slack 1 us, not the default 50), then
-    // spinning: a woken thread can wait for a CPU on a loaded machine, a running one cannot.
-    prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0);
-    std::this_thread::sleep_until(deadline.end() - std::chrono::microseconds(1000));
-    while (!deadline.expired()) {
-    }
-    cpu_at_wake = cpu_seconds(caller);
-    late = seconds_between(deadline.end(), Clock::now());
-  });
-  const double uncounted = f(deadline);
-  const Clock::time_point returned =
-      Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(uncounted));
-  const double cpu_at_return = cpu_seconds(caller);
-  Overrun o;
-  o.query = query.seconds() - uncounted;
-  watcher.join();
-  o.late = late;
-  if (returned > deadline.end()) {
-    o.wall = seconds_between(deadline.end(), returned);
-    o.cpu = std::min(o.wall, std::max(0.0, cpu_at_return - cpu_at_wake - uncounted) + late);
-  }
-  return o;
-}
+// measure_overrun(budget, f): f(deadline) returns the seconds it did not count against the
+// budget (uncounted_seconds: RRT^X's change detection, the OMPL bridge's teardown), taken off
+// as the simulator does.
+using testing_overrun::measure_overrun;
+using testing_overrun::Overrun;
 
 void report(benchmark::State& state, std::vector<double> wall, std::vector<double> cpu, double late) {
   const auto median = [](std::vector<double>& v) {
@@ -87,34 +47,15 @@ void report(benchmark::State& state, std::vector<double> wall, std::vector<doubl
   state.counters["watcher_late_max_us"] = 1e6 * late;  // the slack in cpu_overrun_max_us
 }
 
-// The goal inside a closed ring (as tests/planners/deadline_property_test.cpp).
-struct Unsolvable {
-  SensedView view;
-  Problem<2> problem;
-};
-const Unsolvable& unsolvable() {
-  static const Unsolvable u = [] {
-    const Box2 bounds{{-1.0, -1.0}, {1.0, 1.0}};
-    const std::vector<Box2> boxes{
-        {{0.40, 0.40}, {0.80, 0.45}},   {{0.40, 0.75}, {0.80, 0.80}},    {{0.40, 0.45}, {0.45, 0.75}},
-        {{0.75, 0.45}, {0.80, 0.75}},   {{-0.30, -0.80}, {-0.20, 0.30}}, {{0.00, -0.20}, {0.30, -0.10}},
-        {{-0.70, 0.20}, {-0.40, 0.30}}, {{0.10, 0.50}, {0.20, 0.90}},    {{-0.90, -0.30}, {-0.60, -0.25}}};
-    Unsolvable v{SensedView(bounds), {EuclideanSpace<2>(bounds), {-0.6, -0.6}, {0.6, 0.6}}};
-    v.view.sense(boxes, Disc{{0.0, 0.0}, 100.0});
-    return v;
-  }();
-  return u;
-}
-
 void catalog_planner(benchmark::State& state, const std::string& name) {
   const double budget = static_cast<double>(state.range(0)) * 1e-6;
   auto planner = make_planner(name, {});
-  const Unsolvable& u = unsolvable();
+  const testing_support::Unsolvable& u = testing_support::unsolvable();
   std::vector<double> wall, cpu;
   double late = 0.0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    const Overrun o = measure(budget, [&](const Deadline& d) {
+    const Overrun o = measure_overrun(budget, [&](const Deadline& d) {
       planner->begin_run();
       Rng rng(seed++);
       return planner->solve(u.problem, u.view, d, rng).uncounted_seconds;
@@ -150,7 +91,7 @@ void rrtx_repair(benchmark::State& state) {
   for (auto _ : state) {
     Planner planner = grown;  // untimed
     Rng r = rng;
-    const Overrun o = measure(
+    const Overrun o = measure_overrun(
         budget, [&](const Deadline& d) { return planner.solve(problem, v1, d, r).uncounted_seconds; });
     state.SetIterationTime(o.query);
     wall.push_back(o.wall);

@@ -11,6 +11,7 @@
 #include "replan/collision/surface_cover.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/random.hpp"
+#include "table_scene.hpp"
 
 namespace replan {
 namespace {
@@ -166,21 +167,6 @@ TEST(ArmCapt, DenseCloudsMatchBruteForce) {
             1e-3 * static_cast<double>(k.queries));
 }
 
-// A table with legs and objects on it, about 200k points at 3.6 mm.
-Scene table_scene() {
-  Scene s;
-  const Mat3 id = rotation_from_rpy(0.0, 0.0, 0.0);
-  s.boxes.push_back(BoxObstacle{Vec3{{0.0, 0.0, 0.7}}, id, Vec3{{0.6, 0.4, 0.02}}});
-  for (double x : {-0.55, 0.55})
-    for (double y : {-0.35, 0.35})
-      s.boxes.push_back(BoxObstacle{Vec3{{x, y, 0.34}}, id, Vec3{{0.02, 0.02, 0.34}}});
-  s.boxes.push_back(
-      BoxObstacle{Vec3{{0.2, 0.1, 0.8}}, rotation_from_rpy(0.0, 0.0, 0.5), Vec3{{0.05, 0.1, 0.08}}});
-  s.cylinders.push_back(CylinderObstacle{Vec3{{-0.2, 0.0, 0.82}}, Vec3{{0, 0, 1}}, 0.1, 0.04});
-  s.spheres.push_back(SphereObstacle{Vec3{{0.0, -0.2, 0.78}}, 0.06});
-  return s;
-}
-
 TEST(ArmCapt, MemoryIsLinearInThePoints) {
   // The same scene at two densities, 4x the points apart. Stored without shadowing, a leaf
   // keeps every point within r_max of it, so bytes per point grow with the density (here
@@ -191,7 +177,8 @@ TEST(ArmCapt, MemoryIsLinearInThePoints) {
   double per_point[2];
   std::size_t points[2];
   for (int i = 0; i < 2; ++i) {
-    const CloudScene cloud = make_cloud_scene(table_scene(), {.spacing = i == 0 ? 0.0072 : 0.0036});
+    const CloudScene cloud =
+        make_cloud_scene(testing_support::table_scene(), {.spacing = i == 0 ? 0.0072 : 0.0036});
     const Capt capt(cloud.scene.points, 0.012 + cloud.padding, 0.08 + cloud.padding);
     points[i] = capt.size();
     per_point[i] = static_cast<double>(capt.memory_bytes()) / static_cast<double>(capt.size());

@@ -398,12 +398,9 @@ TEST(ResultsDatabase, ShardsStartingTogetherOnANewFileStoreEveryRunOnce) {
                                "r"));
     for (FILE* p : shards) {
       ASSERT_NE(p, nullptr);
-      std::string text;
-      char buf[512];
-      for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-      const int status = ::pclose(p);
-      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "attempt " << attempt << ": " << text;
-      EXPECT_THAT(text, Not(HasSubstr("error")));
+      const testing_cli::CliResult r = testing_cli::finish_shell(p);
+      EXPECT_EQ(r.status, 0) << "attempt " << attempt << ": " << r.out;
+      EXPECT_THAT(r.out, Not(HasSubstr("error")));
     }
     ResultsDatabase d = ResultsDatabase::open_existing(db);
     auto s = d.connection().prepare(

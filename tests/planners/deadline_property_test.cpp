@@ -24,12 +24,15 @@
 #include "overrun_probe.hpp"
 #include "replan/catalog/planner_catalog.hpp"
 #include "replan/environments/sensed_view.hpp"
+#include "unsolvable_problem.hpp"
 
 namespace replan {
 namespace {
 
 using testing_overrun::best_overrun;
 using testing_overrun::Overrun;
+using testing_support::unsolvable;
+using testing_support::Unsolvable;
 
 constexpr double kReplanBound = 0.2e-3 * testing_overrun::kInstrumentationSlowdown;
 // OMPL 1.5.2's planners check their termination condition once per iteration or batch, and
@@ -42,28 +45,6 @@ constexpr double kReplanBound = 0.2e-3 * testing_overrun::kInstrumentationSlowdo
 // 1000 samples on Wall Gap). The bound covers the single queries.
 constexpr double kOmplBound = 5e-3;
 constexpr double kBudgets[] = {1e-4, 1e-3, 1e-2};
-
-// The goal inside a closed ring of four boxes (touching boxes block), with clutter elsewhere
-// so that motion checks have work to do and trees branch.
-struct Unsolvable {
-  SensedView view;
-  Problem<2> problem;
-};
-
-const Unsolvable& unsolvable() {
-  static const Unsolvable u = [] {
-    const Box2 bounds{{-1.0, -1.0}, {1.0, 1.0}};
-    const std::vector<Box2> boxes{
-        {{0.40, 0.40}, {0.80, 0.45}},    {{0.40, 0.75}, {0.80, 0.80}},  // the ring: bottom, top,
-        {{0.40, 0.45}, {0.45, 0.75}},    {{0.75, 0.45}, {0.80, 0.75}},  // left, right
-        {{-0.30, -0.80}, {-0.20, 0.30}}, {{0.00, -0.20}, {0.30, -0.10}},  {{-0.70, 0.20}, {-0.40, 0.30}},
-        {{0.10, 0.50}, {0.20, 0.90}},    {{-0.90, -0.30}, {-0.60, -0.25}}};
-    Unsolvable v{SensedView(bounds), {EuclideanSpace<2>(bounds), {-0.6, -0.6}, {0.6, 0.6}}};
-    v.view.sense(boxes, Disc{{0.0, 0.0}, 100.0});
-    return v;
-  }();
-  return u;
-}
 
 bool is_ompl(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
 

@@ -22,10 +22,10 @@ struct CliResult {
   std::string out;
 };
 
-// A shell command's exit status and stdout.
-inline CliResult run_shell(const std::string& cmd) {
+// A started shell command's stdout, read to the end, and its exit status (-1 if it did not
+// start or did not exit). Starting several with popen before finishing any runs them at once.
+inline CliResult finish_shell(FILE* pipe) {
   CliResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
@@ -33,6 +33,9 @@ inline CliResult run_shell(const std::string& cmd) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+
+// A shell command's exit status and stdout.
+inline CliResult run_shell(const std::string& cmd) { return finish_shell(popen(cmd.c_str(), "r")); }
 
 // `replan ARGS`: its stdout (stderr dropped), or with run_cli_stderr its stderr (stdout dropped).
 inline CliResult run_cli(const std::string& args) {

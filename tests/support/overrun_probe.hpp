@@ -41,9 +41,10 @@ inline double cpu_seconds(clockid_t clock) {
 }
 
 struct Overrun {
-  double wall = 0.0;  // seconds from the deadline to the return (0 if it returned before)
-  double cpu = 0.0;   // bound on the caller's CPU seconds after the deadline
-  double late = 0.0;  // how late the watcher read the caller's CPU clock (the bound's slack)
+  double wall = 0.0;   // seconds from the deadline to the return (0 if it returned before)
+  double cpu = 0.0;    // bound on the caller's CPU seconds after the deadline
+  double late = 0.0;   // how late the watcher read the caller's CPU clock (the bound's slack)
+  double query = 0.0;  // the call's seconds, less what it did not count
   double best() const { return std::min(wall, cpu); }
 };
 
@@ -53,6 +54,7 @@ template <class F>
 Overrun measure_overrun(double budget, F&& f) {
   clockid_t caller_clock{};
   pthread_getcpuclockid(pthread_self(), &caller_clock);
+  const Clock::time_point started = Clock::now();
   const Deadline deadline = Deadline::in(budget);
   double cpu_at_wake = 0.0, late = 0.0;
   std::thread watcher([&] {
@@ -81,6 +83,7 @@ Overrun measure_overrun(double budget, F&& f) {
   watcher.join();
   Overrun o;
   o.late = late;
+  o.query = seconds_between(started, returned);
   if (returned <= deadline.end()) return o;  // on time: both 0
   o.wall = seconds_between(deadline.end(), returned);
   // If the watcher woke after the return, nothing was read too late: the bound is the wall.
