@@ -3,6 +3,7 @@
 // Panda model and MBM scenes (../shared, REPLAN_SHARED_DIR); skips when they are absent.
 #include <benchmark/benchmark.h>
 
+#include "capt_queries.hpp"
 #include "shared_data.hpp"
 
 #include <cstdlib>
@@ -193,26 +194,11 @@ void BM_CaptQuery(benchmark::State& state) {
   }
   const SphereRobot robot(panda_scene().model);
   const Capt capt(cloud, robot.min_radius, robot.max_radius, 0.0, static_cast<int>(state.range(0)));
-  // Spheres around the cloud: within its bounding box grown by 10 cm.
   Vec3 lo = cloud[0], hi = cloud[0];
   for (const auto& p : cloud)
     for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
-  Rng rng(4);
-  std::vector<std::array<float, 4>> q(4096);
-  for (auto& s : q)
-    s = {static_cast<float>(rng.uniform(lo[0] - 0.1, hi[0] + 0.1)),
-         static_cast<float>(rng.uniform(lo[1] - 0.1, hi[1] + 0.1)),
-         static_cast<float>(rng.uniform(lo[2] - 0.1, hi[2] + 0.1)),
-         static_cast<float>(rng.uniform(robot.min_radius, robot.max_radius))};
-  std::size_t i = 0, hits = 0;
-  for (auto _ : state) {
-    const auto& s = q[i];
-    const bool c = capt.collides(s[0], s[1], s[2], s[3]);
-    hits += c;
-    benchmark::DoNotOptimize(c);
-    i = (i + 1) & 4095;
-  }
-  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  bench::time_capt_queries(state, capt,
+                           bench::spheres_around(lo, hi, robot.min_radius, robot.max_radius, 4096, 4));
 }
 BENCHMARK(BM_CaptQuery)->ArgName("leaf_points")->Arg(8)->Arg(4);
 

@@ -10,6 +10,7 @@
 // built for the Panda's radii (12-80 mm) plus the cloud's padding.
 #include <benchmark/benchmark.h>
 
+#include "capt_queries.hpp"
 #include "shared_data.hpp"
 #include "table_scene.hpp"
 
@@ -89,23 +90,11 @@ void BM_CaptHugeCloud(benchmark::State& state) {
   const Capt capt(cloud.scene.points, r_min, r_max);
   const double build_cpu = cpu_seconds() - cpu, build_wall = wall.seconds();
 
-  // Spheres around the cloud: within its bounding box grown by 10 cm.
   const CaptLayout t = capt.layout();
-  Rng rng(4);
-  std::vector<std::array<float, 4>> q(1 << 16);
-  for (auto& s : q)
-    s = {static_cast<float>(rng.uniform(t.lo[0] - 0.1, t.hi[0] + 0.1)),
-         static_cast<float>(rng.uniform(t.lo[1] - 0.1, t.hi[1] + 0.1)),
-         static_cast<float>(rng.uniform(t.lo[2] - 0.1, t.hi[2] + 0.1)),
-         static_cast<float>(rng.uniform(r_min, r_max))};
-  std::size_t i = 0, hits = 0;
-  for (auto _ : state) {
-    const auto& s = q[i];
-    const bool c = capt.collides(s[0], s[1], s[2], s[3]);
-    hits += c;
-    benchmark::DoNotOptimize(c);
-    i = (i + 1) & (q.size() - 1);
-  }
+  bench::time_capt_queries(
+      state, capt,
+      bench::spheres_around(Vec3{{t.lo[0], t.lo[1], t.lo[2]}}, Vec3{{t.hi[0], t.hi[1], t.hi[2]}}, r_min,
+                            r_max, std::size_t{1} << 16, 4));
   const double n = static_cast<double>(capt.size());
   state.counters["points"] = n;
   state.counters["spacing_mm"] = 1000 * spacing;
@@ -122,7 +111,6 @@ void BM_CaptHugeCloud(benchmark::State& state) {
   state.counters["peak_rss_cloud_mb"] = rss_cloud;
   state.counters["peak_rss_filter_mb"] = rss_filter;
   state.counters["peak_rss_mb"] = peak_rss_mb();
-  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
 }
 // 2 M points of each cloud, and the smaller ones of docs/measurements.md.
 BENCHMARK(BM_CaptHugeCloud)

@@ -115,17 +115,12 @@ TEST(ArmExperiment, ShardsStartingTogetherOnANewFileStoreEveryRunOnce) {
   constexpr int kShards = 4;
   for (int attempt = 0; attempt < 10; ++attempt) {
     const std::string db = (dir / ("r" + std::to_string(attempt) + ".db")).string();
-    std::vector<FILE*> shards;
+    std::vector<std::string> shards;
     for (int k = 1; k <= kShards; ++k)
-      shards.push_back(
-          ::popen(("'" + std::string(REPLAN_CLI) + "' arm experiment '" + experiment + "' --db '" + db +
-                   "' --report '" + db + "." + std::to_string(k) + ".md' --shard " + std::to_string(k) + "/" +
-                   std::to_string(kShards) + " --quiet 2>&1")
-                      .c_str(),
-                  "r"));
-    for (FILE* p : shards) {
-      ASSERT_NE(p, nullptr);
-      const testing_cli::CliResult r = testing_cli::finish_shell(p);
+      shards.push_back("arm experiment '" + experiment + "' --db '" + db + "' --report '" + db + "." +
+                       std::to_string(k) + ".md' --shard " + std::to_string(k) + "/" +
+                       std::to_string(kShards) + " --quiet");
+    for (const testing_cli::CliResult& r : testing_cli::run_cli_at_once(shards)) {
       EXPECT_EQ(r.status, 0) << "attempt " << attempt << ": " << r.out;
       EXPECT_THAT(r.out, Not(HasSubstr("error")));
       EXPECT_THAT(r.out, HasSubstr("2 runs now, 0 already in the database, 0 left, of 2"));

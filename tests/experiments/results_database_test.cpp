@@ -390,15 +390,11 @@ TEST(ResultsDatabase, ShardsStartingTogetherOnANewFileStoreEveryRunOnce) {
   // Before the busy timeout and the one-transaction start, about 1 try in 20 failed.
   for (int attempt = 0; attempt < 20; ++attempt) {
     const std::string db = dir + "/r" + std::to_string(attempt) + ".sqlite";
-    std::vector<FILE*> shards;
+    std::vector<std::string> shards;
     for (int k = 1; k <= 4; ++k)
-      shards.push_back(::popen(("'" + std::string(REPLAN_CLI) + "' experiment run '" + experiment +
-                                "' --db '" + db + "' --shard " + std::to_string(k) + "/4 --quiet 2>&1")
-                                   .c_str(),
-                               "r"));
-    for (FILE* p : shards) {
-      ASSERT_NE(p, nullptr);
-      const testing_cli::CliResult r = testing_cli::finish_shell(p);
+      shards.push_back("experiment run '" + experiment + "' --db '" + db + "' --shard " + std::to_string(k) +
+                       "/4 --quiet");
+    for (const testing_cli::CliResult& r : testing_cli::run_cli_at_once(shards)) {
       EXPECT_EQ(r.status, 0) << "attempt " << attempt << ": " << r.out;
       EXPECT_THAT(r.out, Not(HasSubstr("error")));
     }

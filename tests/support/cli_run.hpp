@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,17 @@ inline CliResult finish_shell(FILE* pipe) {
 
 // A shell command's exit status and stdout.
 inline CliResult run_shell(const std::string& cmd) { return finish_shell(popen(cmd.c_str(), "r")); }
+
+// `replan ARGS` once per entry, all started before any is waited for (stdout and stderr
+// together): how shards started at the same moment are tried.
+inline std::vector<CliResult> run_cli_at_once(const std::vector<std::string>& args) {
+  std::vector<FILE*> pipes;
+  for (const auto& a : args)
+    pipes.push_back(popen(("'" + std::string(REPLAN_CLI) + "' " + a + " 2>&1").c_str(), "r"));
+  std::vector<CliResult> results;
+  for (FILE* p : pipes) results.push_back(finish_shell(p));
+  return results;
+}
 
 // `replan ARGS`: its stdout (stderr dropped), or with run_cli_stderr its stderr (stdout dropped).
 inline CliResult run_cli(const std::string& args) {
