@@ -23,12 +23,14 @@ inline std::vector<std::array<float, 4>> spheres_around(const Vec3& lo, const Ve
   for (auto& s : q)
     s = {static_cast<float>(rng.uniform(lo[0] - 0.1, hi[0] + 0.1)),
          static_cast<float>(rng.uniform(lo[1] - 0.1, hi[1] + 0.1)),
-         static_cast<float>(rng.uniform(lo[2] - 0.1, hi[2] + 0.1)), static_cast<float>(rng.uniform(r_min, r_max))};
+         static_cast<float>(rng.uniform(lo[2] - 0.1, hi[2] + 0.1)),
+         static_cast<float>(rng.uniform(r_min, r_max))};
   return q;
 }
 
 // One query per iteration; sets the counter hit_fraction.
-inline void time_capt_queries(benchmark::State& state, const Capt& capt, const std::vector<std::array<float, 4>>& q) {
+inline void time_capt_queries(benchmark::State& state, const Capt& capt,
+                              const std::vector<std::array<float, 4>>& q) {
   std::size_t i = 0, hits = 0;
   for (auto _ : state) {
     const auto& s = q[i];
