@@ -1,4 +1,4 @@
-// Regressions of the deadline fault campaign: accepted, in-range parameters that made planners
+// Regressions: accepted, in-range parameters that once made planners
 // ignore their budget.
 // - rrt-connect-smoothed smoothing_passes=64 overran a 1 ms budget by 44 ms: after the
 //   deadline, every remaining corner-cutting pass still copied the (doubled) path, and without
@@ -78,7 +78,7 @@ TEST(SimplifierDeadline, SixtyFourPassesStopAtTheVertexCap) {
 
 // The deadline passes in the middle of the smoothing (at the 20,000th check, in the 13th
 // pass of 64): the simplifier makes no check after it and returns within a copy of the path
-// (the old code ran every remaining pass, 44 ms).
+// (running every remaining pass instead took 44 ms).
 TEST(SimplifierDeadline, ReturnsAtTheDeadlineInTheMiddleOfTheSmoothing) {
   const SensedView view = view_of(kBox);
   Path<2> path, scratch;
@@ -97,7 +97,7 @@ TEST(SimplifierDeadline, ReturnsAtTheDeadlineInTheMiddleOfTheSmoothing) {
 }
 
 // The deadline passes during shortcutting: the rest of the path is kept as it was, with no
-// check after the deadline (the old code went on scanning the rest of the path from every
+// check after the deadline (scanning on instead went through the rest of the path from every
 // vertex, reading the clock each time: O(n^2)).
 TEST(SimplifierDeadline, ShortcuttingKeepsTheRestOfThePathAtTheDeadline) {
   const SensedView view = view_of(kBox);
@@ -118,9 +118,9 @@ TEST(SimplifierDeadline, ShortcuttingKeepsTheRestOfThePathAtTheDeadline) {
   EXPECT_EQ(path, zigzag);  // three failed checks shorten nothing
 }
 
-// The campaign's cases through the catalog, on a world where a path is found at once and
+// Those cases through the catalog, on a world where a path is found at once and
 // the parameter's cost comes after it (smoothing) or with it (EIT*'s reverse search).
-TEST(PlannerDeadline, CampaignParametersKeepTheBudget) {
+TEST(PlannerDeadline, ExtremeParametersKeepTheBudget) {
   const SensedView view = view_of(kBox);
   const Problem<2> problem{EuclideanSpace<2>(view.bounds()), {-0.9, 0.0}, {0.9, 0.0}};
   const std::vector<std::pair<std::string, ParamValues>> cases{
