@@ -23,40 +23,12 @@ namespace replan {
 // directory is refused before it is read, so no read can run forever or fill memory.
 inline constexpr std::uintmax_t kMaxInputFileBytes = 64ull << 20;  // 64 MiB
 
-// Writes `contents` to `path` whole or not at all; throws replan::Error naming the path on
-// failure. A regular file (or a new one) is written to a temporary name beside it and renamed
-// onto it. A path that names something else that can be written (/dev/null, a FIFO, a
-// terminal) is written directly, never replaced; a directory is refused.
-inline void write_file_atomically(const std::string& path, const std::string& contents) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) throw Error("cannot write '" + path + "': it is a directory");
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (f == nullptr) throw Error("cannot write '" + path + "': " + std::strerror(errno));
-    const bool ok =
-        std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() && std::fflush(f) == 0;
-    if (std::fclose(f) != 0 || !ok) throw Error("cannot write '" + path + "': " + std::strerror(errno));
-    return;
-  }
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw Error("cannot write '" + path + "': " + std::strerror(errno));
-  const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
-                  std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw Error("cannot write '" + path + "': " + why);
-  }
-}
-
-// A result file written piece by piece, whole or not at all, for output too large to build
-// as one string: the pieces go to a temporary file beside `path` (a name of its own, so that
-// write_file_atomically of the same path meanwhile cannot clash), and commit() flushes it and
-// renames it onto `path`; a writer destroyed before commit() removes it. A path that names
-// something else that can be written (/dev/null, a FIFO) is written directly, and a directory
-// is refused, as by write_file_atomically. Errors are replan::Error naming the path.
+// A result file written piece by piece, whole or not at all: the pieces go to a temporary file
+// beside `path` (a name of its own, so that two writers of the same path cannot clash), and
+// commit() flushes it and renames it onto `path`; a writer destroyed before commit() removes
+// it. A path that names something else that can be written (/dev/null, a FIFO, a terminal) is
+// written directly, never replaced, and a directory is refused. Errors are replan::Error naming
+// the path.
 class AtomicFileWriter {
  public:
   explicit AtomicFileWriter(std::string path) : path_(std::move(path)) {
@@ -118,6 +90,16 @@ class AtomicFileWriter {
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
 };
+
+// Writes `contents` to `path` whole or not at all; throws replan::Error naming the path on
+// failure. A regular file (or a new one) is written to a temporary name beside it and renamed
+// onto it. A path that names something else that can be written (/dev/null, a FIFO, a
+// terminal) is written directly, never replaced; a directory is refused.
+inline void write_file_atomically(const std::string& path, const std::string& contents) {
+  AtomicFileWriter w(path);
+  w.write(contents);
+  w.commit();
+}
 
 // Reads a whole input file; throws replan::Error naming the path when it cannot be read, is
 // not a regular file, or is larger than kMaxInputFileBytes. Every reader of user files (world,
