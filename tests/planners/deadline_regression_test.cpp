@@ -76,7 +76,7 @@ TEST(SimplifierDeadline, SixtyFourPassesStopAtTheVertexCap) {
   EXPECT_FALSE(exact::path_hits_boxes(path, kBox));
 }
 
-// The deadline passes in the middle of the smoothing (at the 20,000th check, in the 13th
+// The deadline passes in the middle of the smoothing (at the 1,500th check, in the 10th
 // pass of 64): the simplifier makes no check after it and returns within a copy of the path
 // (running every remaining pass instead took 44 ms).
 TEST(SimplifierDeadline, ReturnsAtTheDeadlineInTheMiddleOfTheSmoothing) {
@@ -85,10 +85,10 @@ TEST(SimplifierDeadline, ReturnsAtTheDeadlineInTheMiddleOfTheSmoothing) {
   StallingChecker checker{&view};
   const auto o = best_overrun(0.05, kBound, [&](const Deadline& deadline) {
     path = detour();
-    checker = StallingChecker{&view, &deadline, 20000};
+    checker = StallingChecker{&view, &deadline, 1500};
     simplify_path(path, checker, SimplifierParams{64, 0.25}, deadline, scratch);
   });
-  EXPECT_GT(checker.motions, 0u);
+  EXPECT_GE(checker.motions, 1500u);  // the deadline passed during the smoothing
   EXPECT_EQ(checker.after_deadline, 0u);
   EXPECT_LT(o.best(), kBound) << "wall " << o.wall * 1e3 << " ms, cpu bound " << o.cpu * 1e3 << " ms";
   EXPECT_EQ(path.front(), detour().front());

@@ -18,9 +18,10 @@ struct SimplifierParams {
 
 // The most vertices corner cutting makes: each pass nearly doubles them (n -> 2n - 2), so
 // smoothing_passes = 64 would otherwise ask for 2^64. A pass that would exceed this is not run
-// (2^16 vertices are 1 MiB in 2D; a 10-vertex path reaches it after 13 passes, long after the
-// passes stop changing the path visibly: they converge to its quadratic B-spline).
-inline constexpr std::size_t kMaxSmoothedVertices = std::size_t{1} << 16;
+// (a 10-vertex path reaches it after 9 passes, long after the passes stop changing the path
+// visibly: they converge to its quadratic B-spline). It also bounds the work a planner does
+// with a path after the deadline (its copy and its length: 2^16 vertices took 0.2 ms).
+inline constexpr std::size_t kMaxSmoothedVertices = std::size_t{1} << 12;
 
 // Greedy shortcutting: from each kept vertex jump to the farthest later vertex it can reach
 // with a valid motion; repeat until a pass removes nothing. Works in place. The deadline is

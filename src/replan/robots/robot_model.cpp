@@ -125,7 +125,7 @@ void RobotModel::body_frames(const double* q, RigidTransform* frames) const {
       motion.rotation = rotation_about(Vec3{{0, 0, 1}}, q[j]);
     else
       motion.translation = Vec3{{0, 0, q[j]}};
-    frames[j + 1] = frames[j] * joint.origin * motion;
+    frames[j + 1] = frames[joint.parent_body] * joint.origin * motion;
   }
 }
 
@@ -279,6 +279,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source) {
       if (cur.body != model.dof()) w.fail(uj.element, element_name(uj.element) + ": not a chain");
       RobotJoint joint;
       joint.name = uj.name;
+      joint.parent_body = cur.body;
       joint.type = uj.type == "prismatic" ? JointType::prismatic : JointType::revolute;
       Vec3 axis{{1, 0, 0}};
       if (const XMLElement* a = uj.element->FirstChildElement("axis")) {

@@ -27,8 +27,11 @@ struct RobotJoint {
   double lower = 0.0;  // joint limits, rad or m
   double upper = 0.0;
   double velocity = 0.0;  // the URDF's velocity limit, rad/s or m/s (0: not given)
-  // Body j's frame -> this joint's frame, whose z axis is the joint axis. Body j+1's frame is
-  // the joint frame turned by q about z (revolute) or moved by q along z (prismatic).
+  // The body this joint hangs from: joint j moves body j+1, and parent_body <= j (bodies are
+  // in tree order). A chain has parent_body = j; two arms on one torso share a parent.
+  int parent_body = 0;
+  // Parent body's frame -> this joint's frame, whose z axis is the joint axis. Body j+1's frame
+  // is the joint frame turned by q about z (revolute) or moved by q along z (prismatic).
   RigidTransform origin;
 };
 

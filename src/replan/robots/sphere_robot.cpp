@@ -20,6 +20,7 @@ SphereRobot::SphereRobot(const RobotModel& model, double margin) : dof(model.dof
     Joint c{};
     for (int k = 0; k < 9; ++k) c.r[k] = static_cast<float>(j.origin.rotation.m[static_cast<std::size_t>(k)]);
     for (int k = 0; k < 3; ++k) c.t[k] = static_cast<float>(j.origin.translation[k]);
+    c.parent = j.parent_body;
     c.prismatic = j.type == JointType::prismatic;
     c.permutation = true;
     for (int b = 0; b < 3; ++b) {

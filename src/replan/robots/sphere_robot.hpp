@@ -21,6 +21,7 @@ struct SphereRobot {
   struct Joint {
     float r[9];  // body j -> joint frame rotation (row-major)
     float t[3];
+    int parent;  // the body it hangs from (RobotJoint::parent_body)
     bool prismatic;
     // When r is a signed permutation (DH-style frames: every rpy a multiple of pi/2), column
     // b of r is sign[b] times unit vector perm[b]: FK then needs no multiply by r.

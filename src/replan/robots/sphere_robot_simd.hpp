@@ -18,7 +18,8 @@ struct BodyFrames {
   simd::F<W> p[kMaxArmJoints + 1][3];
 };
 
-// Frames of bodies 1..dof for every lane (body 0 is the base: identity).
+// Frames of bodies 1..dof for every lane (body 0 is the base: identity). Joint j moves body
+// j+1 from its parent body, which comes earlier (a chain, or arms sharing a torso).
 template <int W>
 inline void forward_kinematics(const SphereRobot& robot, const ConfigBlock<W>& q, BodyFrames<W>& f) {
   using F = simd::F<W>;
@@ -26,13 +27,13 @@ inline void forward_kinematics(const SphereRobot& robot, const ConfigBlock<W>& q
     const SphereRobot::Joint& jt = robot.joints[static_cast<std::size_t>(j)];
     F* r = f.r[j + 1];
     F* p = f.p[j + 1];
-    if (j == 0) {
+    if (jt.parent == 0) {
       for (int k = 0; k < 9; ++k) r[k] = simd::broadcast<W>(jt.r[k]);
       for (int k = 0; k < 3; ++k) p[k] = simd::broadcast<W>(jt.t[k]);
     } else if (jt.permutation && !jt.prismatic) {
       // r = parent * r0 * Rz(q), with r0's columns picked from the parent's: 18 operations.
-      const F* pr = f.r[j];
-      const F* pp = f.p[j];
+      const F* pr = f.r[jt.parent];
+      const F* pp = f.p[jt.parent];
       F s, c;
       simd::sincos<W>(q.q[j], s, c);
       const F c0 = c * jt.sign[0], s0 = s * jt.sign[0], c1 = c * jt.sign[1], s1 = s * jt.sign[1];
@@ -45,8 +46,8 @@ inline void forward_kinematics(const SphereRobot& robot, const ConfigBlock<W>& q
       }
       continue;
     } else {
-      const F* pr = f.r[j];
-      const F* pp = f.p[j];
+      const F* pr = f.r[jt.parent];
+      const F* pp = f.p[jt.parent];
       for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b)
           r[3 * a + b] = pr[3 * a] * jt.r[b] + pr[3 * a + 1] * jt.r[3 + b] + pr[3 * a + 2] * jt.r[6 + b];
