@@ -157,13 +157,13 @@ void BM_RrtConnectArm(benchmark::State& state) {
   const RobotModel model = load_robot(urdf, srdf);
   const Scene scene = load_moveit_scene(scene_file);
   const MotionRequest request = load_motion_request(request_file, model);
-  const ArmChecker7 checker(model, scene, arm_planning_checker_params());
-  const Problem<kArmDof> problem = arm_problem(checker, request.start, request.goal);
-  RrtConnect<kArmDof, ArmChecker7, Index> planner(RrtConnectParams{.range = 1.0});
+  const ArmChecker<7> checker(model, scene, arm_planning_checker_params());
+  const Problem<7> problem = arm_problem(checker, request.start, request.goal);
+  RrtConnect<7, ArmChecker<7>, Index> planner(RrtConnectParams{.range = 1.0});
   std::uint64_t seed = 1, vertices = 0;
   for (auto _ : state) {
     Rng rng(seed++);
-    const PlanResult<kArmDof> r = planner.solve(problem, checker, Deadline::in(1.0), rng);
+    const PlanResult<7> r = planner.solve(problem, checker, Deadline::in(1.0), rng);
     vertices += r.iterations;
     benchmark::DoNotOptimize(r.cost);
   }

@@ -20,17 +20,17 @@ namespace replan::python {
 
 namespace {
 
-constexpr int kDof = kArmDof;
+constexpr int kDof = 7;  // the checker and planners bound here
 
 struct PyArmPlanner {
   std::string name;
   ParamValues params;
-  std::unique_ptr<ArmPlanner> planner;
+  std::unique_ptr<ArmPlanner<kDof>> planner;
   std::mutex busy;  // one solve at a time: threads sharing one planner take turns
   PyArmPlanner(const PlannerSpec& spec, const ParamValues& overrides)
       : name(spec.name),
         params(resolve_params(spec, overrides)),
-        planner(make_arm_planner(spec.name, overrides)) {}
+        planner(make_arm_planner<kDof>(spec.name, overrides)) {}
   PyArmPlanner(const std::string& n, const ParamValues& overrides)
       : PyArmPlanner(find_arm_planner(n), overrides) {}
 };
@@ -91,12 +91,12 @@ ArmCheckerParams checker_params(double resolution, double padding, double motion
   return p;
 }
 
-ArmChecker7 make_checker(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p) {
+ArmChecker<kDof> make_checker(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p) {
   if (robot.dof() != kDof)
     throw py::value_error("robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
                           " movable joints; the checker and planners are compiled for " +
                           std::to_string(kDof));
-  return ArmChecker7(robot, scene, p);
+  return ArmChecker<kDof>(robot, scene, p);
 }
 
 Vec<kDof> config(const py::handle& obj, const char* what) { return point<kDof>(obj, what); }
@@ -315,14 +315,14 @@ cloud_padding = padding that finds a configuration free of the cloud finds it fr
                std::to_string(s.points.size()) + " points>";
       });
 
-  py::class_<ArmChecker7>(m, "Checker", R"(The arm's SIMD collision checker for a 7-joint robot in an
+  py::class_<ArmChecker<kDof>>(m, "Checker", R"(The arm's SIMD collision checker for a 7-joint robot in an
 environment. resolution: motion checks per unit of joint-space distance; padding: metres added to
 every robot sphere against obstacles; motion_padding: more for motions only; cloud_padding: more
 against the point cloud only. Read-only while checking: threads may share one.)")
       .def(py::init([](const RobotModel& robot, const Scene& env, double resolution, double padding,
                        double motion_padding, double cloud_padding, bool self_collision,
                        const std::string& kernel) {
-             auto c = std::make_unique<ArmChecker7>(make_checker(
+             auto c = std::make_unique<ArmChecker<kDof>>(make_checker(
                  robot, env,
                  checker_params(resolution, padding, motion_padding, cloud_padding, self_collision)));
              if (!kernel.empty()) c->use_kernel(kernel);
@@ -332,18 +332,20 @@ against the point cloud only. Read-only while checking: threads may share one.)"
            py::arg("motion_padding") = 0.004, py::arg("cloud_padding") = 0.0,
            py::arg("self_collision") = true, py::arg("kernel") = "")
       .def_property_readonly(
-          "kernel", [](const ArmChecker7& c) { return c.kernel().name; },
+          "kernel", [](const ArmChecker<kDof>& c) { return c.kernel().name; },
           "The SIMD kernel in use (REPLAN_SIMD chooses; default the widest this CPU runs).")
-      .def_property_readonly("dof", [](const ArmChecker7&) { return kDof; })
+      .def_property_readonly("dof", [](const ArmChecker<kDof>&) { return kDof; })
       .def(
-          "in_limits", [](const ArmChecker7& c, const py::handle& q) { return c.in_limits(config(q, "q")); },
+          "in_limits",
+          [](const ArmChecker<kDof>& c, const py::handle& q) { return c.in_limits(config(q, "q")); },
           py::arg("q"))
       .def(
-          "validate", [](const ArmChecker7& c, const py::handle& q) { return c.state_valid(config(q, "q")); },
+          "validate",
+          [](const ArmChecker<kDof>& c, const py::handle& q) { return c.state_valid(config(q, "q")); },
           py::arg("q"), "True when q (7 values) is within the joint limits and free of collision.")
       .def(
           "validate_motion",
-          [](const ArmChecker7& c, const py::handle& a, const py::handle& b) {
+          [](const ArmChecker<kDof>& c, const py::handle& a, const py::handle& b) {
             const Vec<kDof> qa = config(a, "a"), qb = config(b, "b");
             py::gil_scoped_release release;
             return c.motion_valid(qa, qb);
@@ -351,7 +353,7 @@ against the point cloud only. Read-only while checking: threads may share one.)"
           py::arg("a"), py::arg("b"), "True when the straight joint-space motion a -> b is valid.")
       .def(
           "validate_path",
-          [](const ArmChecker7& c, const py::handle& path) {
+          [](const ArmChecker<kDof>& c, const py::handle& path) {
             const Path<kDof> p = path_of(path);
             py::gil_scoped_release release;
             if (p.empty() || !c.state_valid(p.front())) return false;
@@ -362,7 +364,7 @@ against the point cloud only. Read-only while checking: threads may share one.)"
           py::arg("path"), "True when every motion of an (n, 7) path is valid (an empty path is not).")
       .def(
           "validate_batch",
-          [](const ArmChecker7& c, const py::handle& qs) {
+          [](const ArmChecker<kDof>& c, const py::handle& qs) {
             Array a = rows(qs, "Q", kDof, true, true);
             const std::size_t n = static_cast<std::size_t>(a.shape(0));
             py::array_t<bool> out(static_cast<py::ssize_t>(n));
@@ -398,8 +400,8 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
       .def_property_readonly("params", [](const PyArmPlanner& p) { return param_dict(p.params); })
       .def(
           "solve",
-          [](PyArmPlanner& p, const ArmChecker7& checker, const py::handle& start, const py::handle& goal,
-             double budget, std::uint64_t seed) {
+          [](PyArmPlanner& p, const ArmChecker<kDof>& checker, const py::handle& start,
+             const py::handle& goal, double budget, std::uint64_t seed) {
             const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
             if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
             PlanResult<kDof> r;
@@ -421,8 +423,8 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
 (n, 7) float64, cost its joint-space length (rad).)")
       .def(
           "_cpp_solve_seconds",
-          [](PyArmPlanner& p, const ArmChecker7& checker, const py::handle& start, const py::handle& goal,
-             double budget, std::uint64_t seed, int repeats, bool fresh_planner) {
+          [](PyArmPlanner& p, const ArmChecker<kDof>& checker, const py::handle& start,
+             const py::handle& goal, double budget, std::uint64_t seed, int repeats, bool fresh_planner) {
             const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
             std::vector<double> times;
             py::gil_scoped_release release;
@@ -434,9 +436,9 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
                                                   std::vector<double>(g.x.begin(), g.x.end()));
               Rng rng(seed);
               // plan() makes a planner per call: so does the C++ side of that comparison.
-              std::unique_ptr<ArmPlanner> fresh =
-                  fresh_planner ? make_arm_planner(p.name, p.params) : nullptr;
-              ArmPlanner& planner = fresh ? *fresh : *p.planner;
+              std::unique_ptr<ArmPlanner<kDof>> fresh =
+                  fresh_planner ? make_arm_planner<kDof>(p.name, p.params) : nullptr;
+              ArmPlanner<kDof>& planner = fresh ? *fresh : *p.planner;
               PlanResult<kDof> r = planner.solve(problem, checker, Deadline::in(budget), rng);
               times.push_back(watch.seconds());
             }
@@ -450,7 +452,7 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
 
   m.def(
       "_cpp_validate_batch_seconds",
-      [](const ArmChecker7& c, const py::handle& qs, int repeats) {
+      [](const ArmChecker<kDof>& c, const py::handle& qs, int repeats) {
         Array a = rows(qs, "Q", kDof);
         const std::size_t n = static_cast<std::size_t>(a.shape(0));
         std::vector<char> buffer(n);
@@ -478,7 +480,7 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
 
   m.def(
       "simplify",
-      [](const ArmChecker7& checker, const py::handle& path, int smoothing_passes, double cut_fraction,
+      [](const ArmChecker<kDof>& checker, const py::handle& path, int smoothing_passes, double cut_fraction,
          double budget) {
         Path<kDof> p = path_of(path);
         if (smoothing_passes < 0 || smoothing_passes > 64)

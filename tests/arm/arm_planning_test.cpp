@@ -87,7 +87,7 @@ ParamValues capped(const std::string& name) {
 TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
   const Fr3Fixture f;
   const ArmCheckerParams cp = arm_planning_checker_params();
-  const ArmChecker7 checker(f.model, f.scene, cp);
+  const ArmChecker<7> checker(f.model, f.scene, cp);
   const Problem<7> problem =
       arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
   ASSERT_TRUE(checker.state_valid(f.start));
@@ -95,7 +95,7 @@ TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
   ASSERT_FALSE(checker.motion_valid(f.start, f.goal)) << "the post must block the straight swing";
   const ReferenceRobot ref(test::fr3_urdf(), test::fr3_srdf());
   for (const char* name : kArmPlanners) {
-    auto planner = make_arm_planner(name, capped(name));
+    auto planner = make_arm_planner<7>(name, capped(name));
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       Rng rng(seed);
       const PlanResult<7> r = planner->solve(problem, checker, Deadline::in(30), rng);
@@ -111,11 +111,11 @@ TEST(ArmPlanning, Fr3EveryPlannerPlansPathsTheReferenceAccepts) {
 
 TEST(ArmPlanning, SameSeedSamePath) {
   const Fr3Fixture f;
-  const ArmChecker7 checker(f.model, f.scene, arm_planning_checker_params());
+  const ArmChecker<7> checker(f.model, f.scene, arm_planning_checker_params());
   const Problem<7> problem =
       arm_problem(checker, {f.start.x.begin(), f.start.x.end()}, {f.goal.x.begin(), f.goal.x.end()});
   for (const char* name : kArmPlanners) {
-    auto planner = make_arm_planner(name, capped(name));
+    auto planner = make_arm_planner<7>(name, capped(name));
     Path<7> first;
     for (int rep = 0; rep < 2; ++rep) {
       Rng rng(42);
@@ -136,9 +136,9 @@ TEST(ArmPlanning, SameSeedSamePath) {
 TEST(ArmPlanning, PaddingShrinksTheFreeSpace) {
   const Fr3Fixture f;
   ArmCheckerParams padded = arm_planning_checker_params();
-  const ArmChecker7 plain(f.model, f.scene, padded);
+  const ArmChecker<7> plain(f.model, f.scene, padded);
   padded.padding = 0.05;
-  const ArmChecker7 fat(f.model, f.scene, padded);
+  const ArmChecker<7> fat(f.model, f.scene, padded);
   // A configuration 1-4 cm from the obstacles is free, and in collision with 5 cm padding
   // (padding is for obstacles only: self collision is unchanged).
   const ReferenceRobot ref(test::fr3_urdf(), test::fr3_srdf());
@@ -155,7 +155,7 @@ TEST(ArmPlanning, PaddingShrinksTheFreeSpace) {
     }
   }
   EXPECT_GT(found, 0);
-  EXPECT_THROW(ArmChecker7(f.model, f.scene, {.resolution = 32, .self_collision = true, .padding = -1}),
+  EXPECT_THROW(ArmChecker<7>(f.model, f.scene, {.resolution = 32, .self_collision = true, .padding = -1}),
                Error);
 }
 
@@ -176,13 +176,13 @@ TEST(ArmPlanning, MbmProblemsEveryPlannerValidUnderTheReference) {
   for (const MbmProblemFiles& p : files) {
     const MotionRequest req = load_motion_request(p.request_file, model);
     const Scene scene = load_moveit_scene(p.scene_file);
-    const ArmChecker7 checker(model, scene, cp);
+    const ArmChecker<7> checker(model, scene, cp);
     const Problem<7> problem = arm_problem(checker, req.start, req.goal);
     // Two planners per problem, cycling, so every planner meets several families.
     for (int k = 0; k < 2; ++k) {
       const char* const names[] = {"rrt-connect", "rrt-connect-smoothed", "eit-star", "aorrtc"};
       const char* name = names[planner_index++ % std::size(names)];
-      auto planner = make_arm_planner(name, capped(name));
+      auto planner = make_arm_planner<7>(name, capped(name));
       Rng rng(derive_seed(1, planner_index));
       const PlanResult<7> r = planner->solve(problem, checker, Deadline::in(30), rng);
       ASSERT_TRUE(r.solved()) << name << " on " << p.family << "/" << p.id;

@@ -404,7 +404,7 @@ TEST(ArmReplanningExecutor, FollowsHoldsAndArrives) {
 
 TEST(ArmReplanningMap, ClearanceLevelsGoFromThePlanningPaddingToTheBareCloud) {
   const RobotModel m = builtin_fr3();
-  ArmMap<kArmDof> map(m, Scene{}, arm_planning_checker_params(), 0.06, 0.04);
+  ArmMap<7> map(m, Scene{}, arm_planning_checker_params(), 0.06, 0.04);
   const std::vector<double> expected = {0.10, 0.08, 0.06, 0.03, 0.0};
   ASSERT_EQ(map.levels().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(map.levels()[i], expected[i], 1e-15) << i;
@@ -414,23 +414,24 @@ TEST(ArmReplanningMap, ClearanceLevelsGoFromThePlanningPaddingToTheBareCloud) {
   map.points() = {Vec3{{5, 5, 5}}};  // far away: every level is clear at the start
   map.build();
   const ArmScenario s = vary_scenario(builtin_scenario("box-crossing"), 0);
-  Vec<kArmDof> q{};
-  for (int j = 0; j < kArmDof; ++j) q[j] = s.start[static_cast<std::size_t>(j)];
+  Vec<7> q{};
+  for (int j = 0; j < 7; ++j) q[j] = s.start[static_cast<std::size_t>(j)];
   map.use_level(0);
   EXPECT_TRUE(map.checker().state_valid(q));
 }
 
 TEST(ArmReplanning, ARobotWithAJointCountWithoutAPipelineIsAClearError) {
   RobotModel m = builtin_fr3();
-  m.joints.pop_back();  // 6 joints
+  m.joints.resize(1);  // 1 joint: below the compiled counts
+  for (RobotLink& l : m.links) l.body = std::min(l.body, 1);
   const ArmScenario s = vary_scenario(builtin_scenario("box-crossing"), 0);
   try {
     run_arm_replanning(m, s, repeatable(), 1);
-    FAIL() << "a 6-joint robot has no compiled pipeline";
+    FAIL() << "a 1-joint robot has no compiled pipeline";
   } catch (const Error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("6 joints"), std::string::npos) << what;
-    EXPECT_NE(what.find("compiled for 7"), std::string::npos) << what;
+    EXPECT_NE(what.find("1 movable joints"), std::string::npos) << what;
+    EXPECT_NE(what.find("compiled for " + compiled_arm_dims()), std::string::npos) << what;
   }
 }
 

@@ -169,13 +169,13 @@ TEST(ArmPlannerCatalog, DefaultsOverrideTheSameTables) {
   EXPECT_EQ(rrt_star.at("rewire_factor"), 0.01);
   EXPECT_EQ(rrt_star.at("informed"), 1.0);
   EXPECT_EQ(rrt_star.at("goal_bias"), RrtStarParams{}.goal_bias);
-  EXPECT_NO_THROW(make_arm_planner("rrt-star", {{"rewire_factor", 2e-4}}));
+  EXPECT_NO_THROW(make_arm_planner<7>("rrt-star", {{"rewire_factor", 2e-4}}));
   EXPECT_THROW(make_planner("rrt-star", {{"rewire_factor", 2e-4}}), Error);
   EXPECT_EQ(resolve_params(find_arm_planner("aorrtc"), {}).at("range"), 1.0);
   EXPECT_EQ(resolve_params(find_arm_planner("rrt-connect-smoothed"), {}).at("smoothing_passes"), 2);
   // The arm's checker reports its own motion effort: EIT* there has no effort_resolution.
   EXPECT_EQ(resolve_params(find_arm_planner("eit-star"), {}).count("effort_resolution"), 0u);
-  EXPECT_THROW(make_arm_planner("eit-star", {{"effort_resolution", 1}}), Error);
+  EXPECT_THROW(make_arm_planner<7>("eit-star", {{"effort_resolution", 1}}), Error);
   // Same names, same docs as in 2D.
   for (const PlannerSpec& arm : arm_planner_catalog()) {
     const PlannerSpec& twod = find_planner(arm.name);
@@ -192,19 +192,19 @@ TEST(ArmPlannerCatalog, UnknownPlannerIsAnErrorListingTheKnownOnes) {
   const std::string known = "(known: rrt-connect, rrt-connect-smoothed, rrt-star, eit-star, aorrtc)";
   for (const char* name : {"prm", "rrtx", "oracle", ""}) {
     try {
-      make_arm_planner(name, {});
+      make_arm_planner<7>(name, {});
       FAIL() << name;
     } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()), "unknown arm planner '" + std::string(name) + "' " + known);
     }
   }
   for (const PlannerSpec& s : arm_planner_catalog())
-    EXPECT_TRUE(make_arm_planner(s.name, {}) != nullptr) << s.name;
+    EXPECT_TRUE(make_arm_planner<7>(s.name, {}) != nullptr) << s.name;
 }
 
 TEST(PlannerCatalog, UnknownParameterOfTheArmListsTheKnownOnes) {
   try {
-    make_arm_planner("rrt-connect", {{"smoothing_passes", 1}});
+    make_arm_planner<7>("rrt-connect", {{"smoothing_passes", 1}});
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(),

@@ -80,7 +80,7 @@ Vec<7> vec7(std::initializer_list<double> v) {
 
 std::vector<std::string> fingerprints_arm() {
   const RobotModel model = load_robot(test::fr3_urdf(), test::fr3_srdf());
-  const ArmChecker7 checker(model, test::table_post_ball_scene(), arm_planning_checker_params());
+  const ArmChecker<7> checker(model, test::table_post_ball_scene(), arm_planning_checker_params());
   const Vec<7> start = vec7({-1.2, 0.5, 0.0, -1.6, 0.0, 2.2, 0.8});
   const Vec<7> goal = vec7({1.2, 0.5, 0.0, -1.6, 0.0, 2.2, 0.8});
   const Problem<7> problem =
@@ -88,7 +88,7 @@ std::vector<std::string> fingerprints_arm() {
   std::vector<std::string> out;
   for (const PlannerSpec& spec : arm_planner_catalog()) {
     const double cap = spec.name == "aorrtc" ? 300 : spec.name.rfind("rrt-connect", 0) == 0 ? 100000 : 800;
-    auto planner = make_arm_planner(spec.name, {{"max_iterations", cap}});
+    auto planner = make_arm_planner<7>(spec.name, {{"max_iterations", cap}});
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       Rng rng(seed);
       const PlanResult<7> r = planner->solve(problem, checker, Deadline::never(), rng);

@@ -46,61 +46,62 @@ const ParamTable<AorrtcParams>& arm_aorrtc() {
   return t;
 }
 
-using ArmEntry = CatalogEntry<ArmPlanner>;
+template <int D>
+using ArmEntry = CatalogEntry<ArmPlanner<D>>;
 
-template <class Planner, auto Table>
-ArmEntry arm_entry(const char* name, const char* display_name, const char* summary) {
-  return adapter_entry<ArmPlanner, Planner, Table>(name, display_name, summary);
+template <int D, class Planner, auto Table>
+ArmEntry<D> arm_entry(const char* name, const char* display_name, const char* summary) {
+  return adapter_entry<ArmPlanner<D>, Planner, Table>(name, display_name, summary);
 }
 
-const std::vector<ArmEntry>& arm_entries() {
-  static const std::vector<ArmEntry> entries{
-      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect>("rrt-connect", "RRT-Connect",
-                                                                   "bidirectional RRT, first path"),
-      arm_entry<RrtConnect<kArmDof, ArmChecker7>, arm_rrt_connect_smoothed>(
+template <int D>
+const std::vector<ArmEntry<D>>& arm_entries() {
+  using C = ArmChecker<D>;
+  static const std::vector<ArmEntry<D>> entries{
+      arm_entry<D, RrtConnect<D, C>, arm_rrt_connect>("rrt-connect", "RRT-Connect",
+                                                      "bidirectional RRT, first path"),
+      arm_entry<D, RrtConnect<D, C>, arm_rrt_connect_smoothed>(
           "rrt-connect-smoothed", "RRT-Connect (smoothed)",
           "RRT-Connect, then shortcutting and corner cutting"),
-      arm_entry<RrtStar<kArmDof, ArmChecker7>, arm_rrt_star>("rrt-star", "RRT*",
-                                                             "RRT with choose-parent and rewiring; anytime"),
-      arm_entry<EitStar<kArmDof, ArmChecker7>, arm_eit_star>("eit-star", "EIT*",
-                                                             "effort informed trees; anytime"),
-      arm_entry<Aorrtc<kArmDof, ArmChecker7>, arm_aorrtc>(
-          "aorrtc", "AORRTC", "asymptotically optimal RRT-Connect; anytime, time-bounded"),
+      arm_entry<D, RrtStar<D, C>, arm_rrt_star>("rrt-star", "RRT*",
+                                                "RRT with choose-parent and rewiring; anytime"),
+      arm_entry<D, EitStar<D, C>, arm_eit_star>("eit-star", "EIT*", "effort informed trees; anytime"),
+      arm_entry<D, Aorrtc<D, C>, arm_aorrtc>("aorrtc", "AORRTC",
+                                             "asymptotically optimal RRT-Connect; anytime, time-bounded"),
   };
   return entries;
 }
 
-const ArmEntry& find_arm_entry(const std::string& name) {
-  return find_by_name(arm_entries(), name, "arm planner", ", ");
+// The specs are the same in every dimension: those of the first compiled one.
+constexpr int kSpecDim = kArmDims[0];
+
+template <int D>
+const ArmEntry<D>& find_arm_entry(const std::string& name) {
+  return find_by_name(arm_entries<D>(), name, "arm planner", ", ");
 }
 
 }  // namespace
 
 const std::vector<PlannerSpec>& arm_planner_catalog() {
-  static const std::vector<PlannerSpec> catalog = specs_of(arm_entries());
+  static const std::vector<PlannerSpec> catalog = specs_of(arm_entries<kSpecDim>());
   return catalog;
 }
 
-const PlannerSpec& find_arm_planner(const std::string& name) { return find_arm_entry(name).spec; }
+const PlannerSpec& find_arm_planner(const std::string& name) { return find_arm_entry<kSpecDim>(name).spec; }
 
-std::unique_ptr<ArmPlanner> make_arm_planner(const std::string& name, const ParamValues& overrides) {
-  const ArmEntry& e = find_arm_entry(name);
+void check_arm_planner(const std::string& name, const ParamValues& overrides) {
+  resolve_params(find_arm_planner(name), overrides);
+}
+
+template <int D>
+std::unique_ptr<ArmPlanner<D>> make_arm_planner(const std::string& name, const ParamValues& overrides) {
+  const ArmEntry<D>& e = find_arm_entry<D>(name);
   return e.make(resolve_params(e.spec, overrides));
 }
 
-Problem<kArmDof> arm_problem(const ArmChecker7& checker, const std::vector<double>& start,
-                             const std::vector<double>& goal) {
-  if (start.size() != kArmDof || goal.size() != kArmDof)
-    throw Error("arm problem: start and goal need " + std::to_string(kArmDof) + " joint values");
-  Box<kArmDof> bounds;
-  Vec<kArmDof> s, g;
-  for (int j = 0; j < kArmDof; ++j) {
-    bounds.lo[j] = checker.robot().lower[static_cast<std::size_t>(j)];
-    bounds.hi[j] = checker.robot().upper[static_cast<std::size_t>(j)];
-    s[j] = start[static_cast<std::size_t>(j)];
-    g[j] = goal[static_cast<std::size_t>(j)];
-  }
-  return {EuclideanSpace<kArmDof>(bounds), s, g};
-}
+#define REPLAN_ARM_PLANNERS_OF(D) \
+  template std::unique_ptr<ArmPlanner<D>> make_arm_planner<D>(const std::string&, const ParamValues&);
+REPLAN_ARM_DIMS(REPLAN_ARM_PLANNERS_OF)
+#undef REPLAN_ARM_PLANNERS_OF
 
 }  // namespace replan

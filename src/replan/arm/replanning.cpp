@@ -275,53 +275,15 @@ ArmRunResult run_pipeline(const RobotModel& robot, const ArmScenario& scenario,
   return r;
 }
 
-// The joint counts every stage is compiled for: the checker's kernel dimensions that the arm
-// planners are built for too.
-template <int D>
-constexpr bool pipeline_compiled() {
-  return D == kArmDof;
-}
-
-std::string compiled_dims() {
-  std::string s;
-#define REPLAN_ARM_PIPELINE_DIM(D) \
-  if (pipeline_compiled<D>()) s += (s.empty() ? "" : ", ") + std::to_string(D);
-  REPLAN_ARM_KERNEL_DIMS(REPLAN_ARM_PIPELINE_DIM)
-#undef REPLAN_ARM_PIPELINE_DIM
-  return s;
-}
-
-[[noreturn]] void unsupported_joint_count(const RobotModel& robot) {
-  throw Error("arm replanning: robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
-              " joints; the replanning pipeline is compiled for " + compiled_dims() +
-              " (the checker's dimensions, REPLAN_ARM_KERNEL_DIMS in collision/detail/arm_kernels.hpp, "
-              "that the arm planners of arm/arm_planners.hpp are built for)");
-}
-
-template <int D>
-ArmRunResult run_for(const RobotModel& robot, const ArmScenario& scenario, const ArmReplanningParams& params,
-                     std::uint64_t seed) {
-  if constexpr (pipeline_compiled<D>())
-    return run_pipeline<D>(robot, scenario, params, seed);
-  else
-    unsupported_joint_count(robot);
-}
-
 }  // namespace
 
 ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scenario,
                                 const ArmReplanningParams& params, std::uint64_t seed) {
   check_params(params);
   check_scenario(scenario);
-  switch (robot.dof()) {
-#define REPLAN_ARM_PIPELINE_CASE(D) \
-  case D:                           \
-    return run_for<D>(robot, scenario, params, seed);
-    REPLAN_ARM_KERNEL_DIMS(REPLAN_ARM_PIPELINE_CASE)
-#undef REPLAN_ARM_PIPELINE_CASE
-    default:
-      unsupported_joint_count(robot);
-  }
+  return dispatch_arm_dim(robot.dof(), "arm replanning: robot '" + robot.name + "'", [&](auto dim) {
+    return run_pipeline<decltype(dim)::value>(robot, scenario, params, seed);
+  });
 }
 
 }  // namespace replan

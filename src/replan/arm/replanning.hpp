@@ -138,8 +138,8 @@ ArmRunSummary summarize(const ArmRunRecord& run);
 struct ArmRunResult : ArmRunRecord, ArmRunSummary {};
 
 // Runs one scenario (already varied) to the goal or its duration. The robot's joint count
-// picks the compiled pipeline (ArmChecker<D>, REPLAN_ARM_KERNEL_DIMS). Throws replan::Error for
-// bad parameters, a joint count without a compiled pipeline, a start or goal that is out of
+// picks the compiled pipeline (ArmChecker<D>, REPLAN_ARM_DIMS in collision/arm_dims.hpp). Throws
+// replan::Error for bad parameters, a joint count without a compiled pipeline, a start or goal that is out of
 // limits or collides with the table, or a robot without velocity limits.
 ArmRunResult run_arm_replanning(const RobotModel& robot, const ArmScenario& scenario,
                                 const ArmReplanningParams& params, std::uint64_t seed);

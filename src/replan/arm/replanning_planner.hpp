@@ -31,8 +31,6 @@ struct ArmPlanOutcome {
 
 template <int D>
 class ArmPlanStage {
-  static_assert(D == kArmDof, "the arm planners (arm/arm_planners.hpp) are built for kArmDof joints");
-
  public:
   // Throws replan::Error for an unknown planner or bad planner parameters.
   ArmPlanStage(const ArmReplanningParams& params, const std::vector<double>& vmax, std::uint64_t seed)
@@ -43,7 +41,7 @@ class ArmPlanStage {
         rng_(seed) {
     ParamValues overrides = params.planner_params;
     if (params.planning_iterations > 0) overrides["max_iterations"] = params.planning_iterations;
-    planner_ = make_arm_planner(params.planner, overrides);
+    planner_ = make_arm_planner<D>(params.planner, overrides);
   }
 
   // The motion from q at time t (q(t_{k+1}), t_{k+1}) into `out`: a timed path, or holding at q.
@@ -82,7 +80,7 @@ class ArmPlanStage {
   std::vector<double> vmax_;
   bool evade_;
   double budget_;  // s of wall time per plan
-  std::unique_ptr<ArmPlanner> planner_;
+  std::unique_ptr<ArmPlanner<D>> planner_;
   ArmEvasion<D> evasion_;
   Rng rng_;
   Vec<D> from_{};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -23,20 +24,94 @@ namespace {
 
 double seconds_to_us(double s) { return s * 1e6; }
 
-}  // namespace
+// One problem in dimension D (the robot's joint count). `planner` keeps the planner between
+// problems (its buffers warm, as a robot's planner is), unless every solve gets a fresh one.
+template <int D>
+void run_problem(const RobotModel& robot, const MotionRequest& request, const Scene& truth,
+                 const MbmOptions& o, std::size_t k, std::shared_ptr<void>& planner_slot,
+                 MbmProblemResult& r) {
+  auto planner = std::static_pointer_cast<ArmPlanner<D>>(planner_slot);
+  if (!planner) {
+    planner = make_arm_planner<D>(o.planner, o.params);
+    planner_slot = planner;
+  }
+  ArmCheckerParams fine_params = o.checker;
+  fine_params.resolution = o.checker.resolution * o.fine_factor;
+  fine_params.padding = 0.0;
+  fine_params.motion_padding = 0.0;
+  // The truth: unpadded robot, true primitives, fine resolution.
+  const ArmChecker<D> true_fine(robot, truth, fine_params);
+  const Problem<D> problem = arm_problem(true_fine, request.start, request.goal);
+  r.valid = true_fine.state_valid(problem.start) && true_fine.state_valid(problem.goal);
 
-bool arm_path_valid(const ArmChecker7& checker, const Path<kArmDof>& path) {
-  if (path.empty()) return false;
-  if (path.size() == 1) return checker.state_valid(path[0]);
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (!checker.motion_valid(path[i - 1], path[i])) return false;
-  return true;
+  Scene planned_scene = truth;
+  ArmCheckerParams plan_params = o.checker;
+  if (o.point_cloud) {
+    // Filled clouds see every robot sphere wholly inside a solid (cloud_scene.hpp).
+    double smallest_sphere = 1e300;
+    for (const RobotSphere& sp : robot.spheres) smallest_sphere = std::min(smallest_sphere, sp.radius);
+    CloudSceneParams cp;
+    cp.spacing = o.cloud.spacing;
+    cp.points_per_object = o.cloud.points_per_object;
+    cp.filter_spacing = o.cloud.filter_spacing;
+    cp.fill_radius = o.cloud.fill_radius >= 0.0 ? o.cloud.fill_radius : smallest_sphere;
+    const CloudScene cloud = make_cloud_scene(truth, cp);
+    planned_scene = cloud.scene;
+    r.padding = cloud.padding;
+    plan_params.padding += cloud.padding;
+    r.raw_points = cloud.raw_points;
+    r.kept_points = cloud.kept_points;
+    r.sample_us = seconds_to_us(cloud.sample_seconds);
+    r.filter_us = seconds_to_us(cloud.filter_seconds);
+  }
+  const Stopwatch build;
+  const ArmChecker<D> checker(robot, planned_scene, plan_params);
+  r.build_us = seconds_to_us(build.seconds());
+  if (!r.valid) {
+    r.status = "invalid_problem";
+    return;
+  }
+  // Repeats plan the same query with the same seed (the same work when no deadline
+  // intervenes); the median time filters out preemption on a loaded machine.
+  PlanResult<D> result;
+  std::vector<double> times;
+  for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
+    Rng rng(derive_seed(o.seed, k));
+    const Stopwatch plan;
+    if (o.fresh_planner) planner = make_arm_planner<D>(o.planner, o.params);  // timed: set-up
+    PlanResult<D> res = planner->solve(problem, checker, Deadline::in(o.budget), rng);
+    times.push_back(seconds_to_us(plan.seconds()));
+    if (rep == 0) result = std::move(res);
+  }
+  r.time_us = quantile(times, 0.5);
+  r.status = std::string(to_string(result.status));
+  r.iterations = result.iterations;
+  if (!result.solved()) return;
+  r.cost = path_length(result.path);
+  Path<D> path = result.path, scratch;
+  const Stopwatch simplify;
+  simplify_path(path, checker, o.simplifier, Deadline::in(o.budget), scratch);
+  r.simplify_us = seconds_to_us(simplify.seconds());
+  r.cost_simplified = path_length(path);
+  if (o.point_cloud) {
+    const ArmChecker<D> planned_fine(robot, planned_scene, fine_params);
+    r.fine_invalid = !arm_path_valid(planned_fine, path);
+    r.fine_invalid_raw = !arm_path_valid(planned_fine, result.path);
+    r.true_collision = !arm_path_valid(true_fine, path);
+  } else {
+    r.fine_invalid = !arm_path_valid(true_fine, path);
+    r.fine_invalid_raw = !arm_path_valid(true_fine, result.path);
+  }
+  if (path.front() != problem.start || path.back() != problem.goal) r.fine_invalid = true;
 }
+
+}  // namespace
 
 MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
                   const std::function<void(const MbmProblemResult&)>& progress) {
   if (!(o.budget > 0.0)) throw Error("bench mbm: budget must be positive");
   if (o.fine_factor < 1) throw Error("bench mbm: fine factor must be at least 1");
+  check_arm_planner(o.planner, o.params);
   std::vector<MbmProblemFiles> files = list_mbm_problems(o.problems_dir);
   if (!o.families.empty()) {
     const std::set<std::string> want(o.families.begin(), o.families.end());
@@ -52,16 +127,8 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
     std::erase_if(files, [&](const MbmProblemFiles& f) { return ++seen[f.family] > o.limit; });
   }
 
-  std::unique_ptr<ArmPlanner> planner = make_arm_planner(o.planner, o.params);
-  // Filled clouds see every robot sphere wholly inside a solid (cloud_scene.hpp).
-  double smallest_sphere = 1e300;
-  for (const RobotSphere& sp : robot.spheres) smallest_sphere = std::min(smallest_sphere, sp.radius);
-  ArmCheckerParams fine_params = o.checker;
-  fine_params.resolution = o.checker.resolution * o.fine_factor;
-  fine_params.padding = 0.0;
-  fine_params.motion_padding = 0.0;
   MbmReport report;
-  Path<kArmDof> scratch;
+  std::shared_ptr<void> planner;
   for (std::size_t k = 0; k < files.size(); ++k) {
     const MbmProblemFiles& f = files[k];
     MbmProblemResult r;
@@ -69,70 +136,9 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
     r.id = f.id;
     const MotionRequest request = load_motion_request(f.request_file, robot);
     const Scene truth = load_moveit_scene(f.scene_file);
-    // The truth: unpadded robot, true primitives, fine resolution.
-    const ArmChecker7 true_fine(robot, truth, fine_params);
-    const Problem<kArmDof> problem = arm_problem(true_fine, request.start, request.goal);
-    r.valid = true_fine.state_valid(problem.start) && true_fine.state_valid(problem.goal);
-
-    Scene planned_scene = truth;
-    ArmCheckerParams plan_params = o.checker;
-    if (o.point_cloud) {
-      CloudSceneParams cp;
-      cp.spacing = o.cloud.spacing;
-      cp.points_per_object = o.cloud.points_per_object;
-      cp.filter_spacing = o.cloud.filter_spacing;
-      cp.fill_radius = o.cloud.fill_radius >= 0.0 ? o.cloud.fill_radius : smallest_sphere;
-      const CloudScene cloud = make_cloud_scene(truth, cp);
-      planned_scene = cloud.scene;
-      r.padding = cloud.padding;
-      plan_params.padding += cloud.padding;
-      r.raw_points = cloud.raw_points;
-      r.kept_points = cloud.kept_points;
-      r.sample_us = seconds_to_us(cloud.sample_seconds);
-      r.filter_us = seconds_to_us(cloud.filter_seconds);
-    }
-    const Stopwatch build;
-    const ArmChecker7 checker(robot, planned_scene, plan_params);
-    r.build_us = seconds_to_us(build.seconds());
-
-    if (r.valid) {
-      // Repeats plan the same query with the same seed (the same work when no deadline
-      // intervenes); the median time filters out preemption on a loaded machine.
-      PlanResult<kArmDof> result;
-      std::vector<double> times;
-      for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
-        Rng rng(derive_seed(o.seed, k));
-        const Stopwatch plan;
-        if (o.fresh_planner) planner = make_arm_planner(o.planner, o.params);  // timed: set-up
-        PlanResult<kArmDof> res = planner->solve(problem, checker, Deadline::in(o.budget), rng);
-        times.push_back(seconds_to_us(plan.seconds()));
-        if (rep == 0) result = std::move(res);
-      }
-      r.time_us = quantile(times, 0.5);
-      r.status = std::string(to_string(result.status));
-      r.iterations = result.iterations;
-      if (result.solved()) {
-        r.cost = path_length(result.path);
-        Path<kArmDof> path = result.path;
-        const Stopwatch simplify;
-        simplify_path(path, checker, o.simplifier, Deadline::in(o.budget), scratch);
-        r.simplify_us = seconds_to_us(simplify.seconds());
-        r.cost_simplified = path_length(path);
-        if (o.point_cloud) {
-          ArmCheckerParams cloud_fine = fine_params;
-          const ArmChecker7 planned_fine(robot, planned_scene, cloud_fine);
-          r.fine_invalid = !arm_path_valid(planned_fine, path);
-          r.fine_invalid_raw = !arm_path_valid(planned_fine, result.path);
-          r.true_collision = !arm_path_valid(true_fine, path);
-        } else {
-          r.fine_invalid = !arm_path_valid(true_fine, path);
-          r.fine_invalid_raw = !arm_path_valid(true_fine, result.path);
-        }
-        if (path.front() != problem.start || path.back() != problem.goal) r.fine_invalid = true;
-      }
-    } else {
-      r.status = "invalid_problem";
-    }
+    dispatch_arm_dim(robot.dof(), "bench mbm: robot '" + robot.name + "'", [&](auto dim) {
+      run_problem<decltype(dim)::value>(robot, request, truth, o, k, planner, r);
+    });
     if (progress) progress(r);
     report.problems.push_back(std::move(r));
   }

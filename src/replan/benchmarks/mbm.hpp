@@ -86,6 +86,13 @@ std::vector<MbmRow> summarize_mbm(const std::vector<MbmProblemResult>& problems)
 std::string mbm_markdown(const MbmReport& report, const MbmOptions& options);
 
 // True when every segment of `path` is valid for `checker` (and the path joins start to goal).
-bool arm_path_valid(const ArmChecker7& checker, const Path<kArmDof>& path);
+template <int D>
+bool arm_path_valid(const ArmChecker<D>& checker, const Path<D>& path) {
+  if (path.empty()) return false;
+  if (path.size() == 1) return checker.state_valid(path[0]);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!checker.motion_valid(path[i - 1], path[i])) return false;
+  return true;
+}
 
 }  // namespace replan

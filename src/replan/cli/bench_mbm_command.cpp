@@ -115,10 +115,10 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   const bool quiet = a.has("quiet");
 
   const RobotModel robot = load_robot(urdf, srdf);
-  if (robot.dof() != kArmDof)
+  if (!arm_dim_compiled(robot.dof()))
     throw Error("bench mbm: option '--robot': '" + printable(urdf, 1000) + "' has " +
-                std::to_string(robot.dof()) + " movable joints; the arm planners need " +
-                std::to_string(kArmDof));
+                std::to_string(robot.dof()) + " movable joints; the arm pipeline is compiled for " +
+                compiled_arm_dims());
   const MbmReport report = run_mbm(robot, o, [&](const MbmProblemResult& r) {
     if (quiet) return;
     std::cerr << "  " << r.family << "/" << r.id << ": " << r.status;

@@ -87,7 +87,7 @@ const ArmKernelSet& REPLAN_SIMD_CONCAT(arm_kernels_, REPLAN_SIMD_ISA)() {
     ArmKernelSet s;
     s.info = {simd::kIsaName, simd::kNativeLanes};
 #define REPLAN_ARM_KERNEL_ENTRY(D) s.tables[D] = &kTable<D>;
-    REPLAN_ARM_KERNEL_DIMS(REPLAN_ARM_KERNEL_ENTRY)
+    REPLAN_ARM_DIMS(REPLAN_ARM_KERNEL_ENTRY)
 #undef REPLAN_ARM_KERNEL_ENTRY
     return s;
   }();

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "replan/collision/arm_check_data.hpp"
+#include "replan/collision/arm_dims.hpp"
 #include "replan/collision/simd_kernels.hpp"
 #include "replan/geometry/vec.hpp"
 
@@ -19,8 +20,7 @@ struct ArmKernelTable {
   void (*states_free)(const ArmCheckData&, const double* q, std::size_t n, bool* free);
 };
 
-// The dimensions every kernel is compiled for (one place: add a dimension here).
-#define REPLAN_ARM_KERNEL_DIMS(X) X(7)
+// Every kernel is compiled for the dimensions of REPLAN_ARM_DIMS (collision/arm_dims.hpp).
 
 struct ArmKernelSet {
   SimdKernelInfo info;
