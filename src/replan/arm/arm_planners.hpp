@@ -18,15 +18,18 @@ namespace replan {
 inline constexpr int kArmDof = 7;
 using ArmChecker7 = ArmChecker<kArmDof>;
 
-// The arm's default checker for planning: 32 rake points per unit of joint-space distance and
-// 4 mm of motion padding (see ArmCheckerParams: tapered near a motion end that is near
-// contact, where the steps are checked 4x finer): a margin for the motion between rake points.
-// With it no MBM path collided when re-checked at 8x the resolution (docs/arm-planning.md).
+// The arm's default checker for planning: certified motions (ArmCheckerParams::certified:
+// every configuration on a motion is covered by a bound on how far each sphere moves), at
+// most 8 mm of sphere motion between check points, each sphere inflated by half its own step,
+// down to 0.5 mm at a motion's ends (docs/arm-collision-checking.md).
 inline ArmCheckerParams arm_planning_checker_params() {
   ArmCheckerParams p;
-  p.resolution = 32.0;
+  p.certified = true;
+  p.max_displacement = 0.008;
+  p.min_end_inflation = 0.0005;
+  p.resolution = 32.0;  // EIT*'s sparse checks and the discrete mode
   p.padding = 0.0;
-  p.motion_padding = 0.004;
+  p.motion_padding = 0.0;
   return p;
 }
 

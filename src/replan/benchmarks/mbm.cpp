@@ -60,6 +60,7 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
   fine_params.resolution = o.checker.resolution * o.fine_factor;
   fine_params.padding = 0.0;
   fine_params.motion_padding = 0.0;
+  fine_params.certified = false;  // an independent check: the discrete rake at the fine resolution
   MbmReport report;
   Path<kArmDof> scratch;
   for (std::size_t k = 0; k < files.size(); ++k) {
@@ -196,8 +197,13 @@ std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
     t << std::fixed << std::setprecision(prec) << v;
     return t.str();
   };
-  s << "planner " << o.planner << ", budget " << o.budget << " s, resolution " << o.checker.resolution
-    << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding
+  s << "planner " << o.planner << ", budget " << o.budget << " s, ";
+  if (o.checker.certified)
+    s << "certified motions (max displacement " << o.checker.max_displacement << " m, min end inflation "
+      << o.checker.min_end_inflation << " m), resolution " << o.checker.resolution;
+  else
+    s << "discrete motions, resolution " << o.checker.resolution;
+  s << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding
     << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed << (o.point_cloud ? ", point cloud" : "")
     << ", simd " << default_simd_kernel().name << "\n\n";
   s << "| family | problems | solved | time p50 (us) | time p95 (us) | simplify p50 (us) | cost p50 | "

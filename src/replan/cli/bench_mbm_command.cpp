@@ -30,8 +30,14 @@ constexpr const char* kMbmHelp =
     "  --budget SECONDS      per problem (default 1)\n"
     "  --resolution R        the planner's rake points per unit of joint-space distance (default 32)\n"
     "  --padding M           metres added to every robot sphere against obstacles (default 0)\n"
-    "  --motion-padding M    metres added on top at a motion's interior rake points, tapered\n"
-    "                        near a motion end in contact (default 0.004)\n"
+    "  --max-displacement M  certified motions: metres any sphere may move between check\n"
+    "                        points (default 0.008)\n"
+    "  --min-end-inflation M certified motions: the inflation at a motion's end states\n"
+    "                        (default 0.0005)\n"
+    "  --discrete            discrete motions instead: rake points at --resolution with the\n"
+    "                        motion padding (the fine re-check is always discrete)\n"
+    "  --motion-padding M    discrete motions: metres added on top at a motion's interior rake\n"
+    "                        points, tapered near a motion end in contact (default 0.004)\n"
     "  --fine-factor K       re-check resolution multiple (default 8)\n"
     "  --families A,B        only these families\n"
     "  --limit N             at most N problems per family\n"
@@ -64,10 +70,11 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 int bench_mbm_command(const std::vector<std::string>& argv) {
   Args a("bench mbm", argv,
-         {"robot",         "srdf",           "problems",     "planner",    "param", "budget",  "resolution",
-          "padding",       "motion-padding", "fine-factor",  "families",   "limit", "seed",    "repeats",
-          "cloud-spacing", "cloud-points",   "cloud-filter", "cloud-fill", "json",  "markdown"},
-         {"help", "quiet", "point-cloud", "fresh-planner"}, {"param"});
+         {"robot",      "srdf",     "problems",         "planner",          "param",        "budget",
+          "resolution", "padding",  "motion-padding",   "fine-factor",      "families",     "limit",
+          "seed",       "repeats",  "cloud-spacing",    "cloud-points",     "cloud-filter", "cloud-fill",
+          "json",       "markdown", "max-displacement", "min-end-inflation"},
+         {"help", "quiet", "point-cloud", "fresh-planner", "discrete"}, {"param"});
   if (a.has("help")) {
     std::cout << kMbmHelp;
     return 0;
@@ -90,9 +97,22 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   o.checker.padding = a.number("padding", o.checker.padding);
   if (!(o.checker.padding >= 0.0) || o.checker.padding >= 1.0)
     throw Error("bench mbm: option '--padding': must be in [0, 1) m");
+  if (a.has("discrete")) {
+    o.checker.certified = false;
+    o.checker.motion_padding = 0.004;  // the discrete mode's tuned margin
+  } else if (a.has("motion-padding")) {
+    throw Error("bench mbm: option '--motion-padding': only with '--discrete'");
+  }
   o.checker.motion_padding = a.number("motion-padding", o.checker.motion_padding);
   if (!(o.checker.motion_padding >= 0.0) || o.checker.motion_padding >= 1.0)
     throw Error("bench mbm: option '--motion-padding': must be in [0, 1) m");
+  o.checker.max_displacement = a.number("max-displacement", o.checker.max_displacement);
+  if (!(o.checker.max_displacement > 0.0) || o.checker.max_displacement >= 1.0)
+    throw Error("bench mbm: option '--max-displacement': must be in (0, 1) m");
+  o.checker.min_end_inflation = a.number("min-end-inflation", o.checker.min_end_inflation);
+  if (!(o.checker.min_end_inflation >= 1e-6 * o.checker.max_displacement) ||
+      !(o.checker.min_end_inflation <= 0.5 * o.checker.max_displacement))
+    throw Error("bench mbm: option '--min-end-inflation': must be in [1e-6, 0.5] x the max displacement");
   o.fine_factor = a.integer<int>("fine-factor", 8, 1, 1000);
   if (auto f = a.get("families")) o.families = split(*f);
   o.limit = a.integer<int>("limit", 0, 0, std::numeric_limits<int>::max());  // 0: no limit
@@ -143,6 +163,9 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
         {"budget", o.budget},
         {"resolution", o.checker.resolution},
         {"padding", o.checker.padding},
+        {"certified", o.checker.certified},
+        {"max_displacement", o.checker.max_displacement},
+        {"min_end_inflation", o.checker.min_end_inflation},
         {"motion_padding", o.checker.motion_padding},
         {"motion_padding_taper", o.checker.motion_padding_taper},
         {"end_refinement", o.checker.end_refinement},

@@ -1,7 +1,9 @@
 #include "replan/collision/arm_check_data.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "replan/core/error.hpp"
 
@@ -22,6 +24,52 @@ const RobotModel& checked_dof(const RobotModel& model, int dof) {
   return model;
 }
 
+// reach(s, j) for the sphere with body-frame centre `centre` on `body`: see ArmCheckData::reach.
+// For an ancestor joint j the centre, in j's joint frame, is the sum of the legs from j down
+// the chain: L_0 (the next joint's origin, or the centre, in the body j moves), then each
+// further joint's origin, then the centre, each turned by the revolute joints above it, plus
+// the prismatic extensions. By the triangle inequality the distance from j's axis is at most
+// |L_0's part across the axis| + the sum of the other legs' lengths. Tightened: a leg's
+// component along the axis of the revolute joint that turns it is fixed in the frame above,
+// so it is moved into the leg above (and, at the top, its part along j's axis drops out); a
+// prismatic joint's whole frame is fixed in the frame above except for its extension, at most
+// max(|lower|, |upper|) long.
+std::vector<double> sphere_reach(const RobotModel& m, int body, const Vec3& centre) {
+  const int dof = m.dof();
+  std::vector<double> r(static_cast<std::size_t>(dof), 0.0);
+  std::vector<int> chain;  // the joints from the base down to `body`
+  for (int b = body; b > 0; b = m.joints[static_cast<std::size_t>(b - 1)].parent_body) chain.push_back(b - 1);
+  std::reverse(chain.begin(), chain.end());
+  for (std::size_t top = 0; top < chain.size(); ++top) {
+    const RobotJoint& jt = m.joints[static_cast<std::size_t>(chain[top])];
+    if (jt.type == JointType::prismatic) {
+      r[static_cast<std::size_t>(chain[top])] = 1.0;
+      continue;
+    }
+    // legs[i]: in the frame of the body that chain[top + i] moves.
+    std::vector<Vec3> legs;
+    for (std::size_t k = top + 1; k < chain.size(); ++k)
+      legs.push_back(m.joints[static_cast<std::size_t>(chain[k])].origin.translation);
+    legs.push_back(centre);
+    double extension = 0.0;
+    for (std::size_t i = legs.size() - 1; i >= 1; --i) {
+      const RobotJoint& below = m.joints[static_cast<std::size_t>(chain[top + i])];
+      if (below.type == JointType::prismatic) {
+        legs[i - 1] = legs[i - 1] + below.origin.rotation * legs[i];
+        legs[i] = Vec3{};
+        extension += std::max(std::abs(below.lower), std::abs(below.upper));
+      } else {
+        legs[i - 1] = legs[i - 1] + below.origin.rotation * Vec3{{0.0, 0.0, legs[i][2]}};
+        legs[i][2] = 0.0;
+      }
+    }
+    double bound = std::hypot(legs[0][0], legs[0][1]) + extension;
+    for (std::size_t i = 1; i < legs.size(); ++i) bound += norm(legs[i]);
+    r[static_cast<std::size_t>(chain[top])] = bound;
+  }
+  return r;
+}
+
 }  // namespace
 
 ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const ArmCheckerParams& p, int dof)
@@ -40,13 +88,92 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
     throw Error("arm checker: parameter 'end_refinement' must be in [0, 64]");
   inv_taper = static_cast<float>(1.0 / p.motion_padding_taper);
   zone_steps = static_cast<int>(std::ceil(p.motion_padding_taper - 1e-9));
+  if (p.certified) {
+    if (!(p.max_displacement > 0.0) || !(p.max_displacement < 1.0))
+      throw Error("arm checker: parameter 'max_displacement' must be in (0, 1) m");
+    if (!(p.min_end_inflation >= 1e-6 * p.max_displacement) ||
+        !(p.min_end_inflation <= 0.5 * p.max_displacement))
+      throw Error("arm checker: parameter 'min_end_inflation' must be in [1e-6, 0.5] x max_displacement");
+    motion_pad = pad;  // the certified check inflates by its own bound instead
+  }
+  // The same sphere order as SphereRobot: links in model order, each link's spheres.
+  for (const RobotLink& ml : model.links)
+    for (int i = 0; i < ml.sphere_count; ++i) {
+      const RobotSphere& s = model.spheres[static_cast<std::size_t>(ml.first_sphere + i)];
+      const std::vector<double> r = sphere_reach(model, ml.body, s.centre);
+      reach_.insert(reach_.end(), r.begin(), r.end());
+    }
+  reach_f.reserve(reach_.size());
+  for (const double r : reach_) {
+    // Rounded up, and by 1e-6 relative on top: float sums of |dq| r never fall below the bound.
+    float f = static_cast<float>(r * (1.0 + 1e-6));
+    if (static_cast<double>(f) < r) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    reach_f.push_back(f);
+  }
   set_scene(scene);
 }
 
+double ArmCheckData::displacement_bound(int s, const double* a, const double* b) const {
+  double d = 0.0;
+  for (int j = 0; j < robot.dof; ++j) d += std::abs(b[j] - a[j]) * reach(s, j);
+  return d;
+}
+
+double ArmCheckData::certified_points(const double* a, const double* b) const {
+  double most = 0.0;
+  for (int s = 0; s < static_cast<int>(robot.spheres.size()); ++s)
+    most = std::max(most, displacement_bound(s, a, b));
+  CertifiedPlan plan;
+  plan_certified(most, plan);
+  return plan.points();
+}
+
+void ArmCheckData::plan_certified(double most, CertifiedPlan& p) const {
+  const double steps = std::ceil(most / params.max_displacement);
+  p.n = steps > 1e9 ? 1000000000 : std::max(1, static_cast<int>(steps));
+  const double n = p.n;
+  const double grid_e = 0.5 / n;
+  double e = most > 0.0 ? std::min(params.min_end_inflation / most, grid_e) : grid_e;
+  double u = 0.0;
+  p.graded = 0;
+  p.grid = 0;
+  p.first = 0;
+  for (;;) {
+    p.u[p.graded] = u;
+    p.e[p.graded] = e;
+    ++p.graded;
+    const double covered = u + e;
+    if (covered >= 0.5) break;  // the two ends' graded points meet
+    if (p.graded == CertifiedPlan::kMaxGraded) {
+      // Unreachable with the parameter checks (at most about 25 graded points); the plain grid
+      // is sound too.
+      p.graded = 1;
+      p.e[0] = grid_e;
+      p.first = 1;
+      p.grid = p.n - 1;
+      break;
+    }
+    if (e >= grid_e) {
+      // The grid point whose cover starts within the graded ones' (its cover starts at
+      // (first - 1/2) / n <= covered): the last one whose cover does.
+      const int first = static_cast<int>(std::floor(covered * n + 0.5));
+      if (first >= 1 && 2 * first <= p.n) {
+        p.first = first;
+        p.grid = p.n - 2 * first + 1;
+        break;
+      }
+    }
+    const double next = std::min(2.0 * e, grid_e);
+    u += e + next;
+    e = next;
+  }
+}
+
 void ArmCheckData::set_scene(const Scene& scene) {
-  env =
-      CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
-                           robot.max_radius + params.padding + params.motion_padding + params.cloud_padding);
+  // The largest motion inflation: the motion padding, or (certified) half the largest step.
+  const double motion = params.certified ? 0.5 * params.max_displacement : params.motion_padding;
+  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
+                             robot.max_radius + params.padding + motion + params.cloud_padding);
 }
 
 }  // namespace replan

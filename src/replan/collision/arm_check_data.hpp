@@ -3,6 +3,7 @@
 // checking, the obstacles, the parameters and the paddings derived from them. ArmChecker
 // (arm_checker.hpp) owns one; the SIMD kernels (arm_checker_kernel.hpp) read it.
 #include <algorithm>
+#include <vector>
 
 #include "replan/collision/environment.hpp"
 #include "replan/robots/robot_model.hpp"
@@ -11,7 +12,7 @@
 namespace replan {
 
 struct ArmCheckerParams {
-  double resolution = 32.0;    // motion checks per unit of configuration-space distance
+  double resolution = 32.0;    // discrete: motion checks per unit of configuration-space distance
   bool self_collision = true;  // check the robot's self-collision pairs
   // Metres added to every robot sphere (and link bound, and the CAPT radius range) when it is
   // checked against obstacles (never for self collision), at every state and rake point:
@@ -31,6 +32,40 @@ struct ArmCheckerParams {
   double cloud_padding_min = -1.0;
   double motion_padding_taper = 4.0;  // rake steps over which motion_padding grows from 0 (<= 16)
   int end_refinement = 4;             // with motion_padding: those steps are split this finely
+  // How motions are checked (ArmCheckerKernel::motion_free). Certified: every configuration on
+  // the segment is covered, by a bound on how far each sphere moves (max_displacement,
+  // min_end_inflation). Discrete (false): rake points at `resolution`, with the optional
+  // motion padding; what the benchmarks' independent fine re-check uses.
+  // arm_planning_checker_params() (arm/arm_planners.hpp) plans certified.
+  bool certified = false;
+  // Certified: metres that any robot sphere may move, by the kinematic bound, between
+  // neighbouring check points; each sphere is checked inflated by half its own step (at most
+  // max_displacement / 2). motion_padding, motion_padding_taper and end_refinement are unused.
+  double max_displacement = 0.008;
+  // Certified: near a motion end the steps shrink (halving) down to this inflation at the end
+  // state itself (for the sphere that moves farthest; the others in proportion), so a start or
+  // goal near contact stays reachable; an end state with less clearance than this may fail
+  // every motion from it. Metres, in [1e-6, 0.5] x max_displacement.
+  double min_end_inflation = 0.0005;
+};
+
+// The check points of a certified motion (ArmCheckerKernel::motion_free), in t along the segment
+// (t = 0 at a, 1 at b) with their inflation e in t: sphere s is checked at t inflated by e D_s,
+// D_s its displacement bound over the whole motion, and so covers every configuration within
+// e of t (it moves at most |dt| D_s). In order of t: `graded` points from a, (u[i], e[i]), then
+// `grid` points t = (first + i) / n with e = 1 / (2 n) (neighbours one step D_s / n apart), then
+// the graded points mirrored from b, (1 - u[i], e[i]) for i = graded - 1 .. 0. The graded
+// points start at the end state with e = min_end_inflation / max_s D_s and double their
+// inflation, each cover touching the last, until it reaches the grid's; their covers reach the
+// first grid point's. Every t in [0, 1] is covered.
+struct CertifiedPlan {
+  static constexpr int kMaxGraded = 48;
+  int n = 1;       // grid steps: ceil(max_s D_s / max_displacement)
+  int first = 0;   // the first grid point
+  int grid = 0;    // grid points (0: the graded points of the two ends cover the motion)
+  int graded = 0;  // graded points at each end
+  double u[kMaxGraded], e[kMaxGraded];
+  int points() const { return 2 * graded + grid; }
 };
 
 struct ArmCheckData {
@@ -45,6 +80,20 @@ struct ArmCheckData {
                                           : std::min(params.cloud_padding_min, params.cloud_padding);
   }
 
+  // Certified motions: an upper bound on the distance that sphere s (SphereRobot order) moves
+  // between configurations a and b, sum over joints j of |b_j - a_j| * reach(s, j) (see
+  // reach); in double, for tests and ArmChecker::motion_effort.
+  double displacement_bound(int s, const double* a, const double* b) const;
+  // The check points a certified motion check from a to b visits when nothing collides:
+  // CertifiedPlan::points().
+  double certified_points(const double* a, const double* b) const;
+  // The check points of a certified motion whose largest displacement bound is `most` metres.
+  void plan_certified(double most, CertifiedPlan& plan) const;
+  // reach(s, j): 0 when joint j does not move sphere s; 1 for a prismatic joint that does (its
+  // motion is along its axis); for a revolute one, a bound on the distance of the sphere's
+  // centre from the joint's axis over all configurations within the limits.
+  double reach(int s, int j) const { return reach_[static_cast<std::size_t>(s * robot.dof + j)]; }
+
   SphereRobot robot;
   CollisionEnvironment env;
   ArmCheckerParams params;
@@ -53,6 +102,12 @@ struct ArmCheckData {
   float cloud_pad = 0.0f;   // the cloud padding in force (set_cloud_padding)
   float inv_taper = 0.25f;
   int zone_steps = 4;  // ceil(motion_padding_taper): rake steps refined at each end
+  // reach() in float, sphere-major (robot.dof entries per sphere), rounded up: what the kernels
+  // read.
+  std::vector<float> reach_f;
+
+ private:
+  std::vector<double> reach_;
 };
 
 }  // namespace replan

@@ -55,8 +55,9 @@ class ArmChecker {
   // Within the joint limits and free of collision.
   bool state_valid(const Vec<D>& q) const { return in_limits(q) && kernel_->state_free(data_, q); }
 
-  // Both ends within the limits (so is the whole segment) and every rake point free, with the
-  // motion padding (ArmCheckerKernel::motion_free says how).
+  // Both ends within the limits (so is the whole segment) and the motion free: certified,
+  // every configuration on it, or discrete, every rake point with the motion padding
+  // (ArmCheckerKernel::motion_free says how).
   bool motion_valid(const Vec<D>& a, const Vec<D>& b) const {
     return in_limits(a) && in_limits(b) && kernel_->motion_free(data_, a, b);
   }
@@ -73,8 +74,10 @@ class ArmChecker {
     kernel_->states_free(data_, q, n, free);
   }
 
-  // What a full motion check costs, in rake points (EIT*'s effort heuristic).
+  // What a full motion check costs, in check points (EIT*'s effort heuristic): the certified
+  // check's (ArmCheckData::certified_points) or the discrete rake's.
   double motion_effort(const Vec<D>& a, const Vec<D>& b) const {
+    if (data_.params.certified) return data_.certified_points(a.x.data(), b.x.data());
     return std::max(1.0, std::ceil(distance(a, b) * data_.params.resolution)) + 1.0;
   }
 

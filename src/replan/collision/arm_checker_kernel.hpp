@@ -4,7 +4,9 @@
 // first) before the link's own spheres, the point cloud through CAPT, and the SRDF's
 // self-collision pairs (bounding spheres first); the first colliding lane ends the check.
 // Motions are checked as a rake: the W lanes start spread evenly along the whole edge and
-// step together. Allocates nothing.
+// step together. A certified motion check (ArmCheckerParams::certified) inflates each sphere
+// by its share of a kinematic bound on how far it moves, so that the check points cover every
+// configuration on the segment; the discrete one checks rake points only. Allocates nothing.
 //
 // This is the code the run-time dispatch compiles once per instruction set
 // (collision/arm_kernels.cpp); ArmChecker (arm_checker.hpp) is what planners use. Tests and
@@ -38,6 +40,79 @@ class ArmCheckerKernel {
     return !block_collides(b);
   }
 
+  // Free of collision for a motion whose ends are within the limits (so is the whole segment):
+  // certified_motion_free or discrete_motion_free, as the parameters say.
+  bool motion_free(const Vec<D>& a, const Vec<D>& b) const {
+    return d_.params.certified ? certified_motion_free(a, b) : discrete_motion_free(a, b);
+  }
+
+  // Every configuration on the segment free. Sphere s moves at most D_s = sum_j |b_j - a_j|
+  // reach(s, j) over the motion (ArmCheckData::reach), so at most |dt| D_s between t and t + dt:
+  // checked at the points of ArmCheckData::plan_certified, each sphere inflated by e D_s (and
+  // each link's bounding sphere by the largest of its spheres'), every t in [0, 1] lies within
+  // e of a point, and there the sphere at t lies inside the inflated one. Against obstacles, the
+  // cloud and the other spheres of a self-collision pair (both inflated: both move).
+  bool certified_motion_free(const Vec<D>& a, const Vec<D>& b) const {
+    Inflation inf;
+    float dq[D];
+    Segment seg;
+    for (int j = 0; j < D; ++j) {
+      seg.base[j] = static_cast<float>(a[j]);
+      seg.delta[j] = static_cast<float>(b[j] - a[j]);
+      dq[j] = std::abs(seg.delta[j]);
+    }
+    const int nlinks = static_cast<int>(d_.robot.links.size());
+    const float* reach = d_.reach_f.data();
+    float most = 0.0f;
+    for (int l = 0; l < nlinks; ++l) {
+      const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
+      float link_most = 0.0f;
+      for (int i = link.first; i < link.first + link.count; ++i) {
+        float v = 0.0f;
+        for (int j = 0; j < D; ++j) v += dq[j] * reach[i * D + j];
+        inf.ds[i] = v;
+        link_most = std::max(link_most, v);
+      }
+      inf.dl[l] = link_most;
+      most = std::max(most, link_most);
+    }
+    CertifiedPlan plan;
+    d_.plan_certified(static_cast<double>(most), plan);
+    const int total = plan.points();
+    const int per_lane = (total + W - 1) / W;
+    const int end_from = plan.graded + plan.grid;  // the first of b's graded points
+    const float inv_n = 1.0f / static_cast<float>(plan.n);
+    // A hair more than the plan's inflation: covers rounding t and e to float.
+    const F grid_e = simd::broadcast<W>(0.5f * inv_n * (1.0f + 1e-5f));
+    const F grid_off = simd::broadcast<W>(static_cast<float>(plan.first - plan.graded));
+    const F pad = simd::broadcast<W>(d_.pad);
+    const F lane_start = simd::iota<W>() * static_cast<float>(per_lane);
+    const F last = simd::broadcast<W>(static_cast<float>(total - 1));
+    for (int s = 0; s < per_lane; ++s) {
+      const F p = simd::min<W>(lane_start + static_cast<float>(s), last);  // point index
+      F t = (p + grid_off) * inv_n;
+      F e = grid_e;
+      // Lane 0 holds the block's smallest index, lane W - 1 its largest.
+      if (s < plan.graded || static_cast<int>(p[W - 1]) >= end_from) {
+        for (int lane = 0; lane < W; ++lane) {
+          const int k = static_cast<int>(p[lane]);
+          if (k < plan.graded) {
+            t[lane] = static_cast<float>(plan.u[k]);
+            e[lane] = static_cast<float>(plan.e[k] * (1.0 + 1e-5));
+          } else if (k >= end_from) {
+            const int g = total - 1 - k;
+            t[lane] = static_cast<float>(1.0 - plan.u[g]);
+            e[lane] = static_cast<float>(plan.e[g] * (1.0 + 1e-5));
+          }
+        }
+      }
+      Block blk;
+      for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+      if (check<true, true>(blk, pad, e, &inf) != 0) return false;
+    }
+    return true;
+  }
+
   // Every rake point free, for a motion whose ends are within the limits (so is the whole
   // segment): points t = k/n, k = 0..n, n = ceil(resolution * |b - a|) (at least 1). With
   // motion_padding the motion is free when either
@@ -46,7 +121,7 @@ class ArmCheckerKernel {
   //     the padding of a point u rake steps from the nearer end is motion_padding *
   //     min(1, u / taper), and the steps of those tapers are also checked end_refinement
   //     times finer.
-  bool motion_free(const Vec<D>& a, const Vec<D>& b) const {
+  bool discrete_motion_free(const Vec<D>& a, const Vec<D>& b) const {
     const double len = distance(a, b);
     const double steps = std::ceil(len * d_.params.resolution);
     const int n = std::max(1, steps > 1e9 ? 1000000000 : static_cast<int>(steps));
@@ -146,6 +221,12 @@ class ArmCheckerKernel {
     float base[D], delta[D];
     float n, inv_n;
   };
+  // A certified motion's displacement bounds: per sphere D_s, per link the largest of its
+  // spheres'.
+  struct Inflation {
+    float ds[kMaxArmSpheres];
+    float dl[kMaxArmLinks];
+  };
 
   // Do the points u rake steps along the segment (u in [0, n]) collide, with padding tapered
   // toward the ends?
@@ -182,8 +263,10 @@ class ArmCheckerKernel {
   }
 
   // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
-  template <bool kAny>
-  std::uint32_t check(const Block& q, F pad) const {
+  // kInflate: sphere i of lane k is inflated by e[k] * inf->ds[i] on top of its padding (and in
+  // self collision), each link's bound by e[k] * inf->dl[l].
+  template <bool kAny, bool kInflate = false>
+  std::uint32_t check(const Block& q, F pad, F e = F{}, const Inflation* inf = nullptr) const {
     constexpr std::uint32_t kAll = simd::all_bits<W>();
     Workspace ws;
     forward_kinematics<W>(d_.robot, q, ws.frames);
@@ -199,14 +282,16 @@ class ArmCheckerKernel {
       const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
       body_point<W>(ws.frames, link.body, link.bc, ws.bx[l], ws.by[l], ws.bz[l]);
       const F bx = ws.bx[l], by = ws.by[l], bz = ws.bz[l];
-      const F br = link.br + pad;
+      F br = link.br + pad;
+      if constexpr (kInflate) br += e * inf->dl[l];
       for (const PackedObstacle& o : obstacles) {
         if ((simd::bits<W>(sphere_near<W>(o, bx, by, bz, br)) & ~hit) == 0) continue;
         std::uint32_t near = simd::bits<W>(sphere_hits<W>(o, bx, by, bz, br)) & ~hit;
         if (near == 0) continue;
         link_spheres(ws, l);
         for (int i = link.first; i < link.first + link.count; ++i) {
-          const F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad;
+          F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad;
+          if constexpr (kInflate) r += e * inf->ds[i];
           const std::uint32_t h = simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r)) & near;
           if (h == 0) continue;
           if constexpr (kAny) return h;
@@ -219,11 +304,11 @@ class ArmCheckerKernel {
       if (cloud != nullptr) {
         link_spheres(ws, l);
         for (int i = link.first; i < link.first + link.count; ++i) {
-          const float r = d_.robot.spheres[static_cast<std::size_t>(i)].r;
+          F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad + d_.cloud_pad;
+          if constexpr (kInflate) r += e * inf->ds[i];
           for (int lane = 0; lane < W; ++lane) {
             if (hit & (1u << lane)) continue;
-            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane],
-                                 r + pad[lane] + d_.cloud_pad)) {
+            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r[lane])) {
               if constexpr (kAny) return 1u << lane;
               hit |= 1u << lane;
             }
@@ -238,21 +323,25 @@ class ArmCheckerKernel {
       const SphereRobot::Link& a = d_.robot.links[static_cast<std::size_t>(la)];
       const SphereRobot::Link& b = d_.robot.links[static_cast<std::size_t>(lb)];
       const F dx = ws.bx[la] - ws.bx[lb], dy = ws.by[la] - ws.by[lb], dz = ws.bz[la] - ws.bz[lb];
-      const float rr = a.br + b.br;
+      F rr = simd::broadcast<W>(a.br + b.br);
+      if constexpr (kInflate) rr += e * (inf->dl[la] + inf->dl[lb]);
       const std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
       if (near == 0) continue;
       link_spheres(ws, la);
       link_spheres(ws, lb);
       // Each sphere of a against b's bounding sphere, then against b's spheres.
       for (int i = a.first; i < a.first + a.count; ++i) {
-        const float ri = d_.robot.spheres[static_cast<std::size_t>(i)].r;
+        F ri = simd::broadcast<W>(d_.robot.spheres[static_cast<std::size_t>(i)].r);
+        if constexpr (kInflate) ri += e * inf->ds[i];
         const F cx = ws.sx[i] - ws.bx[lb], cy = ws.sy[i] - ws.by[lb], cz = ws.sz[i] - ws.bz[lb];
-        const float rb = ri + b.br;
+        F rb = ri + b.br;
+        if constexpr (kInflate) rb += e * inf->dl[lb];
         std::uint32_t close = simd::bits<W>(cx * cx + cy * cy + cz * cz <= rb * rb) & near & ~hit;
         if (close == 0) continue;
         for (int k = b.first; k < b.first + b.count; ++k) {
           const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
-          const float rs = ri + d_.robot.spheres[static_cast<std::size_t>(k)].r;
+          F rs = ri + d_.robot.spheres[static_cast<std::size_t>(k)].r;
+          if constexpr (kInflate) rs += e * inf->ds[k];
           const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= rs * rs) & close;
           if (h == 0) continue;
           if constexpr (kAny) return h;

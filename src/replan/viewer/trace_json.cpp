@@ -89,6 +89,8 @@ nlohmann::json arm_params_json(const ArmReplanningParams& p) {
   }
   j["resolution"] = p.checker.resolution;
   j["motion_padding"] = p.checker.motion_padding;
+  j["certified"] = p.checker.certified;
+  j["max_displacement"] = p.checker.max_displacement;
   return j;
 }
 

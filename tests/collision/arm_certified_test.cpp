@@ -1,0 +1,400 @@
+// Certified motion checks (ArmCheckerParams::certified): the kinematic displacement bound
+// against measured sphere paths; an edge that the discrete rake passes but that grazes an
+// obstacle between two rake points is rejected; and soundness on random edges in random
+// primitive scenes: every edge the certified check accepts is free under a dense independent
+// check in double precision (RobotModel::sphere_centres and the exact sphere-primitive
+// distances, at 64x the discrete resolution, refined around the closest sample). FR3 always;
+// the Panda from the shared directory and the UR5 from $REPLAN_VAMP_RESOURCES when present.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "arm_reference.hpp"
+#include "replan/collision/arm_check_data.hpp"
+#include "replan/collision/arm_checker.hpp"
+#include "replan/collision/arm_checker_kernel.hpp"
+#include "replan/core/random.hpp"
+
+namespace replan {
+namespace {
+
+constexpr int W = simd::kNativeLanes;
+
+ArmCheckerParams certified_params() {
+  ArmCheckerParams p;
+  p.certified = true;
+  p.max_displacement = 0.008;
+  p.min_end_inflation = 0.0005;
+  return p;
+}
+
+std::vector<double> random_q(const RobotModel& m, Rng& rng) {
+  std::vector<double> q(static_cast<std::size_t>(m.dof()));
+  for (std::size_t j = 0; j < q.size(); ++j) q[j] = rng.uniform(m.joints[j].lower, m.joints[j].upper);
+  return q;
+}
+
+template <int D>
+Vec<D> to_vec(const std::vector<double>& q) {
+  Vec<D> v;
+  for (int j = 0; j < D; ++j) v[j] = q[static_cast<std::size_t>(j)];
+  return v;
+}
+
+// The independent truth: double precision FK (RobotModel::sphere_centres) and exact distances
+// to the primitives; self collision over the model's link pairs. Clearance <= 0 is a collision.
+class DenseTruth {
+ public:
+  DenseTruth(const RobotModel& m, const Scene& scene) : m_(m), scene_(scene), centres_(m.spheres.size()) {
+    for (const auto& [la, lb] : m.self_pairs) {
+      const RobotLink& a = m.links[static_cast<std::size_t>(la)];
+      const RobotLink& b = m.links[static_cast<std::size_t>(lb)];
+      for (int i = a.first_sphere; i < a.first_sphere + a.sphere_count; ++i)
+        for (int k = b.first_sphere; k < b.first_sphere + b.sphere_count; ++k) pairs_.emplace_back(i, k);
+    }
+  }
+
+  double clearance(const std::vector<double>& q) const {
+    m_.sphere_centres(q.data(), centres_.data());
+    double best = 1e300;
+    for (std::size_t i = 0; i < centres_.size(); ++i) {
+      const Vec3& p = centres_[i];
+      const double r = m_.spheres[i].radius;
+      auto consider = [&](double sq) { best = std::min(best, std::sqrt(sq) - r); };
+      for (const auto& o : scene_.spheres) consider(squared_distance(p, o));
+      for (const auto& o : scene_.capsules) consider(squared_distance(p, o));
+      for (const auto& o : scene_.cylinders) consider(squared_distance(p, o));
+      for (const auto& o : scene_.boxes) consider(squared_distance(p, o));
+    }
+    for (const auto& [i, k] : pairs_)
+      best = std::min(best,
+                      distance(centres_[static_cast<std::size_t>(i)], centres_[static_cast<std::size_t>(k)]) -
+                          m_.spheres[static_cast<std::size_t>(i)].radius -
+                          m_.spheres[static_cast<std::size_t>(k)].radius);
+    return best;
+  }
+
+  // The smallest clearance along a-b: sampled at 64 x 32 points per unit of joint-space
+  // distance, then 64 times finer around the closest sample.
+  double edge_clearance(const std::vector<double>& a, const std::vector<double>& b,
+                        double* at = nullptr) const {
+    double len = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j) len += (b[j] - a[j]) * (b[j] - a[j]);
+    const int n = std::max(2, static_cast<int>(std::ceil(64.0 * 32.0 * std::sqrt(len))));
+    std::vector<double> q(a.size());
+    auto at_t = [&](double t) {
+      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + t * (b[j] - a[j]);
+      return clearance(q);
+    };
+    double best = 1e300, best_t = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double c = at_t(static_cast<double>(i) / n);
+      if (c < best) best = c, best_t = static_cast<double>(i) / n;
+    }
+    const double lo = std::max(0.0, best_t - 1.0 / n), hi = std::min(1.0, best_t + 1.0 / n);
+    for (int i = 0; i <= 128; ++i) {
+      const double t = lo + (hi - lo) * i / 128.0;
+      const double c = at_t(t);
+      if (c < best) best = c, best_t = t;
+    }
+    if (at != nullptr) *at = best_t;
+    return best;
+  }
+
+ private:
+  const RobotModel& m_;
+  const Scene& scene_;
+  mutable std::vector<Vec3> centres_;
+  std::vector<std::pair<int, int>> pairs_;
+};
+
+// A random scene of primitives of every kind around the robot's base.
+Scene random_scene(Rng& rng, double reach) {
+  Scene s;
+  auto centre = [&] {
+    for (;;) {
+      const Vec3 c{{rng.uniform(-reach, reach), rng.uniform(-reach, reach), rng.uniform(-0.2, reach)}};
+      if (std::hypot(c[0], c[1]) > 0.25) return c;  // not on the base
+    }
+  };
+  auto unit = [&] {
+    for (;;) {
+      const Vec3 v{{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}};
+      const double n = norm(v);
+      if (n > 0.1 && n < 1.0) return v * (1.0 / n);
+    }
+  };
+  for (int i = 0; i < 8; ++i) s.spheres.push_back({centre(), rng.uniform(0.02, 0.12)});
+  for (int i = 0; i < 8; ++i) {
+    BoxObstacle b;
+    b.centre = centre();
+    b.rotation = rotation_from_rpy(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    b.half_extents = Vec3{{rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15), rng.uniform(0.005, 0.15)}};
+    s.boxes.push_back(b);
+  }
+  for (int i = 0; i < 4; ++i) {
+    CylinderObstacle c;
+    c.centre = centre();
+    c.axis = unit();
+    c.half_height = rng.uniform(0.03, 0.3);
+    c.radius = rng.uniform(0.01, 0.08);
+    s.cylinders.push_back(c);
+  }
+  for (int i = 0; i < 4; ++i) {
+    CapsuleObstacle c;
+    c.a = centre();
+    c.b = c.a + unit() * rng.uniform(0.05, 0.4);
+    c.radius = rng.uniform(0.01, 0.06);
+    s.capsules.push_back(c);
+  }
+  return s;
+}
+
+struct SoundnessStats {
+  int edges = 0, accepted = 0, rejected_free = 0, near_contact = 0;
+  double min_accepted_clearance = 1e300;
+};
+
+// Random edges between free states in random scenes: every accepted edge is free.
+template <int D>
+SoundnessStats check_soundness(const RobotModel& m, int scenes, int edges_per_scene, std::uint64_t seed) {
+  Rng rng(seed);
+  SoundnessStats st;
+  double reach = 0.0;
+  for (const RobotJoint& j : m.joints) reach += norm(j.origin.translation);
+  reach = std::clamp(reach, 0.5, 1.2);
+  for (int sc = 0; sc < scenes; ++sc) {
+    const Scene scene = random_scene(rng, reach);
+    const ArmCheckData data(m, scene, certified_params(), D);
+    const ArmCheckerKernel<D, W> kernel(data);
+    const DenseTruth truth(m, scene);
+    int made = 0;
+    for (int attempt = 0; attempt < 50 * edges_per_scene && made < edges_per_scene; ++attempt) {
+      const std::vector<double> a = random_q(m, rng);
+      if (!kernel.state_free(to_vec<D>(a))) continue;
+      // A goal at a random distance in a random direction, within the limits.
+      std::vector<double> b = random_q(m, rng);
+      const double len = rng.uniform(0.02, 1.2);
+      double n = 0.0;
+      for (int j = 0; j < D; ++j)
+        n += (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]) *
+             (b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+      n = std::sqrt(n);
+      if (n < 1e-9) continue;
+      for (int j = 0; j < D; ++j) {
+        const auto u = static_cast<std::size_t>(j);
+        b[u] =
+            std::clamp(a[u] + (b[u] - a[u]) * std::min(1.0, len / n), m.joints[u].lower, m.joints[u].upper);
+      }
+      if (!kernel.state_free(to_vec<D>(b))) continue;
+      ++made;
+      ++st.edges;
+      const bool ok = kernel.motion_free(to_vec<D>(a), to_vec<D>(b));
+      double at = 0.0;
+      const double c = truth.edge_clearance(a, b, &at);
+      if (ok) {
+        ++st.accepted;
+        st.min_accepted_clearance = std::min(st.min_accepted_clearance, c);
+        if (c < 0.01) ++st.near_contact;
+        EXPECT_GT(c, 0.0) << m.name << ": scene " << sc << ", an accepted edge collides at t = " << at
+                          << " (clearance " << c << " m)";
+      } else if (c > 0.0) {
+        ++st.rejected_free;
+      }
+    }
+  }
+  return st;
+}
+
+void report(const std::string& name, const SoundnessStats& st) {
+  std::cout << "[          ] " << name << ": " << st.edges << " edges, " << st.accepted << " accepted ("
+            << st.near_contact << " within 1 cm of contact, smallest clearance " << st.min_accepted_clearance
+            << " m), " << st.rejected_free << " free edges rejected\n";
+  EXPECT_GT(st.accepted, st.edges / 5) << name << ": the certified check accepts too little to be a test";
+  EXPECT_GT(st.near_contact, 0) << name << ": no accepted edge came near contact";
+}
+
+// For random pairs of configurations, every sphere's path length along the segment (sampled
+// densely, so at least its largest displacement) never exceeds the bound.
+void check_bound(const RobotModel& m, int pairs, std::uint64_t seed) {
+  Rng rng(seed);
+  const ArmCheckData data(m, Scene{}, certified_params(), m.dof());
+  ASSERT_EQ(data.robot.spheres.size(), m.spheres.size());
+  std::vector<Vec3> prev(m.spheres.size()), cur(m.spheres.size());
+  std::vector<double> path(m.spheres.size());
+  double worst_ratio = 0.0;
+  for (int p = 0; p < pairs; ++p) {
+    const std::vector<double> a = random_q(m, rng);
+    std::vector<double> b = random_q(m, rng);
+    if (p % 2 == 1)  // short motions too
+      for (std::size_t j = 0; j < b.size(); ++j) b[j] = a[j] + 0.05 * (b[j] - a[j]);
+    std::vector<double> q = a;
+    m.sphere_centres(q.data(), prev.data());
+    std::fill(path.begin(), path.end(), 0.0);
+    const int n = 2000;
+    for (int i = 1; i <= n; ++i) {
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] = a[j] + (b[j] - a[j]) * i / n;
+      m.sphere_centres(q.data(), cur.data());
+      for (std::size_t s = 0; s < cur.size(); ++s) path[s] += distance(prev[s], cur[s]);
+      std::swap(prev, cur);
+    }
+    // The model's and the checker's sphere order agree (SphereRobot keeps the model's).
+    for (std::size_t s = 0; s < path.size(); ++s) {
+      const double bound = data.displacement_bound(static_cast<int>(s), a.data(), b.data());
+      EXPECT_LE(path[s], bound * (1 + 1e-9) + 1e-12) << m.name << ": sphere " << s << ", pair " << p;
+      if (bound > 1e-6) worst_ratio = std::max(worst_ratio, path[s] / bound);
+    }
+  }
+  std::cout << "[          ] " << m.name << ": largest measured path / bound " << worst_ratio << "\n";
+}
+
+RobotModel fr3() { return load_robot(test::fr3_urdf(), test::fr3_srdf()); }
+
+// The UR5 of VAMP's resources, or "" (skip).
+std::string ur5_urdf() {
+  const char* e = std::getenv("REPLAN_VAMP_RESOURCES");
+  if (e == nullptr || *e == '\0') return "";
+  const std::string p = std::string(e) + "/ur5/ur5_spherized.urdf";
+  return std::filesystem::exists(p) ? p : "";
+}
+
+TEST(ArmCertified, DisplacementBoundHoldsFr3) { check_bound(fr3(), 300, 11); }
+
+TEST(ArmCertified, DisplacementBoundHoldsPanda) {
+  REPLAN_REQUIRE_SHARED(urdf, "robots/panda/panda_spherized.urdf");
+  REPLAN_REQUIRE_SHARED(srdf, "robots/panda/panda.srdf");
+  check_bound(load_robot(urdf, srdf), 300, 12);
+}
+
+TEST(ArmCertified, DisplacementBoundHoldsUr5) {
+  const std::string urdf = ur5_urdf();
+  if (urdf.empty()) GTEST_SKIP() << "REPLAN_VAMP_RESOURCES unset or without ur5/ur5_spherized.urdf; skipping";
+  check_bound(load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf"), 300, 13);
+}
+
+// The bound of a joint whose sphere sits on its own body is the sphere's distance from the axis
+// (the first leg's part along the axis does not count), and joints below the sphere's body
+// do not move it.
+TEST(ArmCertified, ReachOfTheLastJointIsTheDistanceFromItsAxis) {
+  const RobotModel m = fr3();
+  const ArmCheckData data(m, Scene{}, certified_params(), 7);
+  int s = 0;
+  for (const RobotLink& l : m.links)
+    for (int i = 0; i < l.sphere_count; ++i, ++s) {
+      const Vec3& c = m.spheres[static_cast<std::size_t>(l.first_sphere + i)].centre;
+      for (int j = 0; j < 7; ++j)
+        if (j >= l.body) {
+          EXPECT_EQ(data.reach(s, j), 0.0) << l.name << " joint " << j;
+        }
+      if (l.body > 0) {
+        EXPECT_NEAR(data.reach(s, l.body - 1), std::hypot(c[0], c[1]), 1e-12) << l.name;
+      }
+    }
+}
+
+// FR3, turning joint 1 only: every sphere moves on a horizontal circle. A small ball just
+// beyond the outermost sphere's circle, midway between two rake points of the discrete check
+// (resolution 32, no motion padding): the rake points are clear, the configuration between
+// them is not.
+TEST(ArmCertified, RejectsAGrazeBetweenRakePoints) {
+  const RobotModel m = fr3();
+  const std::vector<double> a = {-0.5, 0.3, 0.0, -1.2, 0.0, 1.6, 0.8};
+  std::vector<double> b = a;
+  b[0] = 0.5;
+  const double resolution = 32.0;
+  const int n = static_cast<int>(std::ceil(resolution * 1.0));
+  // The outermost sphere surface at the midpoint between rake points 10 and 11.
+  std::vector<double> mid = a;
+  mid[0] = a[0] + (b[0] - a[0]) * 10.5 / n;
+  std::vector<Vec3> c(m.spheres.size());
+  m.sphere_centres(mid.data(), c.data());
+  std::size_t out = 0;
+  double reach = 0.0;
+  for (std::size_t s = 0; s < c.size(); ++s) {
+    const double r = std::hypot(c[s][0], c[s][1]) + m.spheres[s].radius;
+    if (r > reach) reach = r, out = s;
+  }
+  const double ball = 0.004, intrusion = 0.0005;
+  const double rho = std::hypot(c[out][0], c[out][1]);
+  Scene scene;
+  const double k = (reach + ball - intrusion) / rho;
+  scene.spheres.push_back({Vec3{{c[out][0] * k, c[out][1] * k, c[out][2]}}, ball});
+
+  DenseTruth truth(m, scene);
+  double at = 0.0;
+  ASSERT_LT(truth.edge_clearance(a, b, &at), -0.0004) << "the edge grazes the ball";
+  ArmCheckerParams discrete;
+  discrete.resolution = resolution;
+  const ArmChecker<7> plain(m, scene, discrete);
+  ASSERT_TRUE(plain.state_valid(to_vec<7>(a)));
+  ASSERT_TRUE(plain.state_valid(to_vec<7>(b)));
+  EXPECT_TRUE(plain.motion_valid(to_vec<7>(a), to_vec<7>(b))) << "the discrete rake misses the graze";
+  const ArmChecker<7> certified(m, scene, certified_params());
+  EXPECT_FALSE(certified.motion_valid(to_vec<7>(a), to_vec<7>(b)));
+  // Without the ball the certified check accepts the motion, and reports its check points.
+  const ArmChecker<7> empty(m, Scene{}, certified_params());
+  EXPECT_TRUE(empty.motion_valid(to_vec<7>(a), to_vec<7>(b)));
+  EXPECT_GT(empty.motion_effort(to_vec<7>(a), to_vec<7>(b)), n + 1.0);
+}
+
+// The plan's points cover [0, 1]: each point's cover [t - e, t + e] reaches the next one's.
+TEST(ArmCertified, PlanCoversTheMotion) {
+  const RobotModel m = fr3();
+  const ArmCheckData data(m, Scene{}, certified_params(), 7);
+  for (const double most : {0.0, 1e-4, 0.003, 0.008, 0.0081, 0.02, 0.05, 0.3, 1.0, 2.5, 40.0}) {
+    CertifiedPlan p;
+    data.plan_certified(most, p);
+    std::vector<std::pair<double, double>> pts;
+    for (int i = 0; i < p.graded; ++i) pts.emplace_back(p.u[i], p.e[i]);
+    for (int i = 0; i < p.grid; ++i) pts.emplace_back(static_cast<double>(p.first + i) / p.n, 0.5 / p.n);
+    for (int i = p.graded - 1; i >= 0; --i) pts.emplace_back(1.0 - p.u[i], p.e[i]);
+    ASSERT_EQ(static_cast<int>(pts.size()), p.points());
+    EXPECT_EQ(pts.front().first, 0.0);
+    EXPECT_EQ(pts.back().first, 1.0);
+    double covered = 0.0;
+    for (const auto& [t, e] : pts) {
+      EXPECT_LE(t - e, covered + 1e-12) << "gap before t = " << t << " (most " << most << ")";
+      EXPECT_LE(e * most, 0.5 * data.params.max_displacement * (1 + 1e-12));
+      covered = std::max(covered, t + e);
+    }
+    EXPECT_GE(covered, 1.0 - 1e-12);
+    if (most > 0.01) {
+      EXPECT_NEAR(p.e[0] * most, data.params.min_end_inflation, 1e-12) << most;
+    }
+  }
+}
+
+TEST(ArmCertified, AcceptedEdgesAreFreeFr3) { report("fr3", check_soundness<7>(fr3(), 12, 30, 21)); }
+
+TEST(ArmCertified, AcceptedEdgesAreFreePanda) {
+  REPLAN_REQUIRE_SHARED(urdf, "robots/panda/panda_spherized.urdf");
+  REPLAN_REQUIRE_SHARED(srdf, "robots/panda/panda.srdf");
+  report("panda", check_soundness<7>(load_robot(urdf, srdf), 12, 30, 22));
+}
+
+TEST(ArmCertified, AcceptedEdgesAreFreeUr5) {
+  const std::string urdf = ur5_urdf();
+  if (urdf.empty()) GTEST_SKIP() << "REPLAN_VAMP_RESOURCES unset or without ur5/ur5_spherized.urdf; skipping";
+  const RobotModel m = load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf");
+  ASSERT_EQ(m.dof(), 6);
+  report("ur5", check_soundness<6>(m, 12, 30, 23));
+}
+
+TEST(ArmCertified, BadParametersAreErrors) {
+  const RobotModel m = fr3();
+  ArmCheckerParams p = certified_params();
+  p.max_displacement = 0.0;
+  EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
+  p = certified_params();
+  p.min_end_inflation = 0.005;  // more than half the step
+  EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
+  p.min_end_inflation = 0.0;
+  EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
+}
+
+}  // namespace
+}  // namespace replan
