@@ -36,8 +36,9 @@ constexpr const char* kMbmHelp =
     "                        (default 0.0005)\n"
     "  --discrete            discrete motions instead: rake points at --resolution with the\n"
     "                        motion padding (the fine re-check is always discrete)\n"
-    "  --motion-padding M    discrete motions: metres added on top at a motion's interior rake\n"
-    "                        points, tapered near a motion end in contact (default 0.004)\n"
+    "  --motion-padding M    discrete motions (implies --discrete): metres added on top at a\n"
+    "                        motion's interior rake points, tapered near a motion end in\n"
+    "                        contact (default 0.004)\n"
     "  --fine-factor K       re-check resolution multiple (default 8)\n"
     "  --families A,B        only these families\n"
     "  --limit N             at most N problems per family\n"
@@ -97,11 +98,9 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   o.checker.padding = a.number("padding", o.checker.padding);
   if (!(o.checker.padding >= 0.0) || o.checker.padding >= 1.0)
     throw Error("bench mbm: option '--padding': must be in [0, 1) m");
-  if (a.has("discrete")) {
+  if (a.has("discrete") || a.has("motion-padding")) {
     o.checker.certified = false;
     o.checker.motion_padding = 0.004;  // the discrete mode's tuned margin
-  } else if (a.has("motion-padding")) {
-    throw Error("bench mbm: option '--motion-padding': only with '--discrete'");
   }
   o.checker.motion_padding = a.number("motion-padding", o.checker.motion_padding);
   if (!(o.checker.motion_padding >= 0.0) || o.checker.motion_padding >= 1.0)
