@@ -1,10 +1,14 @@
 // The arm: robots from URDF/SRDF, environments of primitives, MoveIt scenes and point clouds,
 // the SIMD checker (single, batched, motions), the arm planners, simplification, the
 // MotionBenchMaker loader and the replanning demo. The GIL is released around every check and
-// plan; a Checker is read-only while checking, so threads may share one.
+// plan; a Checker is read-only while checking, so threads may share one. The checker and the
+// planners work for every joint count of REPLAN_ARM_DIMS (collision/arm_dims.hpp).
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <type_traits>
 
 #include "bindings.hpp"
 #include "common.hpp"
@@ -20,20 +24,174 @@ namespace replan::python {
 
 namespace {
 
-constexpr int kDof = 7;  // the checker and planners bound here
-
+// ---- an arm planner by name, for any compiled joint count ---------------------------------------
+// Python's ArmPlanner: a name and its parameters, checked when it is made, and one
+// ArmPlanner<D> per joint count D it has solved for, made at its first solve of that count and
+// kept (the planners keep nothing between queries, so reusing one only saves its set-up).
 struct PyArmPlanner {
   std::string name;
-  ParamValues params;
-  std::unique_ptr<ArmPlanner<kDof>> planner;
-  std::mutex busy;  // one solve at a time: threads sharing one planner take turns
-  PyArmPlanner(const PlannerSpec& spec, const ParamValues& overrides)
-      : name(spec.name),
-        params(resolve_params(spec, overrides)),
-        planner(make_arm_planner<kDof>(spec.name, overrides)) {}
-  PyArmPlanner(const std::string& n, const ParamValues& overrides)
-      : PyArmPlanner(find_arm_planner(n), overrides) {}
+  ParamValues overrides;
+  ParamValues params;                           // every parameter: the defaults with the overrides
+  std::mutex busy;                              // one solve at a time: threads sharing one planner take turns
+  std::map<int, std::shared_ptr<void>> by_dof;  // D -> ArmPlanner<D>; only with `busy` held
+
+  PyArmPlanner(const PlannerSpec& spec, const ParamValues& values)
+      : name(spec.name), overrides(values), params(resolve_params(spec, values)) {}
+  PyArmPlanner(const std::string& n, const ParamValues& values) : PyArmPlanner(find_arm_planner(n), values) {}
+
+  // The planner for D joints, made the first time; the caller holds `busy`.
+  template <int D>
+  ArmPlanner<D>& planner() {
+    std::shared_ptr<void>& slot = by_dof[D];
+    if (!slot) slot = std::shared_ptr<ArmPlanner<D>>(make_arm_planner<D>(name, overrides));
+    return *static_cast<ArmPlanner<D>*>(slot.get());
+  }
 };
+
+// ---- the checker, for any compiled joint count --------------------------------------------------
+// Python's Checker: an ArmChecker<D> behind a small virtual interface, implemented once per D of
+// REPLAN_ARM_DIMS. One virtual call per Python call: it converts the arguments, releases the GIL
+// and runs the loops on the concrete ArmChecker<D>. ArmPlanner.solve and simplify reach the
+// concrete checker through with_checker (a switch on dof()).
+class PyChecker {
+ public:
+  virtual ~PyChecker() = default;
+  virtual int dof() const = 0;
+  virtual std::string kernel() const = 0;
+  virtual bool in_limits(const py::handle& q) const = 0;
+  virtual bool validate(const py::handle& q) const = 0;
+  virtual bool validate_motion(const py::handle& a, const py::handle& b) const = 0;
+  virtual bool validate_path(const py::handle& path) const = 0;
+  virtual py::array_t<bool> validate_batch(const py::handle& qs) const = 0;
+  // Benchmarks: states_free over the rows timed in C++, seconds per call.
+  virtual std::vector<double> validate_batch_seconds(const py::handle& qs, int repeats) const = 0;
+};
+
+std::string shape_of(const Array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+py::value_error joint_count_error(const char* what, const std::string& robot, int dof,
+                                  const std::string& want, const Array& got) {
+  return py::value_error(std::string("argument '") + what + "': robot '" + robot + "' has " +
+                         std::to_string(dof) + " joints, so " + want + "; got shape " + shape_of(got));
+}
+
+// One configuration of D joint values (a length other than D: a ValueError naming the joint count).
+template <int D>
+Vec<D> config(const py::handle& obj, const char* what, const std::string& robot) {
+  const Array a = to_array(obj, what);
+  if (a.ndim() == 1 && a.shape(0) != D)
+    throw joint_count_error(what, robot, D, "it takes " + std::to_string(D) + " joint values", a);
+  return point<D>(a, what);
+}
+
+// An (n, D) array of configurations (or, with one_row_ok, one row of D values); rows of another
+// length: a ValueError naming the joint count.
+template <int D>
+Array config_rows(const py::handle& obj, const char* what, const std::string& robot, bool one_row_ok = false,
+                  bool any_values = false) {
+  const Array a = to_array(obj, what);
+  if ((a.ndim() == 2 && a.shape(1) != D) || (one_row_ok && a.ndim() == 1 && a.shape(0) != D))
+    throw joint_count_error(what, robot, D, "an (n, " + std::to_string(D) + ") array of joint values", a);
+  return rows(a, what, D, one_row_ok, any_values);
+}
+
+template <int D>
+Path<D> path_of(const py::handle& obj, const std::string& robot) {
+  Array a = config_rows<D>(obj, "path", robot);
+  Path<D> p(static_cast<std::size_t>(a.shape(0)));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int j = 0; j < D; ++j) p[i][j] = a.data()[i * D + static_cast<std::size_t>(j)];
+  return p;
+}
+
+template <int D>
+class PyCheckerOf final : public PyChecker {
+ public:
+  static constexpr int kDim = D;
+
+  PyCheckerOf(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p,
+              const std::string& kernel)
+      : robot_name(robot.name), checker(robot, scene, p) {
+    if (!kernel.empty()) checker.use_kernel(kernel);
+  }
+
+  const std::string robot_name;
+  ArmChecker<D> checker;
+
+  int dof() const override { return D; }
+  std::string kernel() const override { return std::string(checker.kernel().name); }
+  bool in_limits(const py::handle& q) const override {
+    return checker.in_limits(config<D>(q, "q", robot_name));
+  }
+  bool validate(const py::handle& q) const override {
+    return checker.state_valid(config<D>(q, "q", robot_name));
+  }
+
+  bool validate_motion(const py::handle& a, const py::handle& b) const override {
+    const Vec<D> qa = config<D>(a, "a", robot_name), qb = config<D>(b, "b", robot_name);
+    py::gil_scoped_release release;
+    return checker.motion_valid(qa, qb);
+  }
+
+  bool validate_path(const py::handle& path) const override {
+    const Path<D> p = path_of<D>(path, robot_name);
+    py::gil_scoped_release release;
+    if (p.empty() || !checker.state_valid(p.front())) return false;
+    for (std::size_t i = 1; i < p.size(); ++i)
+      if (!checker.motion_valid(p[i - 1], p[i])) return false;
+    return true;
+  }
+
+  py::array_t<bool> validate_batch(const py::handle& qs) const override {
+    Array a = config_rows<D>(qs, "Q", robot_name, true, true);
+    const std::size_t n = static_cast<std::size_t>(a.shape(0));
+    py::array_t<bool> out(static_cast<py::ssize_t>(n));
+    bool* free = out.mutable_data();
+    {
+      py::gil_scoped_release release;
+      const double* q = a.data();
+      checker.states_free(q, n, free);
+      // Within the limits, branch-free; NaN and inf fail the comparisons, so a row that is not
+      // finite is never valid.
+      const double* lo = checker.robot().lower.data();
+      const double* hi = checker.robot().upper.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        bool in = true;
+        for (std::size_t j = 0; j < D; ++j) in &= (q[i * D + j] >= lo[j]) & (q[i * D + j] <= hi[j]);
+        free[i] = free[i] & in;
+      }
+    }
+    return out;
+  }
+
+  std::vector<double> validate_batch_seconds(const py::handle& qs, int repeats) const override {
+    Array a = config_rows<D>(qs, "Q", robot_name);
+    const std::size_t n = static_cast<std::size_t>(a.shape(0));
+    std::vector<char> buffer(n);
+    std::vector<double> times;
+    py::gil_scoped_release release;
+    bool* free = reinterpret_cast<bool*>(buffer.data());
+    for (int i = 0; i < repeats; ++i) {
+      const Stopwatch watch;
+      checker.states_free(a.data(), n, free);
+      times.push_back(watch.seconds());
+    }
+    return times;
+  }
+};
+
+// f(PyCheckerOf<D>&) for the checker's D: what the planners and simplify need the concrete
+// ArmChecker<D> for. Every branch returns the same type.
+template <class F>
+decltype(auto) with_checker(const PyChecker& c, F&& f) {
+  return dispatch_arm_dim(c.dof(), "the checker's robot", [&](auto d) -> decltype(auto) {
+    return f(static_cast<const PyCheckerOf<decltype(d)::value>&>(c));
+  });
+}
 
 Vec3 vec3(const py::handle& obj, const char* what) { return point<3>(obj, what); }
 
@@ -91,22 +249,16 @@ ArmCheckerParams checker_params(double resolution, double padding, double motion
   return p;
 }
 
-ArmChecker<kDof> make_checker(const RobotModel& robot, const Scene& scene, const ArmCheckerParams& p) {
-  if (robot.dof() != kDof)
+std::unique_ptr<PyChecker> make_checker(const RobotModel& robot, const Scene& scene,
+                                        const ArmCheckerParams& p, const std::string& kernel) {
+  if (!arm_dim_compiled(robot.dof()))
     throw py::value_error("robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
                           " movable joints; the checker and planners are compiled for " +
-                          std::to_string(kDof));
-  return ArmChecker<kDof>(robot, scene, p);
-}
-
-Vec<kDof> config(const py::handle& obj, const char* what) { return point<kDof>(obj, what); }
-
-Path<kDof> path_of(const py::handle& obj) {
-  Array a = rows(obj, "path", kDof);
-  Path<kDof> p(static_cast<std::size_t>(a.shape(0)));
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int j = 0; j < kDof; ++j) p[i][j] = a.data()[i * kDof + static_cast<std::size_t>(j)];
-  return p;
+                          compiled_arm_dims() + " (REPLAN_ARM_DIMS in collision/arm_dims.hpp)");
+  return dispatch_arm_dim(robot.dof(), "robot '" + robot.name + "'",
+                          [&](auto d) -> std::unique_ptr<PyChecker> {
+                            return std::make_unique<PyCheckerOf<decltype(d)::value>>(robot, scene, p, kernel);
+                          });
 }
 
 py::dict summary_dict(const ArmRunResult& r) {
@@ -315,83 +467,44 @@ cloud_padding = padding that finds a configuration free of the cloud finds it fr
                std::to_string(s.points.size()) + " points>";
       });
 
-  py::class_<ArmChecker<kDof>>(m, "Checker", R"(The arm's SIMD collision checker for a 7-joint robot in an
-environment. resolution: motion checks per unit of joint-space distance; padding: metres added to
-every robot sphere against obstacles; motion_padding: more for motions only; cloud_padding: more
-against the point cloud only. Read-only while checking: threads may share one.)")
+  py::class_<PyChecker>(m, "Checker", R"(The arm's SIMD collision checker for a robot in an environment, for
+any joint count the arm pipeline is compiled for (2 to 14): configurations are arrays of `dof`
+joint values. resolution: motion checks per unit of joint-space distance; padding: metres added
+to every robot sphere against obstacles; motion_padding: more for motions only; cloud_padding:
+more against the point cloud only. Read-only while checking: threads may share one.)")
       .def(py::init([](const RobotModel& robot, const Scene& env, double resolution, double padding,
                        double motion_padding, double cloud_padding, bool self_collision,
                        const std::string& kernel) {
-             auto c = std::make_unique<ArmChecker<kDof>>(make_checker(
+             return make_checker(
                  robot, env,
-                 checker_params(resolution, padding, motion_padding, cloud_padding, self_collision)));
-             if (!kernel.empty()) c->use_kernel(kernel);
-             return c;
+                 checker_params(resolution, padding, motion_padding, cloud_padding, self_collision), kernel);
            }),
            py::arg("robot"), py::arg("env"), py::arg("resolution") = 32.0, py::arg("padding") = 0.0,
            py::arg("motion_padding") = 0.004, py::arg("cloud_padding") = 0.0,
            py::arg("self_collision") = true, py::arg("kernel") = "")
       .def_property_readonly(
-          "kernel", [](const ArmChecker<kDof>& c) { return c.kernel().name; },
+          "kernel", &PyChecker::kernel,
           "The SIMD kernel in use (REPLAN_SIMD chooses; default the widest this CPU runs).")
-      .def_property_readonly("dof", [](const ArmChecker<kDof>&) { return kDof; })
+      .def_property_readonly("dof", &PyChecker::dof,
+                             "The robot's joint count: the length of a configuration.")
+      .def("in_limits", &PyChecker::in_limits, py::arg("q"))
+      .def("validate", &PyChecker::validate, py::arg("q"),
+           "True when q (dof values) is within the joint limits and free of collision.")
+      .def("validate_motion", &PyChecker::validate_motion, py::arg("a"), py::arg("b"),
+           "True when the straight joint-space motion a -> b is valid.")
+      .def("validate_path", &PyChecker::validate_path, py::arg("path"),
+           "True when every motion of an (n, dof) path is valid (an empty path is not).")
       .def(
-          "in_limits",
-          [](const ArmChecker<kDof>& c, const py::handle& q) { return c.in_limits(config(q, "q")); },
-          py::arg("q"))
-      .def(
-          "validate",
-          [](const ArmChecker<kDof>& c, const py::handle& q) { return c.state_valid(config(q, "q")); },
-          py::arg("q"), "True when q (7 values) is within the joint limits and free of collision.")
-      .def(
-          "validate_motion",
-          [](const ArmChecker<kDof>& c, const py::handle& a, const py::handle& b) {
-            const Vec<kDof> qa = config(a, "a"), qb = config(b, "b");
-            py::gil_scoped_release release;
-            return c.motion_valid(qa, qb);
-          },
-          py::arg("a"), py::arg("b"), "True when the straight joint-space motion a -> b is valid.")
-      .def(
-          "validate_path",
-          [](const ArmChecker<kDof>& c, const py::handle& path) {
-            const Path<kDof> p = path_of(path);
-            py::gil_scoped_release release;
-            if (p.empty() || !c.state_valid(p.front())) return false;
-            for (std::size_t i = 1; i < p.size(); ++i)
-              if (!c.motion_valid(p[i - 1], p[i])) return false;
-            return true;
-          },
-          py::arg("path"), "True when every motion of an (n, 7) path is valid (an empty path is not).")
-      .def(
-          "validate_batch",
-          [](const ArmChecker<kDof>& c, const py::handle& qs) {
-            Array a = rows(qs, "Q", kDof, true, true);
-            const std::size_t n = static_cast<std::size_t>(a.shape(0));
-            py::array_t<bool> out(static_cast<py::ssize_t>(n));
-            bool* free = out.mutable_data();
-            {
-              py::gil_scoped_release release;
-              const double* q = a.data();
-              c.states_free(q, n, free);
-              // Within the limits, branch-free; NaN and inf fail the comparisons, so a row that is
-              // not finite is never valid.
-              const double* lo = c.robot().lower.data();
-              const double* hi = c.robot().upper.data();
-              for (std::size_t i = 0; i < n; ++i) {
-                bool in = true;
-                for (std::size_t j = 0; j < kDof; ++j)
-                  in &= (q[i * kDof + j] >= lo[j]) & (q[i * kDof + j] <= hi[j]);
-                free[i] = free[i] & in;
-              }
-            }
-            return out;
-          },
-          py::arg("Q"),
-          "validate() of every row of an (n, 7) array, checked a SIMD block at a time (a non-finite row is "
-          "invalid).");
+          "validate_batch", &PyChecker::validate_batch, py::arg("Q"),
+          "validate() of every row of an (n, dof) array, checked a SIMD block at a time (a non-finite row is "
+          "invalid).")
+      .def("__repr__", [](const PyChecker& c) {
+        return "<replan.Checker: " + std::to_string(c.dof()) + " joints, kernel " + c.kernel() + ">";
+      });
 
   py::class_<PyArmPlanner>(m, "ArmPlanner", R"(An arm planner by name (arm_planner_names()) with parameter
-overrides; the same templates as in 2D with the arm's defaults. Each object is independent.)")
+overrides; the same templates as in 2D with the arm's defaults. Each object is independent and
+plans for a checker of any joint count.)")
       .def(py::init([](const std::string& name, const py::handle& params) {
              return std::make_unique<PyArmPlanner>(name, param_values(params, "params"));
            }),
@@ -400,49 +513,58 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
       .def_property_readonly("params", [](const PyArmPlanner& p) { return param_dict(p.params); })
       .def(
           "solve",
-          [](PyArmPlanner& p, const ArmChecker<kDof>& checker, const py::handle& start,
-             const py::handle& goal, double budget, std::uint64_t seed) {
-            const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
-            if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
-            PlanResult<kDof> r;
-            double seconds = 0.0;
-            {
-              py::gil_scoped_release release;
-              const std::lock_guard<std::mutex> lock(p.busy);
-              Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
-                                                  std::vector<double>(g.x.begin(), g.x.end()));
-              Rng rng(seed);
-              const Stopwatch watch;
-              r = p.planner->solve(problem, checker, Deadline::in(budget), rng);
-              seconds = watch.seconds();
-            }
-            return solution<kDof>(r, seconds);
+          [](PyArmPlanner& p, const PyChecker& checker, const py::handle& start, const py::handle& goal,
+             double budget, std::uint64_t seed) {
+            return with_checker(checker, [&](const auto& c) {
+              constexpr int D = std::decay_t<decltype(c)>::kDim;
+              const Vec<D> s = config<D>(start, "start", c.robot_name),
+                           g = config<D>(goal, "goal", c.robot_name);
+              if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
+              PlanResult<D> r;
+              double seconds = 0.0;
+              {
+                py::gil_scoped_release release;
+                const std::lock_guard<std::mutex> lock(p.busy);
+                ArmPlanner<D>& planner = p.planner<D>();
+                Problem<D> problem = arm_problem(c.checker, std::vector<double>(s.x.begin(), s.x.end()),
+                                                 std::vector<double>(g.x.begin(), g.x.end()));
+                Rng rng(seed);
+                const Stopwatch watch;
+                r = planner.solve(problem, c.checker, Deadline::in(budget), rng);
+                seconds = watch.seconds();
+              }
+              return solution<D>(r, seconds);
+            });
           },
           py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget") = 1.0, py::arg("seed") = 0,
-          R"(Plans from start to goal (7 values each, within the joint limits). Returns a Solution: path
-(n, 7) float64, cost its joint-space length (rad).)")
+          R"(Plans from start to goal (checker.dof values each, within the joint limits). Returns a
+Solution: path (n, dof) float64, cost its joint-space length (rad).)")
       .def(
           "_cpp_solve_seconds",
-          [](PyArmPlanner& p, const ArmChecker<kDof>& checker, const py::handle& start,
-             const py::handle& goal, double budget, std::uint64_t seed, int repeats, bool fresh_planner) {
-            const Vec<kDof> s = config(start, "start"), g = config(goal, "goal");
-            std::vector<double> times;
-            py::gil_scoped_release release;
-            const std::lock_guard<std::mutex> lock(p.busy);
-            for (int i = 0; i < repeats; ++i) {
-              // What the Python call does, minus Python: the problem, a fresh generator, solve.
-              const Stopwatch watch;
-              Problem<kDof> problem = arm_problem(checker, std::vector<double>(s.x.begin(), s.x.end()),
-                                                  std::vector<double>(g.x.begin(), g.x.end()));
-              Rng rng(seed);
-              // plan() makes a planner per call: so does the C++ side of that comparison.
-              std::unique_ptr<ArmPlanner<kDof>> fresh =
-                  fresh_planner ? make_arm_planner<kDof>(p.name, p.params) : nullptr;
-              ArmPlanner<kDof>& planner = fresh ? *fresh : *p.planner;
-              PlanResult<kDof> r = planner.solve(problem, checker, Deadline::in(budget), rng);
-              times.push_back(watch.seconds());
-            }
-            return times;
+          [](PyArmPlanner& p, const PyChecker& checker, const py::handle& start, const py::handle& goal,
+             double budget, std::uint64_t seed, int repeats, bool fresh_planner) {
+            return with_checker(checker, [&](const auto& c) {
+              constexpr int D = std::decay_t<decltype(c)>::kDim;
+              const Vec<D> s = config<D>(start, "start", c.robot_name),
+                           g = config<D>(goal, "goal", c.robot_name);
+              std::vector<double> times;
+              py::gil_scoped_release release;
+              const std::lock_guard<std::mutex> lock(p.busy);
+              for (int i = 0; i < repeats; ++i) {
+                // What the Python call does, minus Python: the problem, a fresh generator, solve.
+                const Stopwatch watch;
+                Problem<D> problem = arm_problem(c.checker, std::vector<double>(s.x.begin(), s.x.end()),
+                                                 std::vector<double>(g.x.begin(), g.x.end()));
+                Rng rng(seed);
+                // plan() makes a planner per call: so does the C++ side of that comparison.
+                std::unique_ptr<ArmPlanner<D>> fresh =
+                    fresh_planner ? make_arm_planner<D>(p.name, p.params) : nullptr;
+                ArmPlanner<D>& planner = fresh ? *fresh : p.planner<D>();
+                PlanResult<D> r = planner.solve(problem, c.checker, Deadline::in(budget), rng);
+                times.push_back(watch.seconds());
+              }
+              return times;
+            });
           },
           py::arg("checker"), py::arg("start"), py::arg("goal"), py::arg("budget"), py::arg("seed"),
           py::arg("repeats"), py::arg("fresh_planner") = false,
@@ -452,19 +574,8 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
 
   m.def(
       "_cpp_validate_batch_seconds",
-      [](const ArmChecker<kDof>& c, const py::handle& qs, int repeats) {
-        Array a = rows(qs, "Q", kDof);
-        const std::size_t n = static_cast<std::size_t>(a.shape(0));
-        std::vector<char> buffer(n);
-        std::vector<double> times;
-        py::gil_scoped_release release;
-        bool* free = reinterpret_cast<bool*>(buffer.data());
-        for (int i = 0; i < repeats; ++i) {
-          const Stopwatch watch;
-          c.states_free(a.data(), n, free);
-          times.push_back(watch.seconds());
-        }
-        return times;
+      [](const PyChecker& c, const py::handle& qs, int repeats) {
+        return c.validate_batch_seconds(qs, repeats);
       },
       py::arg("checker"), py::arg("Q"), py::arg("repeats"),
       "Benchmarks only: states_free over the array timed in C++, seconds per call.");
@@ -480,25 +591,28 @@ overrides; the same templates as in 2D with the arm's defaults. Each object is i
 
   m.def(
       "simplify",
-      [](const ArmChecker<kDof>& checker, const py::handle& path, int smoothing_passes, double cut_fraction,
+      [](const PyChecker& checker, const py::handle& path, int smoothing_passes, double cut_fraction,
          double budget) {
-        Path<kDof> p = path_of(path);
-        if (smoothing_passes < 0 || smoothing_passes > 64)
-          throw py::value_error("argument 'smoothing_passes': must be in [0, 64]");
-        if (!(cut_fraction > 0.0 && cut_fraction <= 0.5))
-          throw py::value_error("argument 'cut_fraction': must be in (0, 0.5]");
-        if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
-        {
-          py::gil_scoped_release release;
-          Path<kDof> scratch;
-          simplify_path(p, checker, SimplifierParams{smoothing_passes, cut_fraction}, Deadline::in(budget),
-                        scratch);
-        }
-        return path_array<kDof>(p);
+        return with_checker(checker, [&](const auto& c) {
+          constexpr int D = std::decay_t<decltype(c)>::kDim;
+          Path<D> p = path_of<D>(path, c.robot_name);
+          if (smoothing_passes < 0 || smoothing_passes > 64)
+            throw py::value_error("argument 'smoothing_passes': must be in [0, 64]");
+          if (!(cut_fraction > 0.0 && cut_fraction <= 0.5))
+            throw py::value_error("argument 'cut_fraction': must be in (0, 0.5]");
+          if (!(budget > 0.0)) throw py::value_error("argument 'budget': must be > 0 seconds");
+          {
+            py::gil_scoped_release release;
+            Path<D> scratch;
+            simplify_path(p, c.checker, SimplifierParams{smoothing_passes, cut_fraction},
+                          Deadline::in(budget), scratch);
+          }
+          return path_array<D>(p);
+        });
       },
       py::arg("checker"), py::arg("path"), py::arg("smoothing_passes") = 0, py::arg("cut_fraction") = 0.25,
       py::arg("budget") = 1.0,
-      R"(Shortcuts a valid (n, 7) path to a fixed point, then cuts corners (smoothing_passes); every new
+      R"(Shortcuts a valid (n, dof) path to a fixed point, then cuts corners (smoothing_passes); every new
 motion is checked, so a valid path stays valid and never gets longer.)");
 
   m.def(

@@ -72,13 +72,13 @@ def plan(robot: Union[Robot, Checker], *args: Any, planner: str = "rrt-connect",
          seed: int = 0, simplify: bool = False, checker: Optional[dict] = None, **params: Any) -> Solution:
     """Plans an arm motion: plan(robot, env, start, goal, ...) or plan(checker, start, goal, ...).
 
-    start and goal hold 7 joint values (rad). With a Robot and an Environment a Checker is built
-    with the arm's planning defaults, changed by the `checker` dict (e.g. {"resolution": 64});
-    a ready Checker is reused as it is. planner: arm_planner_names(); budget: seconds of wall
+    start and goal hold one value per joint of the robot (rad; any joint count from 2 to 14).
+    With a Robot and an Environment a Checker is built with the arm's planning defaults, changed
+    by the `checker` dict (e.g. {"resolution": 64}); a ready Checker is reused as it is. planner: arm_planner_names(); budget: seconds of wall
     time; seed: the planner's random stream; **params: the planner's parameters
     (arm_planner_info(planner)). simplify=True shortcuts and smooths the path with the same checker.
 
-    Returns a Solution: status, solved, path (n, 7) float64, cost, iterations, improvements,
+    Returns a Solution: status, solved, path (n, dof) float64, cost, iterations, improvements,
     seconds (planning wall time), and checker (the Checker used, to re-check or reuse).
     """
     if isinstance(robot, Checker):

@@ -86,9 +86,11 @@ def test_robot_from_urdf_text():
                                atol=1e-12)
     with pytest.raises(ValueError, match="'q'"):
         r.sphere_centres(np.zeros(7))
-    # The checker is compiled for 7 joints and says so.
-    with pytest.raises(ValueError, match="7"):
-        replan.Checker(r, replan.Environment())
+    # The checker takes every joint count the arm pipeline is compiled for (test_arm_dims.py).
+    c = replan.Checker(r, replan.Environment())
+    assert c.dof == 2 and c.validate([0.0, 0.5])
+    with pytest.raises(ValueError, match="'q': robot 'two' has 2 joints"):
+        c.validate(np.zeros(7))
 
 
 def test_robot_errors(tmp_path):
@@ -544,7 +546,8 @@ def test_arm_replanning_errors():
         replan.arm_replanning(params={"planning_iterations": "many"})
     with pytest.raises(ValueError, match="'bogus'"):
         replan.arm_replanning(planner_params={"bogus": 1}, params={"planning_iterations": 10})
-    with pytest.raises(ValueError, match="7"):
+    # The built-in scenarios hold 7 joint values: a 2-joint robot cannot run them.
+    with pytest.raises(ValueError, match="need 2 joint values"):
         replan.arm_replanning(robot=replan.Robot.from_urdf_text(TWO_JOINTS, "", "two.urdf"))
 
 
