@@ -7,9 +7,13 @@
    interleaved; overhead = median Python time - median C++ time.
 2. validate_batch throughput: 100,000 random configurations, Python call against the C++
    states_free loop on the same array.
+3. with --threads: two Python threads each planning in 2D (RRT*, a fixed iteration count)
+   against one thread doing both solves: the speed-up the released GIL gives (about 2 on two
+   idle cores; a loaded machine gives less, which is why no unit test asserts it).
 
-Usage (pin it to one idle core):
+Usage (pin it to one idle core; two for --threads):
   taskset -c 1 /usr/bin/python3 bench/python_bench.py [--robot-dir DIR --problems DIR] [--repeats N]
+  taskset -c 1,2 /usr/bin/python3 bench/python_bench.py --threads
 Without --robot-dir (a directory with panda_spherized.urdf and panda.srdf) it uses the built-in
 FR3 and the tests' FR3 problems. PYTHONPATH must reach the built package (build/release/python).
 """
@@ -18,6 +22,7 @@ import argparse
 import os
 import statistics
 import sys
+import threading
 import time
 
 import numpy as np
@@ -39,6 +44,7 @@ def main():
     ap.add_argument("--per-family", type=int, default=10, help="problems per family (default 10)")
     ap.add_argument("--repeats", type=int, default=21, help="timed calls per problem and side (default 21)")
     ap.add_argument("--batch", type=int, default=100000, help="configurations for validate_batch")
+    ap.add_argument("--threads", action="store_true", help="also the two-thread planning speed-up")
     a = ap.parse_args()
 
     if a.robot_dir:
@@ -103,8 +109,37 @@ def main():
     print(f"validate_batch of {a.batch} configurations ({checker.kernel}): Python {1e3 * median(py):.2f} ms, "
           f"C++ {1e3 * median(cpp):.2f} ms: {100 * ratio:.1f}% of the C++ throughput "
           f"({a.batch / median(py) / 1e6:.2f} M configurations/s)")
+    if a.threads:
+        thread_speedup(a.repeats)
     print(f"total: {time.perf_counter() - wall0:.2f} s wall, {time.process_time() - cpu0:.2f} s CPU")
     return 0
+
+
+def thread_speedup(repeats):
+    """Two 2D solves one after the other, then in two threads: the best ratio over the repeats."""
+    world = replan.World.builtin("random-rectangles", seed=3)
+    view = replan.SensedView.full_knowledge(world)
+
+    def solve(seed):
+        p = replan.Planner("rrt-star", {"max_iterations": 2500})
+        p.solve(world.start, world.goal, view, budget=float("inf"), seed=seed)
+
+    solve(1)  # warm up
+    ratios = []
+    for _ in range(max(3, repeats // 4)):
+        t = time.perf_counter()
+        solve(1)
+        solve(2)
+        one = time.perf_counter() - t
+        threads = [threading.Thread(target=solve, args=(s,)) for s in (1, 2)]
+        t = time.perf_counter()
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+        ratios.append(one / (time.perf_counter() - t))
+    print(f"threads: two RRT* solves in two threads vs one after the other: speed-up best "
+          f"{max(ratios):.2f}x, median {median(ratios):.2f}x ({len(ratios)} repeats, {os.cpu_count()} CPUs)")
 
 
 if __name__ == "__main__":

@@ -101,7 +101,7 @@ elseif(REPLAN_VIEWER_ENABLED)
 endif()
 
 # The Python module: pytest files under python/tests (one test each, so they run in parallel;
-# the thread-scaling one alone, since it measures throughput; test_examples.py runs
+# none measures speed, so none needs the machine to itself; test_examples.py runs
 # examples/python/), against the build tree's package. replan_exact is the tests' exact checker (support/exact_checker.hpp) as
 # a module, to re-check paths from Python independently. Only where the module is built and
 # Debian's python3-pytest is installed.
@@ -121,9 +121,6 @@ if(REPLAN_PYTHON_ENABLED)
       add_test(NAME python.${_stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(python.${_stem} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 600)
-      if(_stem STREQUAL "test_threads")
-        set_tests_properties(python.${_stem} PROPERTIES RUN_SERIAL TRUE)
-      endif()
     endforeach()
   else()
     message(STATUS "python3-pytest missing: the Python module's tests are not registered")

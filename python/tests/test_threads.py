@@ -1,8 +1,10 @@
-"""Threads: planners release the GIL, so Python threads that each run their own Planner plan in
-parallel, and their results do not depend on the threads. Timing-sensitive: ctest runs this
-file on its own (RUN_SERIAL)."""
+"""Threads: planners and checkers release the GIL, so Python threads that each run their own
+Planner plan in parallel, and their results do not depend on the threads. Nothing here measures
+speed (bench/python_bench.py --threads prints the two-thread speed-up): the GIL tests count the
+main thread's bytecode while a call runs, which a loaded machine slows but cannot break."""
 
 import os
+import sys
 import threading
 import time
 
@@ -61,46 +63,101 @@ def test_threads_match_the_single_thread_results(problem):
         assert a.iterations == b.iterations and a.cost == b.cost
 
 
-def test_gil_is_released_while_planning(problem):
-    """While one thread plans, the main thread keeps running Python code."""
+# ---- the GIL is released during every check and plan -------------------------------------------
+# Deterministic, whatever the load of the machine: with a switch interval far longer than the
+# test, a thread that holds the GIL keeps it until it blocks or releases it (Python never takes
+# it from C++ code). So the main thread's counter loop advances while a worker thread is inside
+# a call only if that call released the GIL; were it held, the count would be exactly 0. A busy
+# machine only makes the loop slower: the worker repeats its call until the main thread has
+# counted enough (or a generous deadline passes).
+
+COUNT = 200  # main-thread loop iterations to see inside the calls
+DEADLINE = 120.0  # seconds: only reached when the GIL is held
+
+
+def bytecode_runs_during(call, deadline=DEADLINE):
+    """Loop iterations the main thread ran while another thread was inside call()."""
+    state = {"inside": False, "count": 0, "error": None}
     done = threading.Event()
-    span = {}
 
     def work():
-        span["start"] = time.perf_counter()
-        solve(problem, 5)
-        span["end"] = time.perf_counter()
-        done.set()
+        try:
+            give_up = time.monotonic() + deadline
+            while state["count"] < COUNT and time.monotonic() < give_up:
+                state["inside"] = True
+                call()
+                state["inside"] = False
+        except BaseException as e:  # noqa: BLE001 - re-raised below
+            state["error"] = e
+        finally:
+            state["inside"] = False
+            done.set()
 
-    t = threading.Thread(target=work)
-    ticks = []
-    t.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    t.join()
-    duration = span["end"] - span["start"]
-    assert duration > 0.02, "the solve was too short to tell"
-    inside = [x for x in ticks if span["start"] + 0.005 < x < span["end"] - 0.005]
-    assert len(inside) >= 3, f"the main thread ran {len(inside)} times during a {duration:.3f} s solve"
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        t = threading.Thread(target=work)
+        t.start()
+        while not done.is_set():
+            if state["inside"]:
+                state["count"] += 1
+            # Blocks for a moment, so the worker takes the GIL back when its call has returned;
+            # the main thread runs again when the worker's next call releases it.
+            time.sleep(0.0001)
+        t.join()
+    finally:
+        sys.setswitchinterval(old)
+    if state["error"] is not None:
+        raise state["error"]
+    return state["count"]
 
 
-def test_two_threads_plan_in_parallel(problem):
-    if (os.cpu_count() or 1) < 2:
-        pytest.skip("needs two cores")
-    solve(problem, 1)  # warm up
-    best = 0.0
-    for attempt in range(5):
-        start = time.perf_counter()
-        solve(problem, 1)
-        solve(problem, 2)
-        one_thread = time.perf_counter() - start
-        _, two_threads = in_threads(lambda s: solve(problem, s), [(1,), (2,)])
-        best = max(best, one_thread / two_threads)
-        if best > 1.6:
-            break
-    assert best > 1.6, (f"two threads were only {best:.2f}x as fast as one (best of 5): "
-                        "is the GIL released while planning?")
+def assert_releases_the_gil(what, call):
+    n = bytecode_runs_during(call)
+    assert n >= COUNT, f"the main thread ran {n} loop iterations while {what} ran: is the GIL released?"
+
+
+def test_the_counter_sees_a_held_gil():
+    """The probe itself: a call that holds the GIL (a pure-Python loop cannot release it between
+    bytecodes, given the switch interval) lets the main thread count nothing."""
+    def spin():
+        x = 0
+        for i in range(20000):
+            x += i
+
+    assert bytecode_runs_during(spin, deadline=0.3) == 0
+
+
+def test_gil_is_released_while_planning(problem):
+    assert_releases_the_gil("Planner.solve", lambda: solve(problem, 5))
+
+
+def test_gil_is_released_while_simulating(problem):
+    world, _ = problem
+    planner = replan.Planner("rrt-connect", {"max_iterations": 2000})
+    assert_releases_the_gil("simulate_run", lambda: replan.simulate_run(world, planner, budget=10.0, seed=1))
+
+
+def test_gil_is_released_while_planning_the_arm(fr3_checker, fr3_problem):
+    planner = replan.ArmPlanner("rrt-connect", {"max_iterations": 3000})
+    assert_releases_the_gil("ArmPlanner.solve", lambda: planner.solve(fr3_checker, fr3_problem.start,
+                                                                      fr3_problem.goal, budget=INF, seed=1))
+
+
+def test_gil_is_released_while_checking(fr3, fr3_checker, fr3_problem):
+    qs = random_configs(fr3, 20000, seed=8)
+    path = np.array([fr3_problem.start, fr3_problem.start + 0.01, fr3_problem.start])
+    assert_releases_the_gil("validate_batch", lambda: fr3_checker.validate_batch(qs))
+    assert_releases_the_gil("validate_motion",
+                            lambda: fr3_checker.validate_motion(fr3_problem.start, fr3_problem.goal))
+    assert_releases_the_gil("validate_path", lambda: fr3_checker.validate_path(path))
+
+
+def test_gil_is_released_while_simplifying(fr3_checker, fr3_problem):
+    r = replan.ArmPlanner("rrt-connect", {"max_iterations": 3000}).solve(
+        fr3_checker, fr3_problem.start, fr3_problem.goal, budget=INF, seed=2)
+    assert r.solved
+    assert_releases_the_gil("simplify", lambda: replan.simplify(fr3_checker, r.path, smoothing_passes=2))
 
 
 def test_shared_checker_from_threads(fr3, fr3_problem):
