@@ -38,7 +38,7 @@ int main() {
   // One query around the box: RRT-Connect, then every edge re-checked.
   const std::vector<double> start{-1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8},
       goal{1.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.8};
-  auto planner = make_arm_planner("rrt-connect", {{"max_iterations", 200000}});
+  auto planner = make_arm_planner<7>("rrt-connect", {{"max_iterations", 200000}});
   const PlanResult<7> r = planner->solve(arm_problem(checker, start, goal), checker, Deadline::in(5.0), rng);
   bool valid = r.solved();
   for (std::size_t i = 1; valid && i < r.path.size(); ++i)

@@ -19,7 +19,7 @@ int main(int argc, char** argv) try {
   const ArmChecker<7> checker(robot, load_moveit_scene(argv[3]), arm_planning_checker_params());
   const MotionRequest request = load_motion_request(argv[4], robot);
 
-  auto planner = make_arm_planner("rrt-connect", {{"max_iterations", 100000}});
+  auto planner = make_arm_planner<7>("rrt-connect", {{"max_iterations", 100000}});
   Rng rng(1);
   PlanResult<7> r =
       planner->solve(arm_problem(checker, request.start, request.goal), checker, Deadline::in(5.0), rng);

@@ -329,6 +329,7 @@ TEST(ArmCertified, RejectsAGrazeBetweenRakePoints) {
   ASSERT_LT(truth.edge_clearance(a, b, &at), -0.0004) << "the edge grazes the ball";
   ArmCheckerParams discrete;
   discrete.resolution = resolution;
+  discrete.certified = false;
   const ArmChecker<7> plain(m, scene, discrete);
   ASSERT_TRUE(plain.state_valid(to_vec<7>(a)));
   ASSERT_TRUE(plain.state_valid(to_vec<7>(b)));

@@ -197,7 +197,9 @@ TEST(ArmChecker, RakeMatchesDenseReferenceOnEveryKernel) {
     Rng rng(14);
     const Scene scene = fr3_scene(rng);
     const double resolution = 16.0;
-    ArmChecker<7> checker(m, scene, ArmCheckerParams{resolution, true});
+    ArmCheckerParams discrete{resolution, true};
+    discrete.certified = false;  // the rake itself is what is compared
+    ArmChecker<7> checker(m, scene, discrete);
     checker.use_kernel(k.name);
     EXPECT_STREQ(checker.kernel().name, k.name);
     int invalid = 0, valid = 0;

@@ -35,9 +35,9 @@ struct ArmCheckerParams {
   // How motions are checked (ArmCheckerKernel::motion_free). Certified: every configuration on
   // the segment is covered, by a bound on how far each sphere moves (max_displacement,
   // min_end_inflation). Discrete (false): rake points at `resolution`, with the optional
-  // motion padding; what the benchmarks' independent fine re-check uses.
-  // arm_planning_checker_params() (arm/arm_planners.hpp) plans certified.
-  bool certified = false;
+  // motion padding; what the benchmarks' independent fine re-check uses. Every checker is
+  // certified unless it asks for the discrete rake.
+  bool certified = true;
   // Certified: metres that any robot sphere may move, by the kinematic bound, between
   // neighbouring check points; each sphere is checked inflated by half its own step (at most
   // max_displacement / 2). motion_padding, motion_padding_taper and end_refinement are unused.

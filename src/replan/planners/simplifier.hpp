@@ -52,36 +52,43 @@ void shortcut_path(Path<D>& path, const Checker& checker, const Deadline& deadli
 }
 
 // Corner cutting: replace corner v (between u and w) by v + f(u - v) and v + f(w - v) when the
-// new segment between them is valid; the two shortened old segments are parts of valid ones.
-// The deadline is polled before every corner; when it has passed, the corners not reached
-// keep their vertices and the function returns at once. Passes stop at kMaxSmoothedVertices.
+// new segment between them is valid. Every segment that enters the path is checked, the
+// shortened old ones too (a part of a valid segment need not pass a conservative or discrete
+// check); a pass whose joins fail keeps the path it started from. The deadline is polled
+// before every check; when it has passed, the pass is dropped and the function returns at
+// once. Passes stop at kMaxSmoothedVertices.
 template <int D, MotionValidator<D> Checker>
 void smooth_corners(Path<D>& path, const Checker& checker, const SimplifierParams& p,
                     const Deadline& deadline, Path<D>& scratch) {
   for (int pass = 0; pass < p.smoothing_passes && path.size() > 2; ++pass) {
     if (2 * path.size() - 2 > kMaxSmoothedVertices) return;
     scratch.clear();
-    // Room for the whole pass up front: the copy of the rest at the deadline never allocates
-    // (a fresh 512 KB block costs ~0.4 ms of page faults after the deadline).
-    scratch.reserve(2 * path.size() - 2);
+    scratch.reserve(2 * path.size() - 2);  // no allocation inside the pass
     scratch.push_back(path.front());
-    std::size_t i = 1;
-    for (; i + 1 < path.size(); ++i) {
-      if (deadline.expired()) break;
+    bool cut = false;  // scratch.back() is a cut point, not a vertex of path
+    // Every check polls the deadline first; past it, the pass is dropped.
+    bool late = false;
+    auto valid = [&](const Vec<D>& x, const Vec<D>& y) {
+      late = late || deadline.expired();
+      return !late && checker.motion_valid(x, y);
+    };
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
       const Vec<D> a = lerp(path[i], path[i - 1], p.cut_fraction);
       const Vec<D> b = lerp(path[i], path[i + 1], p.cut_fraction);
-      if (checker.motion_valid(a, b)) {
+      if (valid(a, b) && valid(scratch.back(), a)) {
         scratch.push_back(a);
         scratch.push_back(b);
-      } else {
-        scratch.push_back(path[i]);
+        cut = true;
+        continue;
       }
+      // From a vertex, the old segment itself; from a cut point, a part of it: checked.
+      if (late || (cut && !valid(scratch.back(), path[i]))) return;
+      scratch.push_back(path[i]);
+      cut = false;
     }
-    const bool out_of_time = i + 1 < path.size();
-    // The last cut point lies on the segment to path[i]: the rest of the path joins it validly.
-    for (; i < path.size(); ++i) scratch.push_back(path[i]);
+    if (cut && !valid(scratch.back(), path.back())) return;
+    scratch.push_back(path.back());
     path.swap(scratch);
-    if (out_of_time) return;
   }
 }
 
