@@ -114,17 +114,16 @@ TEST(ArmModel, BadUrdfErrorsNameFileElementAndProblem) {
       AllOf(HasSubstr("child link 'nope' is not defined")));
   // A link without its joint: two roots.
   EXPECT_THAT(error_of([] { parse_urdf(urdf(""), "a.urdf"); }), HasSubstr("more than one root link"));
-  // Non-chain: two movable joints on one body.
-  EXPECT_THAT(
-      error_of([] {
-        parse_urdf(
-            urdf(
-                R"(<joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><limit lower="0" upper="1"/></joint>)",
-                R"(<sphere radius="0.05"/>)",
-                R"(<link name="side"/><joint name="j3" type="revolute"><parent link="l1"/><child link="side"/><limit lower="0" upper="1"/></joint>)"),
-            "a.urdf");
-      }),
-      AllOf(HasSubstr("a.urdf"), HasSubstr("not a chain"), HasSubstr("link 'l1'")));
+  // Two movable joints on one body: a tree, numbered parents first.
+  const RobotModel tree = parse_urdf(
+      urdf(
+          R"(<joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><limit lower="0" upper="1"/></joint>)",
+          R"(<sphere radius="0.05"/>)",
+          R"(<link name="side"/><joint name="j3" type="revolute"><parent link="l1"/><child link="side"/><limit lower="0" upper="1"/></joint>)"),
+      "a.urdf");
+  ASSERT_EQ(tree.dof(), 3);
+  EXPECT_EQ(tree.joints[1].parent_body, 1);
+  EXPECT_EQ(tree.joints[2].parent_body, 1);
   // Bad numbers.
   EXPECT_THAT(
       error_of([] {
