@@ -9,6 +9,8 @@ file(GLOB_RECURSE REPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 # replan::collision: the builds for each x86-64 level (.ci/run) build just these.
 file(GLOB REPLAN_COLLISION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/collision/*_test.cpp)
+# Robot tests that read MotionBenchMaker requests (robots/mbm_*_test.cpp) need the benchmarks.
+list(FILTER REPLAN_COLLISION_TEST_SOURCES EXCLUDE REGEX "/robots/mbm_[^/]*_test\\.cpp$")
 list(REMOVE_ITEM REPLAN_TEST_SOURCES ${REPLAN_COLLISION_TEST_SOURCES})
 add_executable(replan_collision_tests ${REPLAN_COLLISION_TEST_SOURCES})
 target_include_directories(replan_collision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "replan/core/atomic_file.hpp"
@@ -21,47 +22,124 @@ struct GivenJoint {
   std::string name;
   double value = 0.0;
   YamlNode at;
+  YamlNode value_at;
 };
 
-// Joint name -> value, checked against the model; returns values in model order.
-std::vector<double> resolve(const YamlSource& src, const std::vector<GivenJoint>& given, const YamlNode& list,
-                            const RobotModel& model) {
-  std::map<std::string, double> by_name;
-  for (const GivenJoint& g : given) {
-    const bool known = std::any_of(model.joints.begin(), model.joints.end(),
-                                   [&](const RobotJoint& j) { return j.name == g.name; });
-    if (!known) {
-      if (ignored_request_joint(g.name)) continue;
-      src.fail(g.at.line, list.field,
-               "unknown joint '" + printable(g.name, 60) + "' (robot '" + printable(model.name, 60) + "')");
-    }
-    if (!by_name.emplace(g.name, g.value).second)
-      src.fail(g.at.line, list.field, "joint '" + printable(g.name, 60) + "' given twice");
-  }
-  std::vector<double> out;
-  for (const RobotJoint& j : model.joints) {
-    auto it = by_name.find(j.name);
-    if (it == by_name.end()) src.fail(list, "missing joint '" + printable(j.name, 60) + "'");
-    out.push_back(it->second);
-  }
-  return out;
+struct LimitedJoint {
+  std::string name;
+  double lower = 0.0, upper = 0.0;
+  bool continuous = false;
+};
+
+// What a request is read against: the planned joints (model order), the held ones, the fixed.
+struct RequestJoints {
+  std::string robot;
+  std::vector<LimitedJoint> planned, held;
+  std::set<std::string> fixed;
+};
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << v;
+  return s.str();
 }
+
+struct Reader {
+  const YamlSource& src;
+  const RequestJoints& joints;
+  double tolerance;
+  MotionRequest& out;
+  std::vector<std::string> ignored_fixed, ignored_unknown;
+
+  // Into the joint's limits: continuous joints wrap; within the tolerance silently, beyond
+  // it with a warning.
+  double limited(const GivenJoint& g, const LimitedJoint& j) {
+    if (j.continuous) {
+      double v = std::remainder(g.value, 2.0 * M_PI);
+      return std::clamp(v, j.lower, j.upper);
+    }
+    const double v = std::clamp(g.value, j.lower, j.upper);
+    if (std::abs(v - g.value) > tolerance) {
+      std::string m = "request '" + printable(src.source) + "'";
+      if (g.value_at.line > 0) m += ": line " + std::to_string(g.value_at.line);
+      m += ": field '" + g.value_at.field + "': joint '" + printable(j.name, 60) +
+           "': " + number_text(g.value) + " is outside its limits [" + number_text(j.lower) + ", " +
+           number_text(j.upper) + "] by more than " + number_text(tolerance) + ": clamped to " +
+           number_text(v);
+      out.warnings.push_back(m);
+    }
+    return v;
+  }
+
+  void ignore(const std::string& name) {
+    auto& list = joints.fixed.count(name) ? ignored_fixed : ignored_unknown;
+    if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+  }
+
+  // Joint name -> value; returns the planned joints' values in model order. Held joints go to
+  // out.held when `take_held` (the start state) and are ignored otherwise (the goal).
+  std::vector<double> resolve(const std::vector<GivenJoint>& given, const YamlNode& list, bool take_held) {
+    std::map<std::string, double> by_name;
+    std::set<std::string> held_seen;
+    std::vector<const GivenJoint*> unknown;
+    for (const GivenJoint& g : given) {
+      auto named = [&](const LimitedJoint& j) { return j.name == g.name; };
+      auto p = std::find_if(joints.planned.begin(), joints.planned.end(), named);
+      auto h = std::find_if(joints.held.begin(), joints.held.end(), named);
+      if (p != joints.planned.end()) {
+        if (!by_name.emplace(g.name, limited(g, *p)).second)
+          src.fail(g.at.line, list.field, "joint '" + printable(g.name, 60) + "' given twice");
+      } else if (h != joints.held.end()) {
+        if (!held_seen.insert(g.name).second)
+          src.fail(g.at.line, list.field, "joint '" + printable(g.name, 60) + "' given twice");
+        if (take_held) out.held[g.name] = limited(g, *h);
+      } else {
+        if (!joints.fixed.count(g.name)) unknown.push_back(&g);
+        ignore(g.name);
+      }
+    }
+    std::vector<double> values;
+    for (const LimitedJoint& j : joints.planned) {
+      auto it = by_name.find(j.name);
+      if (it == by_name.end()) {
+        // A name the robot lacks is likely the missing joint misspelt: name it first.
+        if (!unknown.empty())
+          src.fail(unknown[0]->at.line, list.field,
+                   "unknown joint '" + printable(unknown[0]->name, 60) + "' (robot '" +
+                       printable(joints.robot, 60) + "'), and missing joint '" + printable(j.name, 60) + "'");
+        src.fail(list, "missing joint '" + printable(j.name, 60) + "'");
+      }
+      values.push_back(it->second);
+    }
+    return values;
+  }
+};
 
 // Joint values: finite, and on the robot file's scale.
 double joint_value(const YamlSource& src, const YamlNode& n) {
   return src.number_in(n, -kMaxRobotValue, kMaxRobotValue);
 }
 
-}  // namespace
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size() && i < 20; ++i) s += (i ? ", " : "") + printable(names[i], 60);
+  if (names.size() > 20) s += ", ... (" + std::to_string(names.size()) + " in all)";
+  return s;
+}
 
-bool ignored_request_joint(const std::string& name) { return name.find("finger") != std::string::npos; }
-
-MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
-                                   const RobotModel& model) {
+MotionRequest parse(const std::string& yaml, const std::string& source, const RequestJoints& joints,
+                    double limit_tolerance) {
   const YamlSource src{"request", source};
+  if (!(limit_tolerance >= 0.0) || !std::isfinite(limit_tolerance))
+    throw Error("request '" + printable(source) +
+                "': the joint limit tolerance must be finite and not negative");
   const YamlNode root = src.load_map(yaml);
   MotionRequest r;
   r.source = source;
+  Reader reader{src, joints, limit_tolerance, r, {}, {}};
+  if (const YamlNode g = src.child(root, "group_name"); g.found && !g.is_null())
+    r.group = src.text(g, "a group name");
 
   const YamlNode state = src.child(root, "start_state");
   src.expect_map(state, "a map with 'joint_state'");
@@ -76,9 +154,10 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
   std::vector<GivenJoint> start;
   for (std::size_t i = 0; i < count; ++i) {
     const YamlNode name = src.item(names, i);
-    start.push_back({src.text(name, "a joint name"), joint_value(src, src.item(positions, i)), name});
+    const YamlNode value = src.item(positions, i);
+    start.push_back({src.text(name, "a joint name"), joint_value(src, value), name, value});
   }
-  r.start = resolve(src, start, js, model);
+  r.start = reader.resolve(start, js, true);
 
   const YamlNode goals = src.child(root, "goal_constraints");
   const std::size_t goal_count = src.expect_list(goals, "a list with one joint-space goal");
@@ -93,14 +172,58 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
     const YamlNode c = src.item(jc, i);
     src.expect_map(c, "a map with 'joint_name' and 'position'");
     const YamlNode name = src.child(c, "joint_name");
-    goal.push_back({src.text(name, "a joint name"), joint_value(src, src.child(c, "position")), name});
+    const YamlNode value = src.child(c, "position");
+    goal.push_back({src.text(name, "a joint name"), joint_value(src, value), name, value});
   }
-  r.goal = resolve(src, goal, jc, model);
+  r.goal = reader.resolve(goal, jc, false);
+
+  if (!reader.ignored_fixed.empty() || !reader.ignored_unknown.empty()) {
+    std::string m =
+        "request '" + printable(source) + "': ignored joints of robot '" + printable(joints.robot, 60) + "'";
+    if (!reader.ignored_fixed.empty()) m += "; fixed: " + joined(reader.ignored_fixed);
+    if (!reader.ignored_unknown.empty()) m += "; not in the robot: " + joined(reader.ignored_unknown);
+    r.warnings.insert(r.warnings.begin(), m);
+  }
   return r;
 }
 
-MotionRequest load_motion_request(const std::string& path, const RobotModel& model) {
-  return parse_motion_request(read_file(path), path, model);
+}  // namespace
+
+MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
+                                   const RobotModel& model, double limit_tolerance) {
+  RequestJoints joints;
+  joints.robot = model.name;
+  for (const RobotJoint& j : model.joints) joints.planned.push_back({j.name, j.lower, j.upper, j.continuous});
+  for (const HeldJoint& j : model.held) joints.held.push_back({j.name, j.lower, j.upper, j.continuous});
+  joints.fixed.insert(model.fixed_joints.begin(), model.fixed_joints.end());
+  return parse(yaml, source, joints, limit_tolerance);
+}
+
+MotionRequest load_motion_request(const std::string& path, const RobotModel& model, double limit_tolerance) {
+  return parse_motion_request(read_file(path), path, model, limit_tolerance);
+}
+
+MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
+                                   const RobotDescription& robot, const std::string& group,
+                                   double limit_tolerance) {
+  const std::vector<std::string> planned = group_joints(robot, group);
+  RequestJoints joints;
+  joints.robot = robot.name;
+  for (const DescribedJoint& j : robot.joints) {
+    if (!j.movable()) {
+      joints.fixed.insert(j.name);
+      continue;
+    }
+    const LimitedJoint lj{j.name, j.lower, j.upper, j.type == UrdfJointType::continuous};
+    const bool in_group = std::find(planned.begin(), planned.end(), j.name) != planned.end();
+    (in_group ? joints.planned : joints.held).push_back(lj);
+  }
+  return parse(yaml, source, joints, limit_tolerance);
+}
+
+MotionRequest load_motion_request(const std::string& path, const RobotDescription& robot,
+                                  const std::string& group, double limit_tolerance) {
+  return parse_motion_request(read_file(path), path, robot, group, limit_tolerance);
 }
 
 std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {

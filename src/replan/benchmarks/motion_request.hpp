@@ -1,8 +1,9 @@
 #pragma once
 // MotionBenchMaker problems: a MoveIt motion-plan request YAML (start joint state, joint-space
-// goal) and its planning-scene YAML. Joints are matched to the robot model by name; gripper
-// finger joints (names containing "finger") are ignored as MotionBenchMaker does (the model
-// holds the fingers fixed). Errors name the file, the field and the problem.
+// goal) and its planning-scene YAML. Joints are matched to the robot by name: a request names
+// every joint of the robot (MotionBenchMaker), the planned group's and the others. Errors name
+// the file, the field and the problem; warnings (one line each) what was accepted anyway.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,19 +14,32 @@ namespace replan {
 
 struct MotionRequest {
   std::string source;         // file it was read from
-  std::vector<double> start;  // one value per movable joint of the model, in model order
+  std::string group;          // the request's group_name ("" when it has none)
+  std::vector<double> start;  // one value per joint of the group, in model order
   std::vector<double> goal;
+  // Start values of the robot's movable joints outside the group: the held values of the model
+  // for this problem (make_robot_model(robot, group, held)).
+  std::map<std::string, double> held;
+  std::vector<std::string> warnings;  // joints ignored, values clamped
 };
 
 // Reads start_state.joint_state {name, position} and goal_constraints[0].joint_constraints
-// [{joint_name, position}]. Every movable joint of `model` must be given in both; a name the
-// model does not know is an error unless it is a finger joint (ignored).
+// [{joint_name, position}]. Every joint of the group must be given in both; the robot's other
+// movable joints are taken from the start state into `held` (ignored in the goal); fixed
+// joints and names the robot lacks are ignored, with one warning listing them. Values outside
+// a joint's limits by at most limit_tolerance are clamped silently, farther ones clamped with
+// a warning; continuous joints wrap into [-pi, pi]; numbers must be finite.
+// Against a model: its joints are the group, its held joints the others.
 MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
-                                   const RobotModel& model);
-MotionRequest load_motion_request(const std::string& path, const RobotModel& model);
-
-// True for the joints a request may name that the planner ignores (gripper fingers).
-bool ignored_request_joint(const std::string& name);
+                                   const RobotModel& model, double limit_tolerance = kJointLimitTolerance);
+MotionRequest load_motion_request(const std::string& path, const RobotModel& model,
+                                  double limit_tolerance = kJointLimitTolerance);
+// Against a description and one of its groups ("": every movable joint).
+MotionRequest parse_motion_request(const std::string& yaml, const std::string& source,
+                                   const RobotDescription& robot, const std::string& group,
+                                   double limit_tolerance = kJointLimitTolerance);
+MotionRequest load_motion_request(const std::string& path, const RobotDescription& robot,
+                                  const std::string& group, double limit_tolerance = kJointLimitTolerance);
 
 // One MotionBenchMaker problem on disk: DIR/FAMILY/requestNNNN.yaml with sceneNNNN.yaml.
 struct MbmProblemFiles {
