@@ -423,6 +423,7 @@ struct RealRobot {
   const char* srdf;
   const char* group;
   int dof;
+  std::size_t always_colliding;  // pairs reported as colliding in every sampled configuration
 };
 
 void check_real_robot(const RealRobot& r) {
@@ -436,7 +437,7 @@ void check_real_robot(const RealRobot& r) {
   EXPECT_EQ(m.dof(), r.dof);
   EXPECT_EQ(m.group, r.group);
   const auto t1 = std::chrono::steady_clock::now();
-  (void)check_always_colliding_pairs(m);
+  EXPECT_EQ(check_always_colliding_pairs(m).size(), r.always_colliding);
   const double check_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   std::printf(
@@ -446,23 +447,28 @@ void check_real_robot(const RealRobot& r) {
       m.warnings.size(), d.warnings.size(), ms, check_ms);
   for (const std::string& w : m.warnings) std::printf("  warning: %s\n", w.c_str());
   ::testing::Test::RecordProperty("warnings", static_cast<int>(m.warnings.size()));
+  EXPECT_EQ(d.warnings.size(), 1u);  // the SRDF names links that the spherized URDF leaves out
+  EXPECT_EQ(m.warnings.size(), d.warnings.size() + r.always_colliding);
   EXPECT_LT(check_ms, 200.0);  // well under 20 ms on an idle core; slack for a loaded machine
   const SphereRobot simd(m);   // the checker's compiled form accepts it
   EXPECT_EQ(simd.dof, r.dof);
 }
 
+// VAMP's UR5 SRDF leaves one pair checked that overlaps in every configuration.
 TEST(RealRobots, Ur5Manipulator) {
-  check_real_robot({"ur5/ur5_spherized.urdf", "ur5/ur5.srdf", "manipulator", 6});
+  check_real_robot({"ur5/ur5_spherized.urdf", "ur5/ur5.srdf", "manipulator", 6, 1});
 }
 TEST(RealRobots, FetchArmWithTorso) {
-  check_real_robot({"fetch/fetch_spherized.urdf", "fetch/fetch.srdf", "arm_with_torso", 8});
+  check_real_robot({"fetch/fetch_spherized.urdf", "fetch/fetch.srdf", "arm_with_torso", 8, 0});
 }
-TEST(RealRobots, FetchArm) { check_real_robot({"fetch/fetch_spherized.urdf", "fetch/fetch.srdf", "arm", 7}); }
+TEST(RealRobots, FetchArm) {
+  check_real_robot({"fetch/fetch_spherized.urdf", "fetch/fetch.srdf", "arm", 7, 0});
+}
 TEST(RealRobots, BaxterBothArms) {
-  check_real_robot({"baxter/baxter_spherized.urdf", "baxter/baxter.srdf", "both_arms", 14});
+  check_real_robot({"baxter/baxter_spherized.urdf", "baxter/baxter.srdf", "both_arms", 14, 0});
 }
 TEST(RealRobots, BaxterLeftArm) {
-  check_real_robot({"baxter/baxter_spherized.urdf", "baxter/baxter.srdf", "left_arm", 7});
+  check_real_robot({"baxter/baxter_spherized.urdf", "baxter/baxter.srdf", "left_arm", 7, 0});
 }
 
 }  // namespace
