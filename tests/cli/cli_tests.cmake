@@ -155,3 +155,14 @@ add_test(NAME cli_error.unknown_simd_kernel
                  "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>--version"
                  "-DREGEX=^replan: error: REPLAN_SIMD=avx1024: no such SIMD kernel on this CPU \\(available: "
                  -DEXPECT_RC=2 -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_error.cmake)
+
+# `replan world check` accepts every shipped world file (worlds/ and the world suite in
+# worlds/suite/): start and goal free, goal reachable. One test per file, named after its path.
+file(GLOB_RECURSE _world_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.toml)
+foreach(f IN LISTS _world_files)
+  file(RELATIVE_PATH _rel ${PROJECT_SOURCE_DIR}/worlds ${f})
+  string(REGEX REPLACE "\\.toml$" "" _rel ${_rel})
+  string(REPLACE "/" "." _rel ${_rel})
+  add_test(NAME cli.world_check.${_rel} COMMAND replan_cli world check ${f})
+  set_tests_properties(cli.world_check.${_rel} PROPERTIES PASS_REGULAR_EXPRESSION ": ok \\([0-9]+ obstacles, goal reachable\\)")
+endforeach()
