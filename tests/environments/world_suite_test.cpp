@@ -91,7 +91,8 @@ TEST(WorldSuite, DenseGridHasThousandsOfSquaresAndNarrowCorridors) {
 }
 
 TEST(WorldSuite, ExperimentFileParsesAndCoversTheSuite) {
-  const ExperimentConfig c = load_experiment_file((kSource / "experiments" / "suite.toml").string());
+  const experiments::ExperimentConfig c =
+      experiments::load_experiment_file((kSource / "experiments" / "suite.toml").string());
   std::vector<std::string> planners;
   for (const auto& p : c.planners) planners.push_back(p.name);
   EXPECT_EQ(planners, (std::vector<std::string>{"aorrtc", "eit-star", "rrt-connect", "rrtx"}));
@@ -102,7 +103,7 @@ TEST(WorldSuite, ExperimentFileParsesAndCoversTheSuite) {
   for (const auto& f : toml_files(kSource / "worlds" / "suite", false)) in_suite.insert(f.stem().string());
   EXPECT_EQ(in_experiment, in_suite);
   EXPECT_EQ(c.worlds.size(), in_suite.size());
-  EXPECT_LE(total_runs(c), 5000);  // a few minutes on two cores
+  EXPECT_LE(experiments::total_runs(c), 5000);  // a few minutes on two cores
 }
 
 // The generated worlds are the generator's output, byte for byte.

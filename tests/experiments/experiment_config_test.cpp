@@ -399,8 +399,12 @@ TEST(ExperimentConfig, ShippedExperimentFilesAreValid) {
     if (stem == "fast-0.1ms-3-budgets") {
       EXPECT_EQ(c.budgets, (std::vector<double>{1e-5, 5e-5, 1e-4}));
     }
+    if (stem == "suite") {  // the world suite (more in environments/world_suite_test.cpp)
+      EXPECT_EQ(c.planners.size(), 4u);
+      EXPECT_EQ(c.budgets, (std::vector<double>{1e-3, 1e-4}));
+    }
   }
-  EXPECT_EQ(files, 10);
+  EXPECT_EQ(files, 11);
 }
 
 }  // namespace
