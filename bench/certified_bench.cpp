@@ -15,6 +15,7 @@
 #include "replan/arm/arm_planners.hpp"
 #include "replan/benchmarks/motion_request.hpp"
 #include "replan/collision/arm_checker.hpp"
+#include "replan/collision/arm_checker_kernel.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/random.hpp"
 
@@ -54,16 +55,23 @@ Vec<7> to_vec(const std::vector<double>& q) {
   return v;
 }
 
-// mode 0: today's discrete defaults (resolution 32, motion padding 4 mm); 1: certified with
-// max_displacement = range(1) / 10 mm.
+// mode 0: the discrete defaults (resolution 32, motion padding 4 mm); 1: certified, uniform,
+// max_displacement = range(1) / 10 mm; 2: certified, adaptive, coarse_displacement = range(1)
+// mm.
 ArmCheckerParams params_for(const benchmark::State& state) {
   ArmCheckerParams p = arm_planning_checker_params();
   if (state.range(0) == 0) {
     p.certified = false;
     p.motion_padding = 0.004;
+  } else if (state.range(0) == 1) {
+    p.certified = true;
+    p.adaptive = false;
+    p.max_displacement = static_cast<double>(state.range(1)) * 1e-4;
   } else {
     p.certified = true;
-    p.max_displacement = static_cast<double>(state.range(1)) * 1e-4;
+    p.adaptive = true;
+    p.coarse_displacement = static_cast<double>(state.range(1)) * 1e-3;
+    if (state.range(0) == 3) p.self_collision = false;
   }
   return p;
 }
@@ -113,19 +121,39 @@ void BM_MbmMotionCheck(benchmark::State& state) {
     valid += ok;
     i = (i + 1) % edges.size();
   }
-  for (const Edge& e : edges)
-    points += checkers[static_cast<std::size_t>(e.checker)]->motion_effort(e.a, e.b);
+  // Points per edge: adaptive, the configurations the check visits (the kernel's count, early
+  // exits included); otherwise what a free edge costs (motion_effort: the rake's or the grid's
+  // points).
+  double effort = 0.0, accepted_points = 0.0;
+  std::size_t accepted = 0;
+  for (const Edge& e : edges) {
+    const ArmChecker<7>& c = *checkers[static_cast<std::size_t>(e.checker)];
+    effort += c.motion_effort(e.a, e.b);
+    if (params.certified && params.adaptive) {
+      const ArmCheckerKernel<7, simd::kNativeLanes> kernel(c.data());
+      int n = 0;
+      const bool ok = kernel.adaptive_motion_free(e.a, e.b, &n);
+      points += n;
+      if (ok) accepted_points += n, ++accepted;
+    }
+  }
+  if (!(params.certified && params.adaptive)) points = effort;
   state.counters["valid"] =
       benchmark::Counter(static_cast<double>(valid) / static_cast<double>(state.iterations()));
   state.counters["points"] = points / static_cast<double>(edges.size());
+  state.counters["effort"] = effort / static_cast<double>(edges.size());
+  if (accepted > 0) state.counters["points_ok"] = accepted_points / static_cast<double>(accepted);
   state.counters["edges"] = static_cast<double>(edges.size());
 }
 BENCHMARK(BM_MbmMotionCheck)
-    ->ArgNames({"certified", "max_disp_0.1mm"})
+    ->ArgNames({"mode", "disp"})
     ->Args({0, 0})
-    ->Args({1, 50})
     ->Args({1, 80})
-    ->Args({1, 100})
+    ->Args({2, 25})
+    ->Args({2, 50})
+    ->Args({2, 100})
+    ->Args({2, 200})
+    ->Args({3, 100})
     ->Unit(benchmark::kMicrosecond);
 
 // Problems whose start or goal is closer to contact than the minimum end inflation (their

@@ -24,9 +24,10 @@ namespace {
 
 constexpr int W = simd::kNativeLanes;
 
-ArmCheckerParams certified_params() {
+ArmCheckerParams certified_params(bool adaptive = true) {
   ArmCheckerParams p;
   p.certified = true;
+  p.adaptive = adaptive;
   p.max_displacement = 0.008;
   p.min_end_inflation = 0.0005;
   return p;
@@ -161,7 +162,8 @@ struct SoundnessStats {
 
 // Random edges between free states in random scenes: every accepted edge is free.
 template <int D>
-SoundnessStats check_soundness(const RobotModel& m, int scenes, int edges_per_scene, std::uint64_t seed) {
+SoundnessStats check_soundness(const RobotModel& m, int scenes, int edges_per_scene, std::uint64_t seed,
+                               const ArmCheckerParams& params = certified_params()) {
   Rng rng(seed);
   SoundnessStats st;
   double reach = 0.0;
@@ -169,7 +171,7 @@ SoundnessStats check_soundness(const RobotModel& m, int scenes, int edges_per_sc
   reach = std::clamp(reach, 0.5, 1.2);
   for (int sc = 0; sc < scenes; ++sc) {
     const Scene scene = random_scene(rng, reach);
-    const ArmCheckData data(m, scene, certified_params(), D);
+    const ArmCheckData data(m, scene, params, D);
     const ArmCheckerKernel<D, W> kernel(data);
     const DenseTruth truth(m, scene);
     int made = 0;
@@ -296,20 +298,22 @@ TEST(ArmCertified, ReachOfTheLastJointIsTheDistanceFromItsAxis) {
     }
 }
 
-// FR3, turning joint 1 only: every sphere moves on a horizontal circle. A small ball just
-// beyond the outermost sphere's circle, midway between two rake points of the discrete check
-// (resolution 32, no motion padding): the rake points are clear, the configuration between
-// them is not.
-TEST(ArmCertified, RejectsAGrazeBetweenRakePoints) {
-  const RobotModel m = fr3();
-  const std::vector<double> a = {-0.5, 0.3, 0.0, -1.2, 0.0, 1.6, 0.8};
-  std::vector<double> b = a;
-  b[0] = 0.5;
-  const double resolution = 32.0;
-  const int n = static_cast<int>(std::ceil(resolution * 1.0));
-  // The outermost sphere surface at the midpoint between rake points 10 and 11.
-  std::vector<double> mid = a;
-  mid[0] = a[0] + (b[0] - a[0]) * 10.5 / n;
+// FR3, turning joint 1 only (a to b, 1 rad): every sphere moves on a horizontal circle. A
+// small ball beyond the outermost sphere's circle, midway between rake points 10 and 11 of the
+// discrete check (resolution 32): its surface `gap` metres beyond the circle (< 0: the
+// sphere passes through it).
+struct GrazeEdge {
+  std::vector<double> a = {-0.5, 0.3, 0.0, -1.2, 0.0, 1.6, 0.8}, b;
+  Scene scene;
+};
+
+GrazeEdge graze_edge(const RobotModel& m, double gap) {
+  GrazeEdge g;
+  g.b = g.a;
+  g.b[0] = 0.5;
+  const int n = 32;
+  std::vector<double> mid = g.a;
+  mid[0] = g.a[0] + (g.b[0] - g.a[0]) * 10.5 / n;
   std::vector<Vec3> c(m.spheres.size());
   m.sphere_centres(mid.data(), c.data());
   std::size_t out = 0;
@@ -318,27 +322,83 @@ TEST(ArmCertified, RejectsAGrazeBetweenRakePoints) {
     const double r = std::hypot(c[s][0], c[s][1]) + m.spheres[s].radius;
     if (r > reach) reach = r, out = s;
   }
-  const double ball = 0.004, intrusion = 0.0005;
+  const double ball = 0.004;
   const double rho = std::hypot(c[out][0], c[out][1]);
-  Scene scene;
-  const double k = (reach + ball - intrusion) / rho;
-  scene.spheres.push_back({Vec3{{c[out][0] * k, c[out][1] * k, c[out][2]}}, ball});
+  const double k = (reach + ball + gap) / rho;
+  g.scene.spheres.push_back({Vec3{{c[out][0] * k, c[out][1] * k, c[out][2]}}, ball});
+  return g;
+}
 
-  DenseTruth truth(m, scene);
+// The rake points are clear, the configuration between them is not: the discrete rake
+// (resolution 32, no motion padding) passes the motion, both certified checks reject it.
+TEST(ArmCertified, RejectsAGrazeBetweenRakePoints) {
+  const RobotModel m = fr3();
+  const GrazeEdge g = graze_edge(m, -0.0005);
+  const Vec<7> a = to_vec<7>(g.a), b = to_vec<7>(g.b);
+  DenseTruth truth(m, g.scene);
   double at = 0.0;
-  ASSERT_LT(truth.edge_clearance(a, b, &at), -0.0004) << "the edge grazes the ball";
+  ASSERT_LT(truth.edge_clearance(g.a, g.b, &at), -0.0004) << "the edge grazes the ball";
   ArmCheckerParams discrete;
-  discrete.resolution = resolution;
-  const ArmChecker<7> plain(m, scene, discrete);
-  ASSERT_TRUE(plain.state_valid(to_vec<7>(a)));
-  ASSERT_TRUE(plain.state_valid(to_vec<7>(b)));
-  EXPECT_TRUE(plain.motion_valid(to_vec<7>(a), to_vec<7>(b))) << "the discrete rake misses the graze";
-  const ArmChecker<7> certified(m, scene, certified_params());
-  EXPECT_FALSE(certified.motion_valid(to_vec<7>(a), to_vec<7>(b)));
-  // Without the ball the certified check accepts the motion, and reports its check points.
-  const ArmChecker<7> empty(m, Scene{}, certified_params());
-  EXPECT_TRUE(empty.motion_valid(to_vec<7>(a), to_vec<7>(b)));
-  EXPECT_GT(empty.motion_effort(to_vec<7>(a), to_vec<7>(b)), n + 1.0);
+  discrete.resolution = 32.0;
+  const ArmChecker<7> plain(m, g.scene, discrete);
+  ASSERT_TRUE(plain.state_valid(a));
+  ASSERT_TRUE(plain.state_valid(b));
+  EXPECT_TRUE(plain.motion_valid(a, b)) << "the discrete rake misses the graze";
+  for (const bool adaptive : {true, false}) {
+    const ArmChecker<7> certified(m, g.scene, certified_params(adaptive));
+    EXPECT_FALSE(certified.motion_valid(a, b)) << (adaptive ? "adaptive" : "uniform");
+    // Without the ball the certified check accepts the motion.
+    const ArmChecker<7> empty(m, Scene{}, certified_params(adaptive));
+    EXPECT_TRUE(empty.motion_valid(a, b)) << (adaptive ? "adaptive" : "uniform");
+  }
+  // The uniform grid reports its points (more than the rake's).
+  const ArmChecker<7> uniform(m, Scene{}, certified_params(false));
+  EXPECT_GT(uniform.motion_effort(a, b), 33.0);
+}
+
+// Adaptive: in open space the coarse level (its centres, then its intervals: 2 n0 points,
+// what motion_effort reports) and a few splits where inflated links near each other certify
+// the motion; with the ball 3 mm beyond the sphere's circle the intervals near it are refined
+// further and the motion is accepted (it is free); the cap on intervals rejects it when the
+// refinement needs more.
+TEST(ArmCertified, AdaptiveRefinesNearAnObstacleOnly) {
+  const RobotModel m = fr3();
+  const GrazeEdge g = graze_edge(m, 0.003);
+  const Vec<7> a = to_vec<7>(g.a), b = to_vec<7>(g.b);
+  DenseTruth truth(m, g.scene);
+  ASSERT_GT(truth.edge_clearance(g.a, g.b), 0.0025);
+  ASSERT_LT(truth.edge_clearance(g.a, g.b), 0.0035);
+
+  const ArmCheckData open(m, Scene{}, certified_params(), 7);
+  const ArmCheckerKernel<7, W> open_kernel(open);
+  int open_points = 0;
+  EXPECT_TRUE(open_kernel.adaptive_motion_free(a, b, &open_points));
+  double most = 0.0;
+  for (int s = 0; s < static_cast<int>(m.spheres.size()); ++s)
+    most = std::max(most, open.displacement_bound(s, g.a.data(), g.b.data()));
+  const int n0 = open.coarse_intervals(most, W);
+  EXPECT_EQ(n0 % W, 0);
+  EXPECT_GE(n0 * open.params.coarse_displacement, most * (1 - 1e-6));
+  EXPECT_GE(open_points, 2 * n0);
+  EXPECT_EQ(ArmChecker<7>(m, Scene{}, certified_params()).motion_effort(a, b), 2.0 * n0);
+
+  const ArmCheckData near(m, g.scene, certified_params(), 7);
+  const ArmCheckerKernel<7, W> near_kernel(near);
+  int near_points = 0;
+  EXPECT_TRUE(near_kernel.adaptive_motion_free(a, b, &near_points));
+  EXPECT_GT(near_points, open_points) << "the intervals near the ball are refined";
+  // Local refinement: far fewer points than the uniform grid's at the same minimum step.
+  EXPECT_LT(near_points, 200);
+  std::cout << "[          ] " << n0 << " coarse intervals; points " << open_points << " in open space, "
+            << near_points << " near the ball\n";
+
+  // The cap: what open space needs is not enough near the ball.
+  ArmCheckerParams capped = certified_params();
+  capped.max_intervals = open_points - n0;  // the intervals open space visits, at most
+  const ArmCheckData cap_open(m, Scene{}, capped, 7);
+  EXPECT_TRUE((ArmCheckerKernel<7, W>(cap_open).adaptive_motion_free(a, b)));
+  const ArmCheckData cap_near(m, g.scene, capped, 7);
+  EXPECT_FALSE((ArmCheckerKernel<7, W>(cap_near).adaptive_motion_free(a, b)));
 }
 
 // The plan's points cover [0, 1]: each point's cover [t - e, t + e] reaches the next one's.
@@ -370,6 +430,20 @@ TEST(ArmCertified, PlanCoversTheMotion) {
 
 TEST(ArmCertified, AcceptedEdgesAreFreeFr3) { report("fr3", check_soundness<7>(fr3(), 12, 30, 21)); }
 
+TEST(ArmCertified, AcceptedEdgesAreFreeFr3Uniform) {
+  report("fr3 uniform", check_soundness<7>(fr3(), 6, 30, 24, certified_params(false)));
+}
+
+// A small coarse displacement (many coarse intervals) and a large one (inflation beyond the
+// largest one the cloud's tree answers for does not matter without a cloud, but the splits do).
+TEST(ArmCertified, AcceptedEdgesAreFreeFr3CoarseLevels) {
+  for (const double coarse : {0.01, 1.0}) {
+    ArmCheckerParams p = certified_params();
+    p.coarse_displacement = coarse;
+    report("fr3 coarse " + std::to_string(coarse), check_soundness<7>(fr3(), 4, 30, 25, p));
+  }
+}
+
 TEST(ArmCertified, AcceptedEdgesAreFreePanda) {
   REPLAN_REQUIRE_SHARED(urdf, "robots/panda/panda_spherized.urdf");
   REPLAN_REQUIRE_SHARED(srdf, "robots/panda/panda.srdf");
@@ -393,6 +467,12 @@ TEST(ArmCertified, BadParametersAreErrors) {
   p.min_end_inflation = 0.005;  // more than half the step
   EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
   p.min_end_inflation = 0.0;
+  EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
+  p = certified_params();
+  p.coarse_displacement = 0.0;
+  EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
+  p = certified_params();
+  p.max_intervals = 0;
   EXPECT_THROW(ArmChecker<7>(m, Scene{}, p), Error);
 }
 

@@ -204,11 +204,18 @@ std::string mbm_markdown(const MbmReport& report, const MbmOptions& o) {
     return t.str();
   };
   s << "planner " << o.planner << ", budget " << o.budget << " s, ";
-  if (o.checker.certified)
-    s << "certified motions (max displacement " << o.checker.max_displacement << " m, min end inflation "
-      << o.checker.min_end_inflation << " m), resolution " << o.checker.resolution;
-  else
+  if (o.checker.certified) {
+    if (o.checker.adaptive)
+      s << "certified motions (adaptive, coarse displacement " << o.checker.coarse_displacement
+        << " m, min end inflation " << o.checker.min_end_inflation << " m), resolution "
+        << o.checker.resolution;
+    else
+      s << "certified motions (uniform, max displacement " << o.checker.max_displacement
+        << " m, min end inflation " << o.checker.min_end_inflation << " m), resolution "
+        << o.checker.resolution;
+  } else {
     s << "discrete motions, resolution " << o.checker.resolution;
+  }
   s << ", padding " << o.checker.padding << " m, motion padding " << o.checker.motion_padding
     << " m, fine re-check x" << o.fine_factor << ", seed " << o.seed << (o.point_cloud ? ", point cloud" : "")
     << ", simd " << default_simd_kernel().name << "\n\n";

@@ -30,8 +30,13 @@ constexpr const char* kMbmHelp =
     "  --budget SECONDS      per problem (default 1)\n"
     "  --resolution R        the planner's rake points per unit of joint-space distance (default 32)\n"
     "  --padding M           metres added to every robot sphere against obstacles (default 0)\n"
+    "  --coarse-displacement M  certified motions: metres any sphere may move within one\n"
+    "                        interval of the adaptive check's coarse level (default 0.1)\n"
+    "  --max-intervals N     certified motions: the most intervals one adaptive check visits\n"
+    "                        (default 4096)\n"
+    "  --uniform             certified motions on a uniform grid instead of adaptive intervals\n"
     "  --max-displacement M  certified motions: metres any sphere may move between check\n"
-    "                        points (default 0.008)\n"
+    "                        points of the uniform grid (default 0.008)\n"
     "  --min-end-inflation M certified motions: the inflation at a motion's end states\n"
     "                        (default 0.0005)\n"
     "  --discrete            discrete motions instead: rake points at --resolution with the\n"
@@ -71,11 +76,31 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 int bench_mbm_command(const std::vector<std::string>& argv) {
   Args a("bench mbm", argv,
-         {"robot",      "srdf",     "problems",         "planner",          "param",        "budget",
-          "resolution", "padding",  "motion-padding",   "fine-factor",      "families",     "limit",
-          "seed",       "repeats",  "cloud-spacing",    "cloud-points",     "cloud-filter", "cloud-fill",
-          "json",       "markdown", "max-displacement", "min-end-inflation"},
-         {"help", "quiet", "point-cloud", "fresh-planner", "discrete"}, {"param"});
+         {"robot",
+          "srdf",
+          "problems",
+          "planner",
+          "param",
+          "budget",
+          "resolution",
+          "padding",
+          "motion-padding",
+          "fine-factor",
+          "families",
+          "limit",
+          "seed",
+          "repeats",
+          "cloud-spacing",
+          "cloud-points",
+          "cloud-filter",
+          "cloud-fill",
+          "json",
+          "markdown",
+          "max-displacement",
+          "min-end-inflation",
+          "coarse-displacement",
+          "max-intervals"},
+         {"help", "quiet", "point-cloud", "fresh-planner", "discrete", "uniform"}, {"param"});
   if (a.has("help")) {
     std::cout << kMbmHelp;
     return 0;
@@ -112,6 +137,11 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   if (!(o.checker.min_end_inflation >= 1e-6 * o.checker.max_displacement) ||
       !(o.checker.min_end_inflation <= 0.5 * o.checker.max_displacement))
     throw Error("bench mbm: option '--min-end-inflation': must be in [1e-6, 0.5] x the max displacement");
+  if (a.has("uniform")) o.checker.adaptive = false;
+  o.checker.coarse_displacement = a.number("coarse-displacement", o.checker.coarse_displacement);
+  if (!(o.checker.coarse_displacement > 0.0) || o.checker.coarse_displacement >= 10.0)
+    throw Error("bench mbm: option '--coarse-displacement': must be in (0, 10) m");
+  o.checker.max_intervals = a.integer<int>("max-intervals", o.checker.max_intervals, 1, 1 << 20);
   o.fine_factor = a.integer<int>("fine-factor", 8, 1, 1000);
   if (auto f = a.get("families")) o.families = split(*f);
   o.limit = a.integer<int>("limit", 0, 0, std::numeric_limits<int>::max());  // 0: no limit
@@ -163,6 +193,9 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
         {"resolution", o.checker.resolution},
         {"padding", o.checker.padding},
         {"certified", o.checker.certified},
+        {"adaptive", o.checker.adaptive},
+        {"coarse_displacement", o.checker.coarse_displacement},
+        {"max_intervals", o.checker.max_intervals},
         {"max_displacement", o.checker.max_displacement},
         {"min_end_inflation", o.checker.min_end_inflation},
         {"motion_padding", o.checker.motion_padding},

@@ -94,6 +94,10 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
     if (!(p.min_end_inflation >= 1e-6 * p.max_displacement) ||
         !(p.min_end_inflation <= 0.5 * p.max_displacement))
       throw Error("arm checker: parameter 'min_end_inflation' must be in [1e-6, 0.5] x max_displacement");
+    if (!(p.coarse_displacement > 0.0) || !(p.coarse_displacement < 10.0))
+      throw Error("arm checker: parameter 'coarse_displacement' must be in (0, 10) m");
+    if (p.max_intervals < 1 || p.max_intervals > (1 << 20))
+      throw Error("arm checker: parameter 'max_intervals' must be in [1, 1 << 20]");
     motion_pad = pad;  // the certified check inflates by its own bound instead
   }
   // The same sphere order as SphereRobot: links in model order, each link's spheres.
@@ -119,10 +123,11 @@ double ArmCheckData::displacement_bound(int s, const double* a, const double* b)
   return d;
 }
 
-double ArmCheckData::certified_points(const double* a, const double* b) const {
+double ArmCheckData::certified_points(const double* a, const double* b, int lanes) const {
   double most = 0.0;
   for (int s = 0; s < static_cast<int>(robot.spheres.size()); ++s)
     most = std::max(most, displacement_bound(s, a, b));
+  if (params.adaptive) return most > 0.0 ? 2.0 * coarse_intervals(most, lanes) : 1.0;
   CertifiedPlan plan;
   plan_certified(most, plan);
   return plan.points();
@@ -169,11 +174,19 @@ void ArmCheckData::plan_certified(double most, CertifiedPlan& p) const {
   }
 }
 
+int ArmCheckData::coarse_intervals(double most, int lanes) const {
+  const double want = std::ceil(most / params.coarse_displacement / lanes);
+  const int cap = std::max(1, kMaxCoarse / lanes);
+  return lanes * (want >= cap ? cap : std::max(1, static_cast<int>(want)));
+}
+
 void ArmCheckData::set_scene(const Scene& scene) {
   // The largest motion inflation: the motion padding, or (certified) half the largest step.
   const double motion = params.certified ? 0.5 * params.max_displacement : params.motion_padding;
-  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
-                             robot.max_radius + params.padding + motion + params.cloud_padding);
+  const double r_max = robot.max_radius + params.padding + motion + params.cloud_padding;
+  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(), r_max);
+  capt_r_max = static_cast<float>(r_max);
+  if (static_cast<double>(capt_r_max) > r_max) capt_r_max = std::nextafter(capt_r_max, 0.0f);
 }
 
 }  // namespace replan

@@ -38,14 +38,32 @@ struct ArmCheckerParams {
   // motion padding; what the benchmarks' independent fine re-check uses.
   // arm_planning_checker_params() (arm/arm_planners.hpp) plans certified.
   bool certified = false;
-  // Certified: metres that any robot sphere may move, by the kinematic bound, between
+  // Certified: how the segment is covered (motion_padding, motion_padding_taper and
+  // end_refinement are unused). Adaptive (the default): intervals of the segment, each
+  // certified by one check at its centre with every sphere inflated by how far it can move
+  // within the interval; an interval that fails is split in two, down to min_end_inflation
+  // (ArmCheckerKernel::adaptive_motion_free). Uniform (false): a fixed grid at max_displacement
+  // with graded points at the ends (CertifiedPlan).
+  bool adaptive = true;
+  // Certified, uniform: metres that any robot sphere may move, by the kinematic bound, between
   // neighbouring check points; each sphere is checked inflated by half its own step (at most
-  // max_displacement / 2). motion_padding, motion_padding_taper and end_refinement are unused.
+  // max_displacement / 2). Both modes: the cloud's CAPT is built for spheres inflated by up to
+  // max_displacement / 2 (an adaptive interval inflated by more splits before the cloud).
   double max_displacement = 0.008;
+  // Certified, adaptive: metres that any sphere may move, by the bound, within one interval of
+  // the coarse level, the first the check visits: at least one interval per SIMD lane, a
+  // multiple of the lanes, each sphere inflated by at most coarse_displacement / 2.
+  double coarse_displacement = 0.1;
+  // Certified, adaptive: the most intervals one motion check visits (coarse ones included);
+  // a motion that needs more is rejected. In [1, 1 << 20].
+  int max_intervals = 4096;
   // Certified: near a motion end the steps shrink (halving) down to this inflation at the end
   // state itself (for the sphere that moves farthest; the others in proportion), so a start or
   // goal near contact stays reachable; an end state with less clearance than this may fail
-  // every motion from it. Metres, in [1e-6, 0.5] x max_displacement.
+  // every motion from it. Adaptive: no interval is split once its largest inflation is at most
+  // min_end_inflation / 2 (its cover then reaches at most min_end_inflation beyond an end
+  // state), and a motion that still fails such an interval is rejected. Metres, in
+  // [1e-6, 0.5] x max_displacement.
   double min_end_inflation = 0.0005;
 };
 
@@ -85,10 +103,17 @@ struct ArmCheckData {
   // reach); in double, for tests and ArmChecker::motion_effort.
   double displacement_bound(int s, const double* a, const double* b) const;
   // The check points a certified motion check from a to b visits when nothing collides:
-  // CertifiedPlan::points().
-  double certified_points(const double* a, const double* b) const;
-  // The check points of a certified motion whose largest displacement bound is `most` metres.
+  // CertifiedPlan::points(), or adaptive (with `lanes` lanes) twice the coarse intervals (their
+  // centres unpadded, then the intervals), what an edge in open space costs.
+  double certified_points(const double* a, const double* b, int lanes = 1) const;
+  // The check points of a certified uniform motion whose largest displacement bound is `most`
+  // metres.
   void plan_certified(double most, CertifiedPlan& plan) const;
+  // Certified, adaptive: the coarse level's intervals for a motion whose largest displacement
+  // bound is `most` metres, with `lanes` lanes: the smallest multiple of lanes that is at
+  // least most / coarse_displacement (at most kMaxCoarse rounded down to lanes).
+  int coarse_intervals(double most, int lanes) const;
+  static constexpr int kMaxCoarse = 512;
   // reach(s, j): 0 when joint j does not move sphere s; 1 for a prismatic joint that does (its
   // motion is along its axis); for a revolute one, a bound on the distance of the sphere's
   // centre from the joint's axis over all configurations within the limits.
@@ -102,6 +127,9 @@ struct ArmCheckData {
   float cloud_pad = 0.0f;   // the cloud padding in force (set_cloud_padding)
   float inv_taper = 0.25f;
   int zone_steps = 4;  // ceil(motion_padding_taper): rake steps refined at each end
+  // The largest sphere radius the cloud's CAPT answers for (rounded down): an inflated sphere
+  // beyond it counts as a hit of its interval (adaptive certified checks).
+  float capt_r_max = 0.0f;
   // reach() in float, sphere-major (robot.dof entries per sphere), rounded up: what the kernels
   // read.
   std::vector<float> reach_f;

@@ -77,7 +77,7 @@ class ArmChecker {
   // What a full motion check costs, in check points (EIT*'s effort heuristic): the certified
   // check's (ArmCheckData::certified_points) or the discrete rake's.
   double motion_effort(const Vec<D>& a, const Vec<D>& b) const {
-    if (data_.params.certified) return data_.certified_points(a.x.data(), b.x.data());
+    if (data_.params.certified) return data_.certified_points(a.x.data(), b.x.data(), info_.lanes);
     return std::max(1.0, std::ceil(distance(a, b) * data_.params.resolution)) + 1.0;
   }
 

@@ -6,7 +6,8 @@
 // Motions are checked as a rake: the W lanes start spread evenly along the whole edge and
 // step together. A certified motion check (ArmCheckerParams::certified) inflates each sphere
 // by its share of a kinematic bound on how far it moves, so that the check points cover every
-// configuration on the segment; the discrete one checks rake points only. Allocates nothing.
+// configuration on the segment (adaptive: intervals split where they fail, one per lane;
+// uniform: a fixed grid); the discrete one checks rake points only. Allocates nothing.
 //
 // This is the code the run-time dispatch compiles once per instruction set
 // (collision/arm_kernels.cpp); ArmChecker (arm_checker.hpp) is what planners use. Tests and
@@ -41,9 +42,86 @@ class ArmCheckerKernel {
   }
 
   // Free of collision for a motion whose ends are within the limits (so is the whole segment):
-  // certified_motion_free or discrete_motion_free, as the parameters say.
+  // adaptive_motion_free, certified_motion_free or discrete_motion_free, as the parameters say.
   bool motion_free(const Vec<D>& a, const Vec<D>& b) const {
-    return d_.params.certified ? certified_motion_free(a, b) : discrete_motion_free(a, b);
+    if (!d_.params.certified) return discrete_motion_free(a, b);
+    return d_.params.adaptive ? adaptive_motion_free(a, b) : certified_motion_free(a, b);
+  }
+
+  // Every configuration on the segment free, by adaptive subdivision (conservative advancement
+  // with yes/no checks). Sphere s moves at most D_s = sum_j |b_j - a_j| reach(s, j) over the
+  // motion, so at most D_s h within h (in t) of a point: the interval [c - h, c + h] is free
+  // when the configuration at c is, with each sphere inflated by D_s h (each link's bounding
+  // sphere by its spheres' largest, the cloud's padding on top, both spheres of a
+  // self-collision pair inflated). The segment starts as the coarse level's intervals
+  // (ArmCheckData::coarse_intervals). First their centres are checked without inflation, as a
+  // rake: a hit is a collision, the common way a motion fails, found in the first block. Then
+  // the intervals, W at a time (one per lane, each with its own h), from a fixed stack: one
+  // that fails is split into its two halves, unless its largest inflation is at most
+  // min_end_inflation / 2 (then the motion is rejected); a centre that collides without
+  // inflation ends the check, as do more than max_intervals intervals or a full stack. In
+  // open space a motion is certified by its coarse level; near an obstacle only the intervals
+  // there are refined. `points` (when given) counts the configurations checked, W per block
+  // (for benchmarks).
+  bool adaptive_motion_free(const Vec<D>& a, const Vec<D>& b, int* points = nullptr) const {
+    Inflation inf;
+    Segment seg;
+    const float most = displacement_bounds(a, b, seg, inf);
+    const F pad = simd::broadcast<W>(d_.pad);
+    if (!(most > 0.0f)) {  // nothing moves: the segment is its start
+      Block blk;
+      for (int j = 0; j < D; ++j) blk.q[j] = simd::broadcast<W>(seg.base[j]);
+      if (points != nullptr) *points += W;
+      return check<true>(blk, pad) == 0;
+    }
+    const int n0 = d_.coarse_intervals(static_cast<double>(most), W);
+    const int per_lane = n0 / W;
+    const float h0 = 0.5f / static_cast<float>(n0);
+    // The centres, without inflation, as a rake: lane k holds intervals k per_lane ...
+    const F lane_first = simd::iota<W>() * static_cast<float>(per_lane);
+    for (int s = 0; s < per_lane; ++s) {
+      const F t = (lane_first + (static_cast<float>(s) + 0.5f)) * (2.0f * h0);
+      Block blk;
+      for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+      if (points != nullptr) *points += W;
+      if (check<true>(blk, pad) != 0) return false;
+    }
+    // The intervals. Their inflation is a hair more than h: covers rounding t and h to float.
+    Interval stack[kMaxPending];
+    int top = 0;
+    for (int i = n0 - 1; i >= 0; --i) stack[top++] = {(static_cast<float>(i) + 0.5f) * (2.0f * h0), h0};
+    int visited = n0;
+    if (visited > d_.params.max_intervals) return false;
+    // An interval with h at most this is not split.
+    const float h_final = static_cast<float>(0.5 * d_.params.min_end_inflation) / most;
+    while (top > 0) {
+      const int k = std::min(top, W);
+      F t, h;
+      for (int lane = 0; lane < W; ++lane) {
+        const Interval& iv = stack[top - 1 - std::min(lane, k - 1)];
+        t[lane] = iv.t;
+        h[lane] = iv.h;
+      }
+      top -= k;
+      Block blk;
+      for (int j = 0; j < D; ++j) blk.q[j] = seg.base[j] + t * seg.delta[j];
+      if (points != nullptr) *points += W;
+      bool hard = false;
+      std::uint32_t soft = check<false, true, true>(blk, pad, h * (1.0f + 1e-5f) + 1e-7f, &inf, &hard);
+      if (hard) return false;
+      soft &= k == 32 ? ~0u : (1u << k) - 1u;
+      for (; soft != 0; soft &= soft - 1) {
+        const int lane = __builtin_ctz(soft);
+        const float hl = h[lane];
+        if (hl <= h_final) return false;
+        visited += 2;
+        if (visited > d_.params.max_intervals || top + 2 > kMaxPending) return false;
+        const float half = 0.5f * hl;
+        stack[top++] = {t[lane] + half, half};
+        stack[top++] = {t[lane] - half, half};
+      }
+    }
+    return true;
   }
 
   // Every configuration on the segment free. Sphere s moves at most D_s = sum_j |b_j - a_j|
@@ -54,28 +132,8 @@ class ArmCheckerKernel {
   // cloud and the other spheres of a self-collision pair (both inflated: both move).
   bool certified_motion_free(const Vec<D>& a, const Vec<D>& b) const {
     Inflation inf;
-    float dq[D];
     Segment seg;
-    for (int j = 0; j < D; ++j) {
-      seg.base[j] = static_cast<float>(a[j]);
-      seg.delta[j] = static_cast<float>(b[j] - a[j]);
-      dq[j] = std::abs(seg.delta[j]);
-    }
-    const int nlinks = static_cast<int>(d_.robot.links.size());
-    const float* reach = d_.reach_f.data();
-    float most = 0.0f;
-    for (int l = 0; l < nlinks; ++l) {
-      const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
-      float link_most = 0.0f;
-      for (int i = link.first; i < link.first + link.count; ++i) {
-        float v = 0.0f;
-        for (int j = 0; j < D; ++j) v += dq[j] * reach[i * D + j];
-        inf.ds[i] = v;
-        link_most = std::max(link_most, v);
-      }
-      inf.dl[l] = link_most;
-      most = std::max(most, link_most);
-    }
+    const float most = displacement_bounds(a, b, seg, inf);
     CertifiedPlan plan;
     d_.plan_certified(static_cast<double>(most), plan);
     const int total = plan.points();
@@ -228,6 +286,40 @@ class ArmCheckerKernel {
     float dl[kMaxArmLinks];
   };
 
+  struct Interval {
+    float t, h;  // centre and half-width, in t
+  };
+  // Adaptive: pending intervals (more is a rejection; the coarse level is at most
+  // ArmCheckData::kMaxCoarse).
+  static constexpr int kMaxPending = 2 * ArmCheckData::kMaxCoarse;
+
+  // The segment a -> b in float and the displacement bounds of its spheres and links; returns
+  // the largest.
+  float displacement_bounds(const Vec<D>& a, const Vec<D>& b, Segment& seg, Inflation& inf) const {
+    float dq[D];
+    for (int j = 0; j < D; ++j) {
+      seg.base[j] = static_cast<float>(a[j]);
+      seg.delta[j] = static_cast<float>(b[j] - a[j]);
+      dq[j] = std::abs(seg.delta[j]);
+    }
+    const int nlinks = static_cast<int>(d_.robot.links.size());
+    const float* reach = d_.reach_f.data();
+    float most = 0.0f;
+    for (int l = 0; l < nlinks; ++l) {
+      const SphereRobot::Link& link = d_.robot.links[static_cast<std::size_t>(l)];
+      float link_most = 0.0f;
+      for (int i = link.first; i < link.first + link.count; ++i) {
+        float v = 0.0f;
+        for (int j = 0; j < D; ++j) v += dq[j] * reach[i * D + j];
+        inf.ds[i] = v;
+        link_most = std::max(link_most, v);
+      }
+      inf.dl[l] = link_most;
+      most = std::max(most, link_most);
+    }
+    return most;
+  }
+
   // Do the points u rake steps along the segment (u in [0, n]) collide, with padding tapered
   // toward the ends?
   static Block point_block(const Segment& seg, F u) {
@@ -264,9 +356,16 @@ class ArmCheckerKernel {
 
   // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
   // kInflate: sphere i of lane k is inflated by e[k] * inf->ds[i] on top of its padding (and in
-  // self collision), each link's bound by e[k] * inf->dl[l].
-  template <bool kAny, bool kInflate = false>
-  std::uint32_t check(const Block& q, F pad, F e = F{}, const Inflation* inf = nullptr) const {
+  // self collision), each link's bound by e[k] * inf->dl[l]; a sphere that the cloud's CAPT
+  // cannot answer for (radius beyond ArmCheckData::capt_r_max) counts as hitting it.
+  // kHard (with kInflate, not kAny): where an inflated sphere hits, the sphere is also tested
+  // without its inflation, and a hit there sets *hard and ends the check (the configuration
+  // itself collides); lanes with an inflated hit are not tested further, so a clear *hard
+  // does not mean the configurations are free.
+  template <bool kAny, bool kInflate = false, bool kHard = false>
+  std::uint32_t check(const Block& q, F pad, F e = F{}, const Inflation* inf = nullptr,
+                      bool* hard = nullptr) const {
+    static_assert(!kHard || (kInflate && !kAny));
     constexpr std::uint32_t kAll = simd::all_bits<W>();
     Workspace ws;
     forward_kinematics<W>(d_.robot, q, ws.frames);
@@ -290,10 +389,17 @@ class ArmCheckerKernel {
         if (near == 0) continue;
         link_spheres(ws, l);
         for (int i = link.first; i < link.first + link.count; ++i) {
-          F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad;
+          const F r0 = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad;
+          F r = r0;
           if constexpr (kInflate) r += e * inf->ds[i];
           const std::uint32_t h = simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r)) & near;
           if (h == 0) continue;
+          if constexpr (kHard) {
+            if ((simd::bits<W>(sphere_hits<W>(o, ws.sx[i], ws.sy[i], ws.sz[i], r0)) & h) != 0) {
+              *hard = true;
+              return h;
+            }
+          }
           if constexpr (kAny) return h;
           hit |= h;
           near &= ~h;
@@ -304,11 +410,20 @@ class ArmCheckerKernel {
       if (cloud != nullptr) {
         link_spheres(ws, l);
         for (int i = link.first; i < link.first + link.count; ++i) {
-          F r = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad + d_.cloud_pad;
+          const F r0 = d_.robot.spheres[static_cast<std::size_t>(i)].r + pad + d_.cloud_pad;
+          F r = r0;
           if constexpr (kInflate) r += e * inf->ds[i];
           for (int lane = 0; lane < W; ++lane) {
             if (hit & (1u << lane)) continue;
-            if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r[lane])) {
+            bool beyond = false;
+            if constexpr (kInflate) beyond = r[lane] > d_.capt_r_max;
+            if (beyond || capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r[lane])) {
+              if constexpr (kHard) {
+                if (capt_collides<W>(tree, ws.sx[i][lane], ws.sy[i][lane], ws.sz[i][lane], r0[lane])) {
+                  *hard = true;
+                  return 1u << lane;
+                }
+              }
               if constexpr (kAny) return 1u << lane;
               hit |= 1u << lane;
             }
@@ -340,10 +455,19 @@ class ArmCheckerKernel {
         if (close == 0) continue;
         for (int k = b.first; k < b.first + b.count; ++k) {
           const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
-          F rs = ri + d_.robot.spheres[static_cast<std::size_t>(k)].r;
+          const float rk = d_.robot.spheres[static_cast<std::size_t>(k)].r;
+          F rs = ri + rk;
           if constexpr (kInflate) rs += e * inf->ds[k];
-          const std::uint32_t h = simd::bits<W>(ex * ex + ey * ey + ez * ez <= rs * rs) & close;
+          const F dd = ex * ex + ey * ey + ez * ez;
+          const std::uint32_t h = simd::bits<W>(dd <= rs * rs) & close;
           if (h == 0) continue;
+          if constexpr (kHard) {
+            const F r0 = simd::broadcast<W>(d_.robot.spheres[static_cast<std::size_t>(i)].r + rk);
+            if ((simd::bits<W>(dd <= r0 * r0) & h) != 0) {
+              *hard = true;
+              return h;
+            }
+          }
           if constexpr (kAny) return h;
           hit |= h;
           close &= ~h;

@@ -90,6 +90,8 @@ nlohmann::json arm_params_json(const ArmReplanningParams& p) {
   j["resolution"] = p.checker.resolution;
   j["motion_padding"] = p.checker.motion_padding;
   j["certified"] = p.checker.certified;
+  j["adaptive"] = p.checker.adaptive;
+  j["coarse_displacement"] = p.checker.coarse_displacement;
   j["max_displacement"] = p.checker.max_displacement;
   return j;
 }
