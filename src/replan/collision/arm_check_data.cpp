@@ -114,6 +114,30 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
     if (static_cast<double>(f) < r) f = std::nextafter(f, std::numeric_limits<float>::infinity());
     reach_f.push_back(f);
   }
+  // The joints that move each body: its chain to the base.
+  const int dof_n = model.dof();
+  auto moves = [&](int body) {
+    std::vector<char> m(static_cast<std::size_t>(dof_n), 0);
+    for (int bd = body; bd > 0; bd = model.joints[static_cast<std::size_t>(bd - 1)].parent_body)
+      m[static_cast<std::size_t>(bd - 1)] = 1;
+    return m;
+  };
+  for (const auto& [la, lb] : robot.self_pairs) {
+    const SphereRobot::Link* links[2] = {&robot.links[static_cast<std::size_t>(la)],
+                                         &robot.links[static_cast<std::size_t>(lb)]};
+    const std::vector<char> ma = moves(links[0]->body), mb = moves(links[1]->body);
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<char>& own = side == 0 ? ma : mb;
+      const std::vector<char>& other = side == 0 ? mb : ma;
+      for (int j = 0; j < dof_n; ++j) {
+        float v = 0.0f;
+        if (own[static_cast<std::size_t>(j)] && !other[static_cast<std::size_t>(j)])
+          for (int i = links[side]->first; i < links[side]->first + links[side]->count; ++i)
+            v = std::max(v, reach_f[static_cast<std::size_t>(i * dof_n + j)]);
+        pair_reach_f.push_back(v);
+      }
+    }
+  }
   set_scene(scene);
 }
 

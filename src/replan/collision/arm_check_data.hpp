@@ -133,6 +133,13 @@ struct ArmCheckData {
   // reach() in float, sphere-major (robot.dof entries per sphere), rounded up: what the kernels
   // read.
   std::vector<float> reach_f;
+  // Per self-collision pair (robot.self_pairs order), 2 x robot.dof entries: for its link a,
+  // then its link b, reach_f's largest over the link's spheres for each joint that moves that
+  // link but not the other, else 0. The distance between a sphere of a and one of b depends on
+  // those joints only (the joints that move both move them together), so over a motion it
+  // changes by at most sum_j |b_j - a_j| (pair_reach_f(a, j) + pair_reach_f(b, j)): what the
+  // certified checks inflate a pair by, instead of both spheres' whole displacement bounds.
+  std::vector<float> pair_reach_f;
 
  private:
   std::vector<double> reach_;

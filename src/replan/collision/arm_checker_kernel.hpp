@@ -52,8 +52,8 @@ class ArmCheckerKernel {
   // with yes/no checks). Sphere s moves at most D_s = sum_j |b_j - a_j| reach(s, j) over the
   // motion, so at most D_s h within h (in t) of a point: the interval [c - h, c + h] is free
   // when the configuration at c is, with each sphere inflated by D_s h (each link's bounding
-  // sphere by its spheres' largest, the cloud's padding on top, both spheres of a
-  // self-collision pair inflated). The segment starts as the coarse level's intervals
+  // sphere by its spheres' largest, the cloud's padding on top, a self-collision pair by how
+  // far its spheres move relative to each other). The segment starts as the coarse level's intervals
   // (ArmCheckData::coarse_intervals). First their centres are checked without inflation, as a
   // rake: a hit is a collision, the common way a motion fails, found in the first block. Then
   // the intervals, W at a time (one per lane, each with its own h), from a fixed stack: one
@@ -129,7 +129,7 @@ class ArmCheckerKernel {
   // checked at the points of ArmCheckData::plan_certified, each sphere inflated by e D_s (and
   // each link's bounding sphere by the largest of its spheres'), every t in [0, 1] lies within
   // e of a point, and there the sphere at t lies inside the inflated one. Against obstacles, the
-  // cloud and the other spheres of a self-collision pair (both inflated: both move).
+  // cloud and the other spheres of a self-collision pair (inflated by their relative motion).
   bool certified_motion_free(const Vec<D>& a, const Vec<D>& b) const {
     Inflation inf;
     Segment seg;
@@ -284,6 +284,7 @@ class ArmCheckerKernel {
   struct Inflation {
     float ds[kMaxArmSpheres];
     float dl[kMaxArmLinks];
+    float dq[D];  // |b_j - a_j|: self-collision pairs (ArmCheckData::pair_reach_f)
   };
 
   struct Interval {
@@ -296,7 +297,7 @@ class ArmCheckerKernel {
   // The segment a -> b in float and the displacement bounds of its spheres and links; returns
   // the largest.
   float displacement_bounds(const Vec<D>& a, const Vec<D>& b, Segment& seg, Inflation& inf) const {
-    float dq[D];
+    float* dq = inf.dq;
     for (int j = 0; j < D; ++j) {
       seg.base[j] = static_cast<float>(a[j]);
       seg.delta[j] = static_cast<float>(b[j] - a[j]);
@@ -355,9 +356,11 @@ class ArmCheckerKernel {
   }
 
   // kAny: stop at the first collision and return nonzero; else the mask of colliding lanes.
-  // kInflate: sphere i of lane k is inflated by e[k] * inf->ds[i] on top of its padding (and in
-  // self collision), each link's bound by e[k] * inf->dl[l]; a sphere that the cloud's CAPT
-  // cannot answer for (radius beyond ArmCheckData::capt_r_max) counts as hitting it.
+  // kInflate: sphere i of lane k is inflated by e[k] * inf->ds[i] on top of its padding, each
+  // link's bound by e[k] * inf->dl[l]; a self-collision pair by e[k] times the bound on how far
+  // its spheres move relative to each other (ArmCheckData::pair_reach_f); a sphere that the
+  // cloud's CAPT cannot answer for (radius beyond ArmCheckData::capt_r_max) counts as hitting
+  // it.
   // kHard (with kInflate, not kAny): where an inflated sphere hits, the sphere is also tested
   // without its inflation, and a hit there sets *hard and ends the check (the configuration
   // itself collides); lanes with an inflated hit are not tested further, so a clear *hard
@@ -434,12 +437,22 @@ class ArmCheckerKernel {
     }
 
     if (!d_.params.self_collision) return hit;
+    const float* pair_reach = d_.pair_reach_f.data();
     for (const auto& [la, lb] : d_.robot.self_pairs) {
       const SphereRobot::Link& a = d_.robot.links[static_cast<std::size_t>(la)];
       const SphereRobot::Link& b = d_.robot.links[static_cast<std::size_t>(lb)];
       const F dx = ws.bx[la] - ws.bx[lb], dy = ws.by[la] - ws.by[lb], dz = ws.bz[la] - ws.bz[lb];
       F rr = simd::broadcast<W>(a.br + b.br);
-      if constexpr (kInflate) rr += e * (inf->dl[la] + inf->dl[lb]);
+      // Inflated: by how far the pair's spheres can move relative to each other (ArmCheckData::
+      // pair_reach_f), all on link a's side (ea; eb = 0): only their distance matters.
+      F ea{};
+      if constexpr (kInflate) {
+        float rel = 0.0f;
+        for (int j = 0; j < 2 * D; ++j) rel += inf->dq[j % D] * pair_reach[j];
+        ea = e * rel;
+        rr += ea;
+      }
+      pair_reach += 2 * D;
       const std::uint32_t near = simd::bits<W>(dx * dx + dy * dy + dz * dz <= rr * rr) & ~hit;
       if (near == 0) continue;
       link_spheres(ws, la);
@@ -447,17 +460,15 @@ class ArmCheckerKernel {
       // Each sphere of a against b's bounding sphere, then against b's spheres.
       for (int i = a.first; i < a.first + a.count; ++i) {
         F ri = simd::broadcast<W>(d_.robot.spheres[static_cast<std::size_t>(i)].r);
-        if constexpr (kInflate) ri += e * inf->ds[i];
+        if constexpr (kInflate) ri += ea;
         const F cx = ws.sx[i] - ws.bx[lb], cy = ws.sy[i] - ws.by[lb], cz = ws.sz[i] - ws.bz[lb];
-        F rb = ri + b.br;
-        if constexpr (kInflate) rb += e * inf->dl[lb];
+        const F rb = ri + b.br;
         std::uint32_t close = simd::bits<W>(cx * cx + cy * cy + cz * cz <= rb * rb) & near & ~hit;
         if (close == 0) continue;
         for (int k = b.first; k < b.first + b.count; ++k) {
           const F ex = ws.sx[i] - ws.sx[k], ey = ws.sy[i] - ws.sy[k], ez = ws.sz[i] - ws.sz[k];
           const float rk = d_.robot.spheres[static_cast<std::size_t>(k)].r;
-          F rs = ri + rk;
-          if constexpr (kInflate) rs += e * inf->ds[k];
+          const F rs = ri + rk;
           const F dd = ex * ex + ey * ey + ez * ez;
           const std::uint32_t h = simd::bits<W>(dd <= rs * rs) & close;
           if (h == 0) continue;
