@@ -71,7 +71,6 @@ ArmCheckerParams params_for(const benchmark::State& state) {
     p.certified = true;
     p.adaptive = true;
     p.coarse_displacement = static_cast<double>(state.range(1)) * 1e-3;
-    if (state.range(0) == 3) p.self_collision = false;
   }
   return p;
 }
@@ -149,11 +148,11 @@ BENCHMARK(BM_MbmMotionCheck)
     ->ArgNames({"mode", "disp"})
     ->Args({0, 0})
     ->Args({1, 80})
-    ->Args({2, 25})
     ->Args({2, 50})
     ->Args({2, 100})
     ->Args({2, 200})
-    ->Args({3, 100})
+    ->Args({2, 400})
+
     ->Unit(benchmark::kMicrosecond);
 
 // Problems whose start or goal is closer to contact than the minimum end inflation (their

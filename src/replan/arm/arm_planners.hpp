@@ -18,12 +18,15 @@
 namespace replan {
 
 // The arm's default checker for planning: certified motions (ArmCheckerParams::certified:
-// every configuration on a motion is covered by a bound on how far each sphere moves), at
-// most 8 mm of sphere motion between check points, each sphere inflated by half its own step,
-// down to 0.5 mm at a motion's ends (docs/arm-collision-checking.md).
+// every configuration on a motion is covered by a bound on how far each sphere moves), by
+// adaptive subdivision from coarse intervals of at most 20 cm of sphere motion down to 0.5 mm
+// of inflation (docs/arm-collision-checking.md).
 inline ArmCheckerParams arm_planning_checker_params() {
   ArmCheckerParams p;
   p.certified = true;
+  p.adaptive = true;
+  p.coarse_displacement = 0.2;
+  p.max_intervals = 4096;
   p.max_displacement = 0.008;
   p.min_end_inflation = 0.0005;
   p.resolution = 32.0;  // EIT*'s sparse checks and the discrete mode

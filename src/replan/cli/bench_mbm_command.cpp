@@ -31,7 +31,7 @@ constexpr const char* kMbmHelp =
     "  --resolution R        the planner's rake points per unit of joint-space distance (default 32)\n"
     "  --padding M           metres added to every robot sphere against obstacles (default 0)\n"
     "  --coarse-displacement M  certified motions: metres any sphere may move within one\n"
-    "                        interval of the adaptive check's coarse level (default 0.1)\n"
+    "                        interval of the adaptive check's coarse level (default 0.2)\n"
     "  --max-intervals N     certified motions: the most intervals one adaptive check visits\n"
     "                        (default 4096)\n"
     "  --uniform             certified motions on a uniform grid instead of adaptive intervals\n"

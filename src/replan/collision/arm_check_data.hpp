@@ -53,7 +53,7 @@ struct ArmCheckerParams {
   // Certified, adaptive: metres that any sphere may move, by the bound, within one interval of
   // the coarse level, the first the check visits: at least one interval per SIMD lane, a
   // multiple of the lanes, each sphere inflated by at most coarse_displacement / 2.
-  double coarse_displacement = 0.1;
+  double coarse_displacement = 0.2;
   // Certified, adaptive: the most intervals one motion check visits (coarse ones included);
   // a motion that needs more is rejected. In [1, 1 << 20].
   int max_intervals = 4096;
