@@ -94,6 +94,10 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
     if (!(p.min_end_inflation >= 1e-6 * p.max_displacement) ||
         !(p.min_end_inflation <= 0.5 * p.max_displacement))
       throw Error("arm checker: parameter 'min_end_inflation' must be in [1e-6, 0.5] x max_displacement");
+    if (!(p.coarse_displacement > 0.0) || !(p.coarse_displacement < 10.0))
+      throw Error("arm checker: parameter 'coarse_displacement' must be in (0, 10) m");
+    if (p.max_intervals < 1 || p.max_intervals > (1 << 20))
+      throw Error("arm checker: parameter 'max_intervals' must be in [1, 1 << 20]");
     motion_pad = pad;  // the certified check inflates by its own bound instead
   }
   // The same sphere order as SphereRobot: links in model order, each link's spheres.
@@ -110,6 +114,30 @@ ArmCheckData::ArmCheckData(const RobotModel& model, const Scene& scene, const Ar
     if (static_cast<double>(f) < r) f = std::nextafter(f, std::numeric_limits<float>::infinity());
     reach_f.push_back(f);
   }
+  // The joints that move each body: its chain to the base.
+  const int dof_n = model.dof();
+  auto moves = [&](int body) {
+    std::vector<char> m(static_cast<std::size_t>(dof_n), 0);
+    for (int bd = body; bd > 0; bd = model.joints[static_cast<std::size_t>(bd - 1)].parent_body)
+      m[static_cast<std::size_t>(bd - 1)] = 1;
+    return m;
+  };
+  for (const auto& [la, lb] : robot.self_pairs) {
+    const SphereRobot::Link* links[2] = {&robot.links[static_cast<std::size_t>(la)],
+                                         &robot.links[static_cast<std::size_t>(lb)]};
+    const std::vector<char> ma = moves(links[0]->body), mb = moves(links[1]->body);
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<char>& own = side == 0 ? ma : mb;
+      const std::vector<char>& other = side == 0 ? mb : ma;
+      for (int j = 0; j < dof_n; ++j) {
+        float v = 0.0f;
+        if (own[static_cast<std::size_t>(j)] && !other[static_cast<std::size_t>(j)])
+          for (int i = links[side]->first; i < links[side]->first + links[side]->count; ++i)
+            v = std::max(v, reach_f[static_cast<std::size_t>(i * dof_n + j)]);
+        pair_reach_f.push_back(v);
+      }
+    }
+  }
   set_scene(scene);
 }
 
@@ -119,10 +147,11 @@ double ArmCheckData::displacement_bound(int s, const double* a, const double* b)
   return d;
 }
 
-double ArmCheckData::certified_points(const double* a, const double* b) const {
+double ArmCheckData::certified_points(const double* a, const double* b, int lanes) const {
   double most = 0.0;
   for (int s = 0; s < static_cast<int>(robot.spheres.size()); ++s)
     most = std::max(most, displacement_bound(s, a, b));
+  if (params.adaptive) return most > 0.0 ? 2.0 * coarse_intervals(most, lanes) : 1.0;
   CertifiedPlan plan;
   plan_certified(most, plan);
   return plan.points();
@@ -169,11 +198,19 @@ void ArmCheckData::plan_certified(double most, CertifiedPlan& p) const {
   }
 }
 
+int ArmCheckData::coarse_intervals(double most, int lanes) const {
+  const double want = std::ceil(most / params.coarse_displacement / lanes);
+  const int cap = std::max(1, kMaxCoarse / lanes);
+  return lanes * (want >= cap ? cap : std::max(1, static_cast<int>(want)));
+}
+
 void ArmCheckData::set_scene(const Scene& scene) {
   // The largest motion inflation: the motion padding, or (certified) half the largest step.
   const double motion = params.certified ? 0.5 * params.max_displacement : params.motion_padding;
-  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(),
-                             robot.max_radius + params.padding + motion + params.cloud_padding);
+  const double r_max = robot.max_radius + params.padding + motion + params.cloud_padding;
+  env = CollisionEnvironment(scene, robot.min_radius + params.padding + min_cloud_padding(), r_max);
+  capt_r_max = static_cast<float>(r_max);
+  if (static_cast<double>(capt_r_max) > r_max) capt_r_max = std::nextafter(capt_r_max, 0.0f);
 }
 
 }  // namespace replan
