@@ -116,6 +116,19 @@ replan_cli_error(mbm_bad_request
 replan_cli_error(mbm_bad_scene
                  "^replan: error: scene '[^']*mbm_bad_scene/post/scene0001\\.yaml': line 13: field 'world\\.collision_objects\\[1\\] \\(id 'post'\\)\\.primitives\\[0\\]\\.type': unsupported primitive type 'cone'"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_bad_scene --quiet)
+# Groups: the FR3's SRDF with a six-joint group (fr3_joint7 held at each request's start value),
+# and an unknown group.
+file(READ ${PROJECT_SOURCE_DIR}/robots/fr3/fr3.srdf fr3_srdf_text)
+string(REPLACE "</robot>" "  <group name=\"six\"><joint name=\"fr3_joint1\"/><joint name=\"fr3_joint2\"/><joint name=\"fr3_joint3\"/><joint name=\"fr3_joint4\"/><joint name=\"fr3_joint5\"/><joint name=\"fr3_joint6\"/></group>\n</robot>" fr3_srdf_text "${fr3_srdf_text}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fr3_six.srdf "${fr3_srdf_text}")
+set(mbm_six_json ${CMAKE_CURRENT_BINARY_DIR}/cli_bench_mbm_six.json)
+add_test(NAME cli.bench_mbm_group
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:replan_cli>$<SEMICOLON>bench$<SEMICOLON>mbm$<SEMICOLON>--robot$<SEMICOLON>${PROJECT_SOURCE_DIR}/robots/fr3/fr3.urdf$<SEMICOLON>--srdf$<SEMICOLON>${CMAKE_CURRENT_BINARY_DIR}/fr3_six.srdf$<SEMICOLON>--group$<SEMICOLON>six$<SEMICOLON>--problems$<SEMICOLON>${REPLAN_TEST_DATA}/mbm_fr3$<SEMICOLON>--quiet$<SEMICOLON>--json$<SEMICOLON>${mbm_six_json}"
+                 "-DREGEX=[|] all [|] 2 [|] 2 [|]"
+                 -DFILE=${mbm_six_json} "-DFILE_REGEX=\"group\": *\"six\"" -P ${CMAKE_CURRENT_LIST_DIR}/../support/expect_run.cmake)
+replan_cli_error(mbm_unknown_group "^replan: error: .*group 'nope'.*fr3_arm"
+                 bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_fr3 --group nope)
 replan_cli_error(mbm_unknown_planner "^replan: error: unknown arm planner 'prm'"
                  bench mbm ${fr3} --problems ${REPLAN_TEST_DATA}/mbm_fr3 --planner prm)
 replan_cli_error(mbm_missing_problems "^replan: error: problems '[^']*no_such_dir': not a directory$"

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "replan/core/error.hpp"
 #include "replan/core/statistics.hpp"
 #include "replan/planners/simplifier.hpp"
+#include "replan/robots/state_diagnosis.hpp"
 
 #include "replan/collision/cloud_scene.hpp"
 
@@ -44,6 +46,11 @@ void run_problem(const RobotModel& robot, const MotionRequest& request, const Sc
   const ArmChecker<D> true_fine(robot, truth, fine_params);
   const Problem<D> problem = arm_problem(true_fine, request.start, request.goal);
   r.valid = true_fine.state_valid(problem.start) && true_fine.state_valid(problem.goal);
+  if (!r.valid) {
+    const std::string start = explain_invalid_state(robot, truth, request.start);
+    r.invalid_reason =
+        !start.empty() ? "start: " + start : "goal: " + explain_invalid_state(robot, truth, request.goal);
+  }
 
   Scene planned_scene = truth;
   ArmCheckerParams plan_params = o.checker;
@@ -108,7 +115,7 @@ void run_problem(const RobotModel& robot, const MotionRequest& request, const Sc
 
 }  // namespace
 
-MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
+MbmReport run_mbm(const RobotDescription& robot, const std::string& group, const MbmOptions& o,
                   const std::function<void(const MbmProblemResult&)>& progress) {
   if (!(o.budget > 0.0)) throw Error("bench mbm: budget must be positive");
   if (o.fine_factor < 1) throw Error("bench mbm: fine factor must be at least 1");
@@ -129,20 +136,54 @@ MbmReport run_mbm(const RobotModel& robot, const MbmOptions& o,
   }
 
   MbmReport report;
+  std::set<std::string> seen_warnings;
+  int requests_warned = 0;
+  constexpr int kRequestWarningsShown = 3;
   std::shared_ptr<void> planner;
   for (std::size_t k = 0; k < files.size(); ++k) {
     const MbmProblemFiles& f = files[k];
     MbmProblemResult r;
     r.family = f.family;
     r.id = f.id;
-    const MotionRequest request = load_motion_request(f.request_file, robot);
+    // No group given: the request's own, when the SRDF defines it (MoveIt's requests name theirs).
+    std::string planned = group;
+    if (planned.empty()) {
+      const std::string named = load_request_group(f.request_file);
+      if (robot.find_group(named) != nullptr) planned = named;
+    }
+    const MotionRequest request = load_motion_request(f.request_file, robot, planned);
+    const RobotModel model = make_robot_model(robot, planned, request.held);
+    for (const std::string& w : model.warnings)
+      if (seen_warnings.insert(w).second) report.warnings.push_back(w);
+    if (!request.warnings.empty() && ++requests_warned <= kRequestWarningsShown)
+      report.warnings.insert(report.warnings.end(), request.warnings.begin(), request.warnings.end());
     const Scene truth = load_moveit_scene(f.scene_file);
-    dispatch_arm_dim(robot.dof(), "bench mbm: robot '" + robot.name + "'", [&](auto dim) {
-      run_problem<decltype(dim)::value>(robot, request, truth, o, k, planner, r);
+    dispatch_arm_dim(model.dof(), "bench mbm: robot '" + model.name + "'", [&](auto dim) {
+      run_problem<decltype(dim)::value>(model, request, truth, o, k, planner, r);
     });
     if (progress) progress(r);
     report.problems.push_back(std::move(r));
   }
+  // A self-collision pair that makes many problems invalid is likely a missing SRDF entry.
+  std::map<std::string, int> pair_count;
+  static const std::regex pair_re("self collision: links '([^']*)' and '([^']*)'");
+  for (const MbmProblemResult& r : report.problems) {
+    std::smatch m;
+    if (std::regex_search(r.invalid_reason, m, pair_re)) ++pair_count[m[1].str() + "\n" + m[2].str()];
+  }
+  for (const auto& [pair, n] : pair_count) {
+    if (n < 2) continue;
+    const std::string a = pair.substr(0, pair.find('\n')), b = pair.substr(pair.find('\n') + 1);
+    report.warnings.push_back("links '" + a + "' and '" + b + "' collide in the start or goal of " +
+                              std::to_string(n) + " of " + std::to_string(report.problems.size()) +
+                              " problems; if the robot never reaches those configurations otherwise, "
+                              "add to the SRDF: <disable_collisions link1=\"" +
+                              a + "\" link2=\"" + b + "\" reason=\"Default\"/>");
+  }
+  if (requests_warned > kRequestWarningsShown)
+    report.warnings.push_back(std::to_string(requests_warned) + " of " + std::to_string(files.size()) +
+                              " requests had warnings (the first " + std::to_string(kRequestWarningsShown) +
+                              " are listed)");
   report.rows = summarize_mbm(report.problems);
   return report;
 }

@@ -44,9 +44,10 @@ struct MbmOptions {
 
 struct MbmProblemResult {
   std::string family, id;
-  bool valid = true;     // start and goal free against the true scene
-  std::string status;    // the planner's PlanStatus
-  double time_us = 0.0;  // planner solve() wall time
+  bool valid = true;           // start and goal free against the true scene
+  std::string status;          // the planner's PlanStatus
+  std::string invalid_reason;  // why the problem is invalid: which end, joint, pair or object
+  double time_us = 0.0;        // planner solve() wall time
   double simplify_us = 0.0;
   double build_us = 0.0;  // the planning checker's construction (CAPT build included)
   double cost = 0.0, cost_simplified = 0.0;
@@ -77,9 +78,14 @@ struct MbmRow {
 struct MbmReport {
   std::vector<MbmProblemResult> problems;
   std::vector<MbmRow> rows;  // one per family, then "all"
+  // The robot's load-time warnings once each, then the requests' (the first few, and how many
+  // requests had any).
+  std::vector<std::string> warnings;
 };
 
-MbmReport run_mbm(const RobotModel& robot, const MbmOptions& options,
+// The robot plans the SRDF group `group` ("": every movable joint); each problem's model holds
+// the robot's other joints at the request's start values.
+MbmReport run_mbm(const RobotDescription& robot, const std::string& group, const MbmOptions& options,
                   const std::function<void(const MbmProblemResult&)>& progress = {});
 
 std::vector<MbmRow> summarize_mbm(const std::vector<MbmProblemResult>& problems);

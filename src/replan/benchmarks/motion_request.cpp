@@ -226,6 +226,14 @@ MotionRequest load_motion_request(const std::string& path, const RobotDescriptio
   return parse_motion_request(read_file(path), path, robot, group, limit_tolerance);
 }
 
+std::string load_request_group(const std::string& path) {
+  const YamlSource src{"request", path};
+  const YamlNode root = src.load_map(read_file(path));
+  if (const YamlNode g = src.child(root, "group_name"); g.found && !g.is_null())
+    return src.text(g, "a group name");
+  return "";
+}
+
 std::vector<MbmProblemFiles> list_mbm_problems(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;

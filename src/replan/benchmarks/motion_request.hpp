@@ -41,6 +41,9 @@ MotionRequest parse_motion_request(const std::string& yaml, const std::string& s
 MotionRequest load_motion_request(const std::string& path, const RobotDescription& robot,
                                   const std::string& group, double limit_tolerance = kJointLimitTolerance);
 
+// The request's group_name ("" when it has none); errors as load_motion_request's.
+std::string load_request_group(const std::string& path);
+
 // One MotionBenchMaker problem on disk: DIR/FAMILY/requestNNNN.yaml with sceneNNNN.yaml.
 struct MbmProblemFiles {
   std::string family;

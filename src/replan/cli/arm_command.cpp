@@ -47,6 +47,8 @@ constexpr const char* kDemoHelp =
     "  --spacing M           the filtered cloud keeps points at least M apart (default 0.03)\n"
     "  --set NAME=VALUE      any replanning parameter (repeatable; 'replan arm params' lists them)\n"
     "  --robot URDF --srdf SRDF   another robot (default: the built-in FR3)\n"
+    "  --group NAME          the SRDF group it plans (default: every movable joint); the\n"
+    "                        others stay at 0, clamped into their limits\n"
     "  --summary FILE.json   the run's metrics\n"
     "  --trace FILE.json     the whole run for the viewer (default arm-demo.trace.json)\n"
     "  --record-cloud        trace frames carry the filtered cloud\n"
@@ -55,9 +57,13 @@ constexpr const char* kDemoHelp =
 RobotModel robot_from(const Args& a) {
   if (!a.has("robot")) {
     if (a.has("srdf")) throw Error("arm demo: --srdf needs --robot");
+    if (a.has("group")) throw Error("arm demo: --group needs --robot");
     return builtin_fr3();
   }
-  return load_robot(a.require("robot"), a.get("srdf").value_or(""));
+  RobotModel m = make_robot_model(load_robot_description(a.require("robot"), a.get("srdf").value_or("")),
+                                  a.get("group").value_or(""));
+  for (const std::string& w : m.warnings) std::cerr << "warning: " << w << "\n";
+  return m;
 }
 
 int demo(const std::vector<std::string>& argv) {
@@ -68,7 +74,7 @@ int demo(const std::vector<std::string>& argv) {
     }
   const Args a("arm demo", argv,
                {"scenario", "seed", "planner", "budget", "iterations", "period", "speed-bound", "noise",
-                "shadow", "spacing", "robot", "srdf", "summary", "trace", "html", "param", "set"},
+                "shadow", "spacing", "robot", "srdf", "group", "summary", "trace", "html", "param", "set"},
                {"record-cloud"}, {"param", "set"});
   if (!a.positional().empty())
     throw Error("arm demo: unexpected argument '" + printable(a.positional().front()) + "'");
@@ -137,7 +143,8 @@ int experiment(const std::vector<std::string>& argv) {
       std::cout << kExperimentHelp;
       return 0;
     }
-  const Args a("arm experiment", argv, {"db", "report", "max-runs", "shard", "robot", "srdf"}, {"quiet"});
+  const Args a("arm experiment", argv, {"db", "report", "max-runs", "shard", "robot", "srdf", "group"},
+               {"quiet"});
   if (a.positional().size() != 1) throw Error("arm experiment: expected one experiment file (see --help)");
   const long max_runs = a.integer<long>("max-runs", -1, 0, std::numeric_limits<long>::max());  // -1: all
   const experiments::Shard shard =

@@ -19,12 +19,15 @@ namespace replan::cli {
 namespace {
 
 constexpr const char* kMbmHelp =
-    "usage: replan bench mbm --robot URDF --srdf SRDF --problems DIR [options]\n\n"
+    "usage: replan bench mbm --robot URDF --srdf SRDF --problems DIR [--group NAME] [options]\n\n"
     "One arm planner on every MotionBenchMaker problem under DIR (DIR/FAMILY/requestNNNN.yaml\n"
     "with sceneNNNN.yaml): per family and overall, success, planning time (median, p95), path\n"
     "cost before and after simplification, and how many final paths collide when re-checked\n"
     "against the true scene at --fine-factor x the planner's resolution with unpadded spheres.\n\n"
     "options:\n"
+    "  --group NAME          the SRDF group to plan (default: each request's group_name when\n"
+    "                        the SRDF defines it, else every movable joint); the robot's\n"
+    "                        other joints stay at the request's start values\n"
     "  --planner NAME        rrt-connect (default), rrt-connect-smoothed, rrt-star, eit-star, aorrtc\n"
     "  --param NAME=VALUE    planner parameter (repeatable)\n"
     "  --budget SECONDS      per problem (default 1)\n"
@@ -99,7 +102,8 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
           "max-displacement",
           "min-end-inflation",
           "coarse-displacement",
-          "max-intervals"},
+          "max-intervals",
+          "group"},
          {"help", "quiet", "point-cloud", "fresh-planner", "discrete", "uniform"}, {"param"});
   if (a.has("help")) {
     std::cout << kMbmHelp;
@@ -163,19 +167,21 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
   }
   const bool quiet = a.has("quiet");
 
-  const RobotModel robot = load_robot(urdf, srdf);
-  if (!arm_dim_compiled(robot.dof()))
-    throw Error("bench mbm: option '--robot': '" + printable(urdf, 1000) + "' has " +
-                std::to_string(robot.dof()) + " movable joints; the arm pipeline is compiled for " +
-                compiled_arm_dims());
-  const MbmReport report = run_mbm(robot, o, [&](const MbmProblemResult& r) {
+  const RobotDescription robot = load_robot_description(urdf, srdf);
+  const std::string group = a.get("group").value_or("");
+  if (!group.empty()) group_joints(robot, group);  // an unknown group fails before any problem
+  std::size_t warned = 0;                          // the report's warnings printed so far
+  const MbmReport report = run_mbm(robot, group, o, [&](const MbmProblemResult& r) {
     if (quiet) return;
     std::cerr << "  " << r.family << "/" << r.id << ": " << r.status;
+    if (!r.invalid_reason.empty()) std::cerr << " (" << r.invalid_reason << ")";
     if (r.status == "solved")
       std::cerr << " " << r.time_us << " us, cost " << r.cost << " -> " << r.cost_simplified
                 << (r.fine_invalid ? ", FINE-INVALID" : "") << (r.true_collision ? ", TRUE-COLLISION" : "");
     std::cerr << "\n";
   });
+  for (; warned < report.warnings.size(); ++warned)
+    std::cerr << "warning: " << report.warnings[warned] << "\n";
   const std::string table = mbm_markdown(report, o);
   std::cout << table;
   if (auto f = a.get("markdown")) write_file_atomically(*f, table);
@@ -183,6 +189,8 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
     nlohmann::json j;
     j["version"] = replan_version();
     j["simd_kernel"] = default_simd_kernel().name;
+    j["group"] = group;
+    j["warnings"] = report.warnings;
     j["options"] = {
         {"robot", urdf},
         {"srdf", srdf},
@@ -244,6 +252,7 @@ int bench_mbm_command(const std::vector<std::string>& argv) {
                                {"id", p.id},
                                {"valid", p.valid},
                                {"status", p.status},
+                               {"invalid_reason", p.invalid_reason},
                                {"time_us", p.time_us},
                                {"simplify_us", p.simplify_us},
                                {"build_us", p.build_us},
