@@ -321,18 +321,33 @@ void bind_arm(py::module_& m) {
 SRDF for the allowed self-collision pairs). Lengths in metres, joint values in rad (or m).)")
       .def_static(
           "from_urdf",
-          [](const py::handle& urdf, const py::handle& srdf) {
-            return load_robot(path_text(urdf, "urdf"), srdf.is_none() ? "" : path_text(srdf, "srdf"));
+          [](const py::handle& urdf, const py::handle& srdf, const std::string& group,
+             const std::map<std::string, double>& held) {
+            return make_robot_model(load_robot_description(path_text(urdf, "urdf"),
+                                                           srdf.is_none() ? "" : path_text(srdf, "srdf")),
+                                    group, held);
           },
-          py::arg("urdf"), py::arg("srdf") = "", "A robot from a URDF file and optionally an SRDF file.")
+          py::arg("urdf"), py::arg("srdf") = "", py::arg("group") = "",
+          py::arg("held") = std::map<std::string, double>{},
+          "A robot from a URDF file and optionally an SRDF file, planning the SRDF group `group` (''\n"
+          "= every movable joint) with its other joints held at `held` (joint name -> value; default 0\n"
+          "clamped into the limits). Load-time warnings are in `warnings`.")
       .def_static(
           "from_urdf_text",
-          [](const std::string& urdf, const std::string& srdf, const std::string& source) {
-            RobotModel r = parse_urdf(urdf, source);
-            if (!srdf.empty()) apply_srdf_text(r, srdf, source + " (srdf)");
-            return r;
+          [](const std::string& urdf, const std::string& srdf, const std::string& source,
+             const std::string& group, const std::map<std::string, double>& held) {
+            if (group.empty() && held.empty()) {  // the strict parser: an SRDF naming unknown links fails
+              RobotModel r = parse_urdf(urdf, source);
+              if (!srdf.empty()) apply_srdf_text(r, srdf, source + " (srdf)");
+              return r;
+            }
+            return make_robot_model(parse_robot_description(urdf, source, srdf, source + " (srdf)"), group,
+                                    held);
           },
-          py::arg("urdf"), py::arg("srdf") = "", py::arg("source") = "<string>")
+          py::arg("urdf"), py::arg("srdf") = "", py::arg("source") = "<string>", py::arg("group") = "",
+          py::arg("held") = std::map<std::string, double>{})
+      .def_readonly("warnings", &RobotModel::warnings)
+      .def_readonly("group", &RobotModel::group)
       .def_static("fr3", &builtin_fr3, "replan's built-in Franka Research 3 model (7 joints).")
       .def_readonly("name", &RobotModel::name)
       .def_property_readonly("dof", &RobotModel::dof)

@@ -257,3 +257,24 @@ def test_benchmark_entry_points_take_any_joint_count(chain3_query, chains):
     times = replan._replan._cpp_validate_batch_seconds(checker, random_configs(chains[3], 100, seed=1), 3)
     assert len(times) == 3 and all(t >= 0 for t in times)
 
+
+
+def test_a_group_plans_some_joints_and_holds_the_rest(tmp_path):
+    urdf = tmp_path / "chain6.urdf"
+    srdf = tmp_path / "chain6.srdf"
+    urdf.write_text(chain_urdf(6, "chain6"))
+    groups = (
+        '<group name="first4"><joint name="j1"/><joint name="j2"/><joint name="j3"/><joint name="j4"/></group>'
+    )
+    srdf.write_text(chain_srdf(6, "chain6").replace("</robot>", groups + "\n</robot>"))
+    full = replan.Robot.from_urdf(str(urdf), str(srdf))
+    part = replan.Robot.from_urdf(str(urdf), str(srdf), group="first4", held={"j5": 0.3, "j6": -0.2})
+    assert full.dof == 6 and part.dof == 4 and part.group == "first4"
+    assert part.joint_names == full.joint_names[:4]
+    # The held joints are where they were asked to be: the same spheres as the full robot there.
+    q = np.array([0.1, -0.2, 0.3, 0.4])
+    checker_full = replan.Checker(full, chain_env())
+    checker_part = replan.Checker(part, chain_env())
+    assert checker_part.validate(q) == checker_full.validate(np.concatenate([q, [0.3, -0.2]]))
+    with pytest.raises(ValueError, match="group 'nope'"):
+        replan.Robot.from_urdf(str(urdf), str(srdf), group="nope")

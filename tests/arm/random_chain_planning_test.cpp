@@ -53,7 +53,8 @@ bool find_query(const RobotModel& m, const Scene& scene, Rng& rng, Query& out) {
     for (int attempt = 0; attempt < 2000; ++attempt) {
       Query q{random_q(m, rng), random_q(m, rng)};
       Vec<D> a, b;
-      for (int j = 0; j < D; ++j) a[j] = q.start[static_cast<std::size_t>(j)], b[j] = q.goal[static_cast<std::size_t>(j)];
+      for (int j = 0; j < D; ++j)
+        a[j] = q.start[static_cast<std::size_t>(j)], b[j] = q.goal[static_cast<std::size_t>(j)];
       if (!checker.state_valid(a) || !checker.state_valid(b) || checker.motion_valid(a, b)) continue;
       if (truth.clearance(q.start) <= 0.0 || truth.clearance(q.goal) <= 0.0) continue;
       out = q;
@@ -67,7 +68,8 @@ TEST(RandomChainPlanning, EveryPlannerPlansAndEveryPathIsFree) {
   int planned = 0, queries = 0;
   for (const int joints : {3, 5, 8, 12}) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      const test::RandomChain chain = test::random_chain(seed * 100 + static_cast<std::uint64_t>(joints), joints);
+      const test::RandomChain chain =
+          test::random_chain(seed * 100 + static_cast<std::uint64_t>(joints), joints);
       const RobotDescription d = parse_robot_description(chain.urdf, "chain.urdf", chain.srdf, "chain.srdf");
       const RobotModel m = make_robot_model(d, "arm");
       ASSERT_EQ(m.dof(), joints);
@@ -84,8 +86,8 @@ TEST(RandomChainPlanning, EveryPlannerPlansAndEveryPathIsFree) {
           const ArmChecker<D> checker(m, scene, arm_planning_checker_params());
           auto planner = make_arm_planner<D>(spec.name, {{"max_iterations", 4000}});
           Rng plan_rng(seed);
-          const PlanResult<D> r =
-              planner->solve(arm_problem(checker, query.start, query.goal), checker, Deadline::in(2.0), plan_rng);
+          const PlanResult<D> r = planner->solve(arm_problem(checker, query.start, query.goal), checker,
+                                                 Deadline::in(2.0), plan_rng);
           if (!r.solved()) return;
           ++planned;
           ASSERT_GE(r.path.size(), 2u);
@@ -95,7 +97,9 @@ TEST(RandomChainPlanning, EveryPlannerPlansAndEveryPathIsFree) {
           }
           for (std::size_t i = 1; i < r.path.size(); ++i) {
             std::vector<double> a(D), b(D);
-            for (int j = 0; j < D; ++j) a[static_cast<std::size_t>(j)] = r.path[i - 1][j], b[static_cast<std::size_t>(j)] = r.path[i][j];
+            for (int j = 0; j < D; ++j)
+              a[static_cast<std::size_t>(j)] = r.path[i - 1][j],
+              b[static_cast<std::size_t>(j)] = r.path[i][j];
             EXPECT_GT(truth.edge_clearance(a, b), 0.0) << "segment " << i << " collides";
             EXPECT_TRUE(checker.motion_valid(r.path[i - 1], r.path[i])) << "segment " << i;
           }
