@@ -390,8 +390,13 @@ TEST(ArmCertified, AcceptedEdgesAreFreePanda) {
 TEST(ArmCertified, AcceptedEdgesAreFreeUr5) {
   const std::string urdf = ur5_urdf();
   if (urdf.empty()) GTEST_SKIP() << "REPLAN_VAMP_RESOURCES unset or without ur5/ur5_spherized.urdf; skipping";
-  const RobotModel m = load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf");
+  RobotModel m = load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf");
   ASSERT_EQ(m.dof(), 6);
+  // VAMP's SRDF lacks this pair, which overlaps in every configuration (replan warns at load).
+  const int a = m.link_index("wrist_2_link"), b = m.link_index("fts_robotside");
+  std::erase_if(m.self_pairs, [&](const std::pair<int, int>& p) {
+    return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+  });
   report("ur5", check_soundness<6>(m, 12, 30, 23));
 }
 

@@ -31,17 +31,7 @@ std::map<std::string, double> by_name(const RobotModel& m, const std::vector<dou
   return r;
 }
 
-// The model's spheres in URDF document order (the reference's order): match by link and rank.
-std::vector<int> model_order(const RobotModel& m, const test::ReferenceRobot& ref) {
-  std::vector<int> order;
-  std::map<std::string, int> seen;
-  for (const auto& s : ref.spheres()) {
-    const int l = m.link_index(s.link);
-    EXPECT_GE(l, 0) << s.link;
-    order.push_back(m.links[static_cast<std::size_t>(l)].first_sphere + seen[s.link]++);
-  }
-  return order;
-}
+using test::model_order;
 
 template <int W>
 double simd_error(const RobotModel& m, const test::ReferenceRobot& ref,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "arm_reference.hpp"
+#include "error_of.hpp"
 #include "replan/collision/scene_yaml.hpp"
 #include "replan/core/error.hpp"
 #include "replan/robots/robot_model.hpp"
@@ -18,14 +19,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // The message of the replan::Error that f throws; a test failure when it throws nothing or
 // anything else (a YAML or standard exception is an internal error in the CLI).

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "error_of.hpp"
 #include "replan/benchmarks/motion_request.hpp"
 #include "replan/core/atomic_file.hpp"
 #include "replan/core/error.hpp"
@@ -23,14 +24,7 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // Every joint of the robot in the start state, as MotionBenchMaker writes it, and the left arm's goal.
 std::string request(const std::string& left_2_goal = "0.5", const std::string& extra_goal = "") {

@@ -13,6 +13,7 @@
 #include <map>
 
 #include "arm_reference.hpp"
+#include "error_of.hpp"
 #include "random_chain.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/random.hpp"
@@ -31,14 +32,7 @@ using test::two_arms;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 std::vector<std::string> joint_names(const RobotModel& m) {
   std::vector<std::string> out;
@@ -53,17 +47,7 @@ std::string scratch_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-// The model's spheres in URDF document order (the reference's order): match by link and rank.
-std::vector<int> model_order(const RobotModel& m, const test::ReferenceRobot& ref) {
-  std::vector<int> order;
-  std::map<std::string, int> seen;
-  for (const auto& s : ref.spheres()) {
-    const int l = m.link_index(s.link);
-    EXPECT_GE(l, 0) << s.link;
-    order.push_back(m.links[static_cast<std::size_t>(l)].first_sphere + seen[s.link]++);
-  }
-  return order;
-}
+using test::model_order;
 
 // Largest sphere-centre distance between the model at q (held joints at their held values) and
 // the Eigen reference.

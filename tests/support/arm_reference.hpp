@@ -213,4 +213,17 @@ class ReferenceRobot {
   mutable std::vector<char> checked_;  // sphere pair i, k checked for self collision
 };
 
+// The model's spheres in URDF document order (the reference's order): match by link and rank.
+template <class Model>
+std::vector<int> model_order(const Model& m, const ReferenceRobot& ref) {
+  std::vector<int> order;
+  std::map<std::string, int> seen;
+  for (const auto& s : ref.spheres()) {
+    const int l = m.link_index(s.link);
+    EXPECT_GE(l, 0) << s.link;
+    order.push_back(m.links[static_cast<std::size_t>(l)].first_sphere + seen[s.link]++);
+  }
+  return order;
+}
+
 }  // namespace replan::test
