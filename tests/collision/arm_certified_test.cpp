@@ -19,6 +19,7 @@
 #include "replan/collision/arm_checker.hpp"
 #include "replan/collision/arm_checker_kernel.hpp"
 #include "replan/core/random.hpp"
+#include "vamp_resources.hpp"
 
 namespace replan {
 namespace {
@@ -192,14 +193,6 @@ void check_bound(const RobotModel& m, int pairs, std::uint64_t seed) {
 
 RobotModel fr3() { return load_robot(test::fr3_urdf(), test::fr3_srdf()); }
 
-// The UR5 of VAMP's resources, or "" (skip).
-std::string ur5_urdf() {
-  const char* e = std::getenv("REPLAN_VAMP_RESOURCES");
-  if (e == nullptr || *e == '\0') return "";
-  const std::string p = std::string(e) + "/ur5/ur5_spherized.urdf";
-  return std::filesystem::exists(p) ? p : "";
-}
-
 TEST(ArmCertified, DisplacementBoundHoldsFr3) { check_bound(fr3(), 300, 11); }
 
 TEST(ArmCertified, DisplacementBoundHoldsPanda) {
@@ -209,9 +202,21 @@ TEST(ArmCertified, DisplacementBoundHoldsPanda) {
 }
 
 TEST(ArmCertified, DisplacementBoundHoldsUr5) {
-  const std::string urdf = ur5_urdf();
-  if (urdf.empty()) GTEST_SKIP() << "REPLAN_VAMP_RESOURCES unset or without ur5/ur5_spherized.urdf; skipping";
-  check_bound(load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf"), 300, 13);
+  REPLAN_REQUIRE_VAMP(urdf, "ur5/ur5_spherized.urdf");
+  check_bound(load_robot(urdf, test::vamp_file("ur5/ur5.srdf")), 300, 13);
+}
+
+// The longer arms, each as its problems plan it: Fetch's torso and arm (a prismatic joint
+// first), Baxter's left arm (the right one held).
+TEST(ArmCertified, DisplacementBoundHoldsFetchAndBaxter) {
+  REPLAN_REQUIRE_VAMP(fetch, "fetch/fetch_spherized.urdf");
+  REPLAN_REQUIRE_VAMP(baxter, "baxter/baxter_spherized.urdf");
+  check_bound(
+      make_robot_model(load_robot_description(fetch, test::vamp_file("fetch/fetch.srdf")), "arm_with_torso"),
+      300, 15);
+  check_bound(
+      make_robot_model(load_robot_description(baxter, test::vamp_file("baxter/baxter.srdf")), "left_arm"),
+      300, 16);
 }
 
 // The bound of a joint whose sphere sits on its own body is the sphere's distance from the axis
@@ -387,10 +392,22 @@ TEST(ArmCertified, AcceptedEdgesAreFreePanda) {
   report("panda", check_soundness<7>(load_robot(urdf, srdf), 12, 30, 22));
 }
 
+TEST(ArmCertified, AcceptedEdgesAreFreeFetchAndBaxter) {
+  REPLAN_REQUIRE_VAMP(fetch, "fetch/fetch_spherized.urdf");
+  REPLAN_REQUIRE_VAMP(baxter, "baxter/baxter_spherized.urdf");
+  const RobotModel f =
+      make_robot_model(load_robot_description(fetch, test::vamp_file("fetch/fetch.srdf")), "arm_with_torso");
+  ASSERT_EQ(f.dof(), 8);
+  report("fetch arm_with_torso", check_soundness<8>(f, 8, 30, 25));
+  const RobotModel b =
+      make_robot_model(load_robot_description(baxter, test::vamp_file("baxter/baxter.srdf")), "left_arm");
+  ASSERT_EQ(b.dof(), 7);
+  report("baxter left_arm", check_soundness<7>(b, 8, 30, 26));
+}
+
 TEST(ArmCertified, AcceptedEdgesAreFreeUr5) {
-  const std::string urdf = ur5_urdf();
-  if (urdf.empty()) GTEST_SKIP() << "REPLAN_VAMP_RESOURCES unset or without ur5/ur5_spherized.urdf; skipping";
-  RobotModel m = load_robot(urdf, std::string(std::getenv("REPLAN_VAMP_RESOURCES")) + "/ur5/ur5.srdf");
+  REPLAN_REQUIRE_VAMP(urdf, "ur5/ur5_spherized.urdf");
+  RobotModel m = load_robot(urdf, test::vamp_file("ur5/ur5.srdf"));
   ASSERT_EQ(m.dof(), 6);
   // VAMP's SRDF lacks this pair, which overlaps in every configuration (replan warns at load).
   const int a = m.link_index("wrist_2_link"), b = m.link_index("fts_robotside");
