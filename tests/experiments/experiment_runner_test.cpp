@@ -289,7 +289,7 @@ TEST(ExperimentRunner, CsvExportWritesEveryTable) {
   const ExperimentConfig c = write_and_load(dir, tiny_experiment(1));
   run_experiment(c, dir + "/r.sqlite", {});
   const auto files = export_csv(dir + "/r.sqlite", dir + "/csv");
-  EXPECT_EQ(files.size(), 9u);  // every table, query_setup included
+  EXPECT_EQ(files.size(), 12u);  // every table, the later ones (query_setup, query_cpu, ...) included
   std::ifstream runs(dir + "/csv/runs.csv");
   std::string header, line;
   std::getline(runs, header);

@@ -222,7 +222,8 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
       {"DELETE FROM queries WHERE run_id = 3 AND idx = 1", "table 'runs', row id 3, column queries"},
       {"UPDATE worlds SET world_toml = 'not = [toml' WHERE id = 1",
        "table 'worlds', row id 1, column world_toml: not a valid world file: line 1"},
-      {"DELETE FROM query_setup; DELETE FROM queries; DELETE FROM runs; DELETE FROM planner_params; DELETE "
+      {"DELETE FROM query_setup; DELETE FROM query_cpu; DELETE FROM run_timing; DELETE FROM queries; "
+       "DELETE FROM runs; DELETE FROM planner_params; DELETE "
        "FROM "
        "planners",
        "table 'planners' is empty"},

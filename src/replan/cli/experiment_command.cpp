@@ -19,6 +19,7 @@
 #include "replan/experiments/report.hpp"
 #include "replan/experiments/results.hpp"
 #include "replan/experiments/runner.hpp"
+#include "replan/incremental/realtime.hpp"
 
 namespace replan::cli {
 
@@ -29,12 +30,15 @@ namespace fs = std::filesystem;
 
 const char* kExperimentHelp =
     "usage:\n"
-    "  replan experiment run FILE.toml --db RESULTS.sqlite [--jobs N] [--shard K/N] [--oracle] [--quiet]\n"
+    "  replan experiment run FILE.toml --db RESULTS.sqlite [--jobs N] [--shard K/N] [--oracle]\n"
+    "                       [--realtime] [--quiet]\n"
     "      run every run of the experiment not yet in the database (re-running resumes);\n"
     "      --jobs N runs N at once (recorded: wall-clock budgets then share the CPU);\n"
     "      --shard K/N runs the runs whose id % N == K - 1 (merge the shards afterwards);\n"
     "      --oracle also computes the exact optimum of every query and world (suboptimality\n"
     "      in the report; after each run, outside the timed planning)\n"
+    "      --realtime pins each job to its own CPU (refusing more jobs than CPUs), tries\n"
+    "      SCHED_FIFO and mlockall, says on stderr what it got and records it with the session\n"
     "  replan experiment report RESULTS.sqlite --out DIR [--no-figures] [--python EXE]\n"
     "                            [--figures-script FILE] [--formats png,svg,pdf] [--quiet]\n"
     "      DIR/report.md, Table I per budget (table-*.md, table-*.tex), figures/*.png (and\n"
@@ -54,7 +58,7 @@ std::string join_command(const std::string& sub, const std::vector<std::string>&
 }
 
 int run(const std::vector<std::string>& argv) {
-  Args a("experiment run", argv, {"db", "jobs", "shard"}, {"help", "quiet", "oracle"});
+  Args a("experiment run", argv, {"db", "jobs", "shard"}, {"help", "quiet", "oracle", "realtime"});
   if (a.has("help")) {
     std::cout << kExperimentHelp;
     return 0;
@@ -72,6 +76,12 @@ int run(const std::vector<std::string>& argv) {
     o.progress = &std::cerr;
     o.progress_bar = ::isatty(STDERR_FILENO) != 0;
   }
+  if (a.has("realtime")) {
+    const RealtimeSetup rt = enable_realtime(o.jobs, "experiment run");
+    std::cerr << rt.description << "\n";  // even with --quiet: it qualifies every timing
+    o.realtime = rt.description;
+    if (o.jobs > 1) o.worker_cpus = rt.cpus;
+  }
   if (o.jobs > 1 && !quiet)
     std::cerr << "experiment run: --jobs " << o.jobs
               << ": runs share the CPU, so wall-clock budgets are not those of a lone run (recorded with "
@@ -86,6 +96,10 @@ int run(const std::vector<std::string>& argv) {
                     ? "shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)
                     : std::string("the experiment"))
             << " (" << r.runs_total << " in all), " << r.seconds << " s -> " << db << "\n";
+  if (r.queries > 0 && r.preempted_queries * 100 > r.queries)
+    std::cerr << "experiment run: warning: " << r.preempted_queries << " of " << r.queries
+              << " queries were preempted (wall time above CPU time by more than half the budget): the "
+                 "machine's load distorts the timing; use --realtime or an idle machine\n";
   return 0;
 }
 

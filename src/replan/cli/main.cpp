@@ -17,6 +17,7 @@
 #include "replan/environments/builtin_worlds.hpp"
 #include "replan/environments/world_file.hpp"
 #include "replan/experiments/config.hpp"
+#include "replan/incremental/realtime.hpp"
 #include "replan/incremental/records_json.hpp"
 #include "replan/incremental/trace_svg.hpp"
 
@@ -81,7 +82,11 @@ const char* kRunHelp =
     "  --trace FILE       write every run's queries as JSON\n"
     "  --summary FILE     write the summary as a JSON object\n"
     "  --svg FILE         draw the first run as SVG\n"
-    "  --quiet            print only the summary line\n\n";
+    "  --realtime         pin to one CPU, try SCHED_FIFO and mlockall; says what it got on\n"
+    "                     stderr and records it (a missing privilege is reported, not fatal)\n"
+    "  --quiet            print only the summary line\n\n"
+    "A query whose wall time exceeds its CPU time by more than half the budget is counted as\n"
+    "preempted: the machine's load, not the planner, set its timing.\n\n";
 
 World load_world(const std::string& spec, std::uint64_t world_seed) {
   if (is_builtin_world(spec)) return make_builtin_world(spec, world_seed);
@@ -104,7 +109,8 @@ std::string format_summary(const RunSetConfig& c, const Summary& s) {
     << " runs | success " << num(100.0 * s.success_rate, "%") << " | median path length "
     << num(s.median_path_length, "") << " | median solution time " << num(s.median_solution_time, " s")
     << " | median queries " << num(s.median_queries, "") << " | median query time "
-    << num(s.median_query_time * 1e6, " us") << " | max overrun " << num(s.max_overrun * 1e6, " us");
+    << num(s.median_query_time * 1e6, " us") << " | max overrun " << num(s.max_overrun * 1e6, " us")
+    << " | preempted " << s.preempted_queries << " (" << num(100.0 * s.preempted_fraction, "%") << ")";
   return o.str();
 }
 
@@ -129,7 +135,7 @@ int run_command(const std::vector<std::string>& argv) {
   Args a("run", argv,
          {"world", "world-seed", "planner", "param", "budget", "runs", "seed", "max-queries", "sensor-range",
           "tau", "robot-speed", "trace", "summary", "svg"},
-         {"help", "quiet"}, {"param"});
+         {"help", "quiet", "realtime"}, {"param"});
   if (a.has("help")) {
     std::cout << kRunHelp << "worlds:\n"
               << worlds_help() << "\nplanners and parameters:\n"
@@ -157,6 +163,10 @@ int run_command(const std::vector<std::string>& argv) {
 
   auto planner = make_planner(c.planner, c.planner_params);
   const bool quiet = a.has("quiet");
+  if (a.has("realtime")) {
+    c.realtime = enable_realtime(1, "run").description;
+    std::cerr << c.realtime << "\n";
+  }
   // Each run is summarized and traced as it finishes, then dropped: what stays is a few numbers
   // per run and per query, whatever --runs is. The trace appears whole at the end, or not at all.
   SummaryBuilder summary;

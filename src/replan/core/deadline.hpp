@@ -4,6 +4,8 @@
 // the deadline; the simulator measures and records the overrun.
 #include <chrono>
 
+#include <time.h>
+
 namespace replan {
 
 using Clock = std::chrono::steady_clock;
@@ -44,5 +46,13 @@ class Stopwatch {
  private:
   Clock::time_point start_;
 };
+
+// CPU time the calling thread has used, seconds (CLOCK_THREAD_CPUTIME_ID). Beside a wall-clock
+// Stopwatch it tells a thread that computed for its budget from one that waited for a core.
+inline double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 }  // namespace replan

@@ -99,11 +99,20 @@ std::vector<std::string> export_tables(ResultsDatabase& db, const std::string& d
        "JOIN budgets b ON b.id = r.budget_id ORDER BY q.run_id, q.idx"},
   };
   std::vector<Table> all = tables;
-  {
-    auto has = db.connection().prepare("SELECT COUNT(*) FROM sqlite_master WHERE name = 'query_setup'");
+  // The tables added later, each absent in databases written before it: set-up times (OMPL
+  // bridge), CPU times, preempted counts, what --realtime obtained.
+  const Table later[] = {
+      {"query_setup", 2, "SELECT * FROM query_setup ORDER BY run_id, idx"},
+      {"query_cpu", 2, "SELECT * FROM query_cpu ORDER BY run_id, idx"},
+      {"run_timing", 1, "SELECT * FROM run_timing ORDER BY run_id"},
+      {"session_realtime", 1, "SELECT * FROM session_realtime ORDER BY session_id"},
+  };
+  for (const Table& t : later) {
+    auto has =
+        db.connection().prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+    has.bind(1, std::string(t.name));
     has.step();
-    if (has.integer(0) > 0)  // set-up times (OMPL bridge); absent in older databases
-      all.push_back({"query_setup", 2, "SELECT * FROM query_setup ORDER BY run_id, idx"});
+    if (has.integer(0) > 0) all.push_back(t);
   }
   // Every table read (and checked) before the first file is written: a database with a bad
   // value gets no export at all, not part of one.

@@ -67,9 +67,20 @@ CREATE TABLE IF NOT EXISTS queries (
 CREATE TABLE IF NOT EXISTS query_setup (
   run_id INTEGER NOT NULL REFERENCES runs(id), idx INTEGER NOT NULL, setup_time REAL NOT NULL,
   PRIMARY KEY (run_id, idx)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS query_cpu (
+  run_id INTEGER NOT NULL REFERENCES runs(id), idx INTEGER NOT NULL, cpu_time REAL NOT NULL,
+  PRIMARY KEY (run_id, idx)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS run_timing (
+  run_id INTEGER PRIMARY KEY REFERENCES runs(id), preempted INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS session_realtime (
+  session_id INTEGER PRIMARY KEY REFERENCES sessions(id), realtime TEXT NOT NULL);
 )sql";
+// Tables added after the first release, each of its own so that databases written before it
+// still open (their readers find the table absent) and merge:
 // query_setup: the set-up part of a query's planning time, for planners that report it (the
-// OMPL bridge). A table of its own, so databases written before it still open and merge.
+// OMPL bridge). query_cpu: the thread CPU time of every query's planner call. run_timing: per
+// run, the queries preempted (wall time above CPU time by more than half the budget).
+// session_realtime: what --realtime obtained, for the sessions that asked for it.
 
 void configure(Connection& c) {
   // WAL: a commit is durable against a killed process; readers never block the runner.
@@ -290,6 +301,8 @@ std::int64_t ResultsDatabase::start_session(const SessionInfo& info) {
       .bind(6, info.command)
       .run();
   const std::int64_t id = db_->last_insert_rowid();
+  if (!info.realtime.empty())
+    db_->prepare("INSERT INTO session_realtime VALUES (?, ?)").bind(1, id).bind(2, info.realtime).run();
   t.commit();
   return id;
 }
@@ -361,6 +374,10 @@ void ResultsDatabase::store_run(const RunKey& key, const RunRecord& run, std::in
   auto setup = db_->prepare("INSERT INTO query_setup VALUES (?, ?, ?)");
   for (const QueryRecord& x : run.query_records)
     if (x.setup_time > 0.0) setup.bind(1, key.id).bind(2, x.index).bind(3, x.setup_time).run();
+  auto cpu = db_->prepare("INSERT INTO query_cpu VALUES (?, ?, ?)");
+  for (const QueryRecord& x : run.query_records)
+    cpu.bind(1, key.id).bind(2, x.index).bind(3, x.cpu_time).run();
+  db_->prepare("INSERT INTO run_timing VALUES (?, ?)").bind(1, key.id).bind(2, run.preempted).run();
   if (optima && optima->world) {
     db_->prepare("UPDATE worlds SET optimal_cost_lower = ?, optimal_cost_upper = ? WHERE id = ?")
         .bind(1, optima->world->lower)
@@ -448,14 +465,21 @@ std::int64_t ResultsDatabase::merge_from(const std::string& other_path, std::int
   db_->exec(
       "INSERT INTO main.queries SELECT q.* FROM src.queries q "
       "WHERE q.run_id IN (SELECT id FROM temp.new_runs)");
-  {
-    auto has = db_->prepare("SELECT COUNT(*) FROM src.sqlite_master WHERE name = 'query_setup'");
+  // The later tables, each absent in databases written before it.
+  const auto source_has = [&](const char* table) {
+    auto has = db_->prepare("SELECT COUNT(*) FROM src.sqlite_master WHERE type = 'table' AND name = ?");
+    has.bind(1, std::string(table));
     has.step();
-    if (has.integer(0) > 0)  // absent in databases written before it
-      db_->exec(
-          "INSERT INTO main.query_setup SELECT s.* FROM src.query_setup s "
-          "WHERE s.run_id IN (SELECT id FROM temp.new_runs)");
-  }
+    return has.integer(0) > 0;
+  };
+  for (const char* table : {"query_setup", "query_cpu", "run_timing"})
+    if (source_has(table))
+      db_->exec(std::string("INSERT INTO main.") + table + " SELECT s.* FROM src." + table +
+                " s WHERE s.run_id IN (SELECT id FROM temp.new_runs)");
+  if (source_has("session_realtime"))
+    db_->exec(
+        "INSERT INTO main.session_realtime SELECT m.new, s.realtime FROM src.session_realtime s "
+        "JOIN temp.session_map m ON m.old = s.session_id");
   {
     auto s = db_->prepare("SELECT COUNT(*) FROM main.runs");
     s.step();

@@ -6,8 +6,10 @@
 // finished run is written in one transaction, so a killed runner leaves whole runs only.
 //
 // Tables (see docs/experiments.md, "Results database"): experiment, sessions, planners, planner_params,
-// worlds, budgets, runs, queries. Paths are BLOBs of little-endian doubles x0 y0 x1 y1 ...
-// Optimal costs (columns optimal_cost_lower/upper) are NULL unless an oracle filled them.
+// worlds, budgets, runs, queries, and the later additions query_setup, query_cpu, run_timing and
+// session_realtime (tables of their own, so older databases still open and merge). Paths are BLOBs of
+// little-endian doubles x0 y0 x1 y1 ... Optimal costs (columns optimal_cost_lower/upper) are NULL unless an
+// oracle filled them.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,8 +30,9 @@ struct SessionInfo {
   std::string replan_version;
   std::string machine;
   int jobs = 1;
-  std::string shard;    // "K/N", or "" for all runs
-  std::string command;  // the command line
+  std::string shard;     // "K/N", or "" for all runs
+  std::string command;   // the command line
+  std::string realtime;  // what --realtime obtained (incremental/realtime.hpp); "" = not asked
 };
 
 // Optimal costs for one run, when a provider gave them: the world's and each query's.

@@ -306,6 +306,20 @@ std::string figure_links(const std::string& title, const std::string& base,
 
 }  // namespace
 
+std::string preemption_warning(const Results& r) {
+  if (r.timed_queries == 0 || r.preempted_queries * 100 <= r.timed_queries) return "";
+  std::ostringstream o;
+  o << "> **Warning: the timing results are unreliable.** " << r.preempted_queries << " of "
+    << r.timed_queries << " queries ("
+    << percent(static_cast<double>(r.preempted_queries) / static_cast<double>(r.timed_queries))
+    << ") were preempted: their wall time exceeded the planner thread's CPU time by more than half "
+       "the budget, so the machine's load, not the planner, decided how long they took (and what "
+       "they found within the budget). Re-run on an idle machine, or with `replan experiment run "
+       "--realtime` (each job pinned to its own CPU, SCHED_FIFO, locked memory), and without more "
+       "jobs than free cores.\n\n";
+  return o.str();
+}
+
 std::string budget_text(double seconds) {
   if (seconds >= 1.0) return fmt("%g s", seconds);
   return fmt("%g ms", seconds * 1e3);
@@ -416,6 +430,20 @@ std::string timing_markdown(const Results& r, int budget) {
       const CellStats c = cell_stats(r, static_cast<int>(p), w, budget);
       o << " " << sig3(c.median_query_time * 1e6) << " us / " << sig3(c.p99_overrun * 1e6) << " / "
         << sig3(c.max_overrun * 1e6) << " us |";
+    }
+    o << "\n| " << md_cell(r.worlds[static_cast<std::size_t>(w)].label) << " | preempted queries |";
+    for (std::size_t p = 0; p < r.planners.size(); ++p) {
+      const CellStats c = cell_stats(r, static_cast<int>(p), w, budget);
+      const bool timed = std::any_of(c.run_positions.begin(), c.run_positions.end(),
+                                     [&](std::size_t i) { return r.runs[i].preempted.has_value(); });
+      if (c.runs > 0 && !timed)
+        o << " n/a |";  // written before CPU times were recorded
+      else
+        o << " " << c.preempted_queries << " ("
+          << percent(c.timed_queries > 0
+                         ? static_cast<double>(c.preempted_queries) / static_cast<double>(c.timed_queries)
+                         : 0.0)
+          << ") |";
     }
     o << "\n";
   }
@@ -685,6 +713,7 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
   step("tables of " + std::to_string(r.budgets.size()) + " budgets");
   std::ostringstream md;
   md << "# Experiment report: " << md_line(r.name) << "\n\n";
+  md << preemption_warning(r);
   if (!r.description.empty()) md << r.description << "\n\n";
   const auto done = static_cast<std::int64_t>(r.runs.size());
   md << "- Results database: `" << md_line(r.db_path) << "`; experiment file `" << md_line(r.file_path)
@@ -708,6 +737,13 @@ ReportOutput write_report(const Results& r, const ReportRequest& req) {
   for (const auto& v : versions) md << " `" << md_line(v) << "`";
   md << (versions.size() > 1 ? " (**several versions** wrote this database)" : "") << "\n- Machine:";
   for (const auto& m : machines) md << " " << md_line(m) << ";";
+  std::set<std::string> realtimes;
+  for (const auto& s : r.sessions) realtimes.insert(s.realtime.empty() ? "off" : s.realtime);
+  md << "\n- --realtime:";
+  for (const auto& x : realtimes) md << " " << md_line(x) << ";";
+  if (r.timed_queries > 0)
+    md << "\n- Preempted queries (wall time above CPU time by more than half the budget): "
+       << r.preempted_queries << " of " << r.timed_queries;
   md << "\n- Sessions: " << r.sessions.size();
   if (max_jobs > 1)
     md << "; **some runs ran in parallel** (up to --jobs " << max_jobs

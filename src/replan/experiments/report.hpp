@@ -41,6 +41,10 @@ std::string table_markdown(const Results& r, int budget);
 std::string table_latex(const Results& r, int budget);
 nlohmann::json figure_data(const Results& r);
 
+// The warning paragraph at the top of the report when more than 1% of the queries with recorded
+// CPU times were preempted (their timing measures the machine's load); "" otherwise.
+std::string preemption_warning(const Results& r);
+
 // "1 ms", "0.1 ms", "50 ms", "2 s".
 std::string budget_text(double seconds);
 

@@ -34,6 +34,13 @@ bool known_status(const std::string& s) {
 
 // Every value is checked as it is read (ids in range, seeds numeric, outcomes known): a bad
 // one is a replan::Error naming the database, the table, the row and the column.
+bool has_table(Connection& c, const char* name) {
+  auto s = c.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  s.bind(1, std::string(name));
+  s.step();
+  return s.integer(0) > 0;
+}
+
 Results read_results(Connection& c, const std::string& db_path) {
   Results r;
   r.db_path = db_path;
@@ -115,12 +122,16 @@ Results read_results(Connection& c, const std::string& db_path) {
       throw Error("results database '" + printable(db_path) + "': table '" + table +
                   "' is empty (an experiment has at least one planner, world and budget)");
   {
+    const bool realtime = has_table(c, "session_realtime");  // absent in older databases
     auto s = c.prepare(
-        "SELECT id, started_utc, replan_version, machine, jobs, shard, command FROM sessions ORDER BY id");
+        std::string("SELECT s.id, s.started_utc, s.replan_version, s.machine, s.jobs, s.shard, s.command, ") +
+        (realtime ? "(SELECT x.realtime FROM session_realtime x WHERE x.session_id = s.id)" : "NULL") +
+        " FROM sessions s ORDER BY s.id");
     while (s.step()) {
       const CheckedRow row(s, "sessions");
       r.sessions.push_back({row.text(1), row.text(2), row.text(3), row.text(5), row.text(6),
-                            static_cast<int>(row.integer(4, 1, kMaxInt))});
+                            static_cast<int>(row.integer(4, 1, kMaxInt)),
+                            s.column_type(7) == Statement::Type::null ? std::string() : row.text(7)});
     }
   }
   for (const auto& w : r.worlds) r.expected_runs += static_cast<std::int64_t>(w.runs);
@@ -154,6 +165,19 @@ Results read_results(Connection& c, const std::string& db_path) {
       x.optimal_lower = row.optional_number(13);
       position[x.id] = r.runs.size();
       r.runs.push_back(x);
+    }
+  }
+  if (has_table(c, "run_timing")) {  // absent in databases written before CPU times were recorded
+    auto s = c.prepare("SELECT run_id, preempted FROM run_timing");
+    while (s.step()) {
+      const CheckedRow row(s, "run_timing");
+      const auto it = position.find(s.integer(0));
+      if (s.column_type(0) != Statement::Type::integer || it == position.end())
+        row.fail(0, "names no row of table 'runs'");
+      StoredRun& x = r.runs[it->second];
+      x.preempted = static_cast<int>(row.integer(1, 0, x.queries));
+      r.timed_queries += x.queries;
+      r.preempted_queries += *x.preempted;
     }
   }
   r.query_times.resize(r.runs.size());
@@ -225,6 +249,10 @@ CellStats cell_stats(const Results& r, int planner, int world, int budget) {
     query_times.insert(query_times.end(), r.query_times[i].begin(), r.query_times[i].end());
     overruns.insert(overruns.end(), r.query_overruns[i].begin(), r.query_overruns[i].end());
     c.max_overrun = std::max(c.max_overrun, x.max_overrun);
+    if (x.preempted) {
+      c.timed_queries += x.queries;
+      c.preempted_queries += *x.preempted;
+    }
   }
   if (c.runs > 0) c.success_rate = static_cast<double>(c.successes) / static_cast<double>(c.runs);
   c.success_ci = clopper_pearson(c.successes, c.runs);

@@ -28,6 +28,7 @@ struct StoredWorld {
 struct StoredSession {
   std::string started_utc, replan_version, machine, shard, command;
   int jobs = 1;
+  std::string realtime;  // what --realtime obtained; "" when not asked (or an older database)
 };
 struct StoredRun {
   std::int64_t id = 0;
@@ -39,6 +40,9 @@ struct StoredRun {
   int queries = 0;
   int jobs = 1;
   std::optional<double> optimal_lower;
+  // Queries preempted (wall time above CPU time by more than half the budget); none when the
+  // database predates the CPU-time records.
+  std::optional<int> preempted;
 };
 
 struct Results {
@@ -53,6 +57,9 @@ struct Results {
   // Per query, for timing and per-query suboptimality: grouped by run position in `runs`.
   std::vector<std::vector<double>> query_times, query_overruns, query_subopt;
   std::int64_t total_queries = 0;
+  // Over the runs whose CPU time was recorded (StoredRun::preempted): their queries and how
+  // many of those were preempted.
+  std::int64_t timed_queries = 0, preempted_queries = 0;
 };
 
 Results load_results(const std::string& db_path);
@@ -67,7 +74,8 @@ struct CellStats {
   std::optional<MedianEstimate> query_suboptimality;      // over solved queries with an optimum
   std::vector<double> success_curve, curve_lo, curve_hi;  // success at query n = 1 ...
   double median_query_time = 0.0, p99_overrun = 0.0, max_overrun = 0.0;
-  std::vector<std::size_t> run_positions;  // into Results::runs, by run index
+  long timed_queries = 0, preempted_queries = 0;  // as in Results, for this cell
+  std::vector<std::size_t> run_positions;         // into Results::runs, by run index
 };
 CellStats cell_stats(const Results& r, int planner, int world, int budget);
 

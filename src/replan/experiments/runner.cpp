@@ -11,6 +11,7 @@
 #include "replan/core/deadline.hpp"
 #include "replan/core/error.hpp"
 #include "replan/core/progress.hpp"
+#include "replan/incremental/realtime.hpp"
 #include "replan/incremental/records_json.hpp"
 
 namespace replan::experiments {
@@ -72,6 +73,7 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
                    ? std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count)
                    : "";
   info.command = options.command;
+  info.realtime = options.realtime;
   const std::int64_t session = db.start_session(info);
 
   const auto& provider = optimal_cost_provider();
@@ -83,7 +85,19 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
   Progress progress(options.progress, options.progress_bar, todo, "runs");
   const Stopwatch watch;
 
-  auto worker = [&] {
+  if (!options.worker_cpus.empty() && options.worker_cpus.size() < static_cast<std::size_t>(options.jobs))
+    throw Error("experiment run: " + std::to_string(options.worker_cpus.size()) + " CPUs for " +
+                std::to_string(options.jobs) + " jobs");
+  std::int64_t queries = 0, preempted = 0;
+  auto worker = [&](int job) {
+    if (!options.worker_cpus.empty()) {
+      const std::string why = pin_current_thread(options.worker_cpus[static_cast<std::size_t>(job)]);
+      if (!why.empty() && options.progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        *options.progress << "experiment run: realtime: worker " << job << " not pinned to CPU "
+                          << options.worker_cpus[static_cast<std::size_t>(job)] << " (" << why << ")\n";
+      }
+    }
     std::vector<std::unique_ptr<QueryPlanner2D>> planners;
     for (const auto& p : config.planners) planners.push_back(make_planner(p.name, p.params));
     for (;;) {
@@ -119,6 +133,8 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
         std::lock_guard<std::mutex> lock(mutex);
         db.store_run(k, run, session, options.jobs, optima ? &*optima : nullptr);
         ++finished;
+        queries += run.queries;
+        preempted += run.preempted;
         progress.update(finished);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -129,15 +145,17 @@ RunnerResult run_experiment(const ExperimentConfig& config, const std::string& d
   };
 
   if (options.jobs == 1) {
-    worker();
+    worker(0);
   } else {
     std::vector<std::thread> threads;
-    for (int j = 0; j < options.jobs; ++j) threads.emplace_back(worker);
+    for (int j = 0; j < options.jobs; ++j) threads.emplace_back(worker, j);
     for (auto& t : threads) t.join();
   }
   progress.update(finished, true);
   if (error) std::rethrow_exception(error);
   result.ran = finished;
+  result.queries = queries;
+  result.preempted_queries = preempted;
   result.seconds = watch.seconds();
   return result;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "replan/experiments/config.hpp"
 #include "replan/experiments/database.hpp"
@@ -17,6 +18,8 @@ struct RunnerOptions {
   std::string command;               // the command line, recorded with the session
   std::ostream* progress = nullptr;  // progress output (nullptr: none)
   bool progress_bar = false;         // a redrawn bar with ETA (terminal) instead of lines
+  std::string realtime;              // what --realtime obtained (realtime.hpp), recorded; "" = off
+  std::vector<int> worker_cpus;      // with jobs > 1: worker j pins itself to worker_cpus[j]
 };
 
 struct RunnerResult {
@@ -25,6 +28,7 @@ struct RunnerResult {
   std::int64_t already_done = 0;  // found finished in the database
   std::int64_t ran = 0;
   double seconds = 0.0;
+  std::int64_t queries = 0, preempted_queries = 0;  // of the runs done now
 };
 
 RunnerResult run_experiment(const ExperimentConfig& config, const std::string& db_path,

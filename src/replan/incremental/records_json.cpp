@@ -89,6 +89,8 @@ RunRecord run_from(const JsonFields& f, const json& j, const std::string& field)
   r.solution_time = non_negative(f, at(j, "solution_time", field), name(field, "solution_time"));
   r.queries = f.integer<int>(at(j, "queries", field), name(field, "queries"), 0, kMaxInt);
   r.max_overrun = f.number(at(j, "max_overrun", field), name(field, "max_overrun"));
+  if (const auto it = j.find("preempted"); it != j.end())  // absent in older traces
+    r.preempted = f.integer<int>(*it, name(field, "preempted"), 0, r.queries);
   r.global_path = polyline_from(f, at(j, "global_path", field), name(field, "global_path"));
   const json& records = f.array(at(j, "query_records", field), name(field, "query_records"));
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -110,6 +112,7 @@ RunRecord run_from(const JsonFields& f, const json& j, const std::string& field)
     q.planning_time = non_negative(f, at(qj, "planning_time", qf), name(qf, "planning_time"));
     q.uncounted_time = optional_number(f, qj, "uncounted_time", qf);
     q.setup_time = optional_number(f, qj, "setup_time", qf);
+    q.cpu_time = optional_number(f, qj, "cpu_time", qf);
     q.overrun = f.number(at(qj, "overrun", qf), name(qf, "overrun"));
     q.status = status_from(f, at(qj, "status", qf), name(qf, "status"));
     q.iterations = f.integer<std::uint64_t>(at(qj, "iterations", qf), name(qf, "iterations"));
@@ -160,6 +163,7 @@ nlohmann::json config_json(const RunSetConfig& c) {
       {"runs", c.runs},
       {"seed", c.seed},
       {"replan_version", replan_version()},
+      {"realtime", c.realtime.empty() ? nlohmann::json() : nlohmann::json(c.realtime)},
   };
 }
 
@@ -176,6 +180,8 @@ nlohmann::json summary_json(const RunSetConfig& c, const Summary& s) {
       {"median_query_time", number(s.median_query_time)},
       {"max_overrun", s.max_overrun},
       {"p99_overrun", s.p99_overrun},
+      {"preempted_queries", s.preempted_queries},
+      {"preempted_fraction", s.preempted_fraction},
   };
 }
 
@@ -195,6 +201,7 @@ nlohmann::json run_json(const RunRecord& r) {
         {"uncounted_time", q.uncounted_time},
         {"setup_time", q.setup_time},
         {"overrun", q.overrun},
+        {"cpu_time", q.cpu_time},
         {"status", std::string(to_string(q.status))},
         {"success", q.status == PlanStatus::solved},
         {"iterations", q.iterations},
@@ -212,6 +219,7 @@ nlohmann::json run_json(const RunRecord& r) {
       {"solution_time", r.solution_time},
       {"queries", r.queries},
       {"max_overrun", r.max_overrun},
+      {"preempted", r.preempted},
       {"global_path", polyline(r.global_path)},
       {"query_records", queries},
   };

@@ -22,6 +22,8 @@ struct RunSetConfig {
   SimulationOptions options;
   int runs = 0;
   std::uint64_t seed = 0;  // master seed; run k uses derive_seed(seed, k)
+  // What --realtime obtained (pinning, SCHED_FIFO, mlockall; realtime.hpp), "" when not asked.
+  std::string realtime;
 };
 
 nlohmann::json config_json(const RunSetConfig& config);

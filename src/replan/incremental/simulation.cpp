@@ -98,10 +98,13 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     }
 
     problem.start = x;
+    const double cpu_start = thread_cpu_seconds();
     const Stopwatch watch;  // before the deadline, so a timed-out query measures >= budget
     const Deadline deadline = Deadline::in(options.budget);
     PlanResult<2> result = planner.solve(problem, view, deadline, rng);
     const double elapsed = watch.seconds() - result.uncounted_seconds;
+    // The uncounted part is measured in wall time; it is computation, so it comes off both.
+    const double cpu = std::max(0.0, thread_cpu_seconds() - cpu_start - result.uncounted_seconds);
 
     QueryRecord q;
     q.index = i;
@@ -113,11 +116,13 @@ RunRecord simulate_run(const World& world, QueryPlanner2D& planner, const Simula
     q.uncounted_time = result.uncounted_seconds;
     q.setup_time = result.setup_seconds;
     q.overrun = std::max(0.0, elapsed - options.budget);
+    q.cpu_time = cpu;
     q.status = result.status;
     q.iterations = result.iterations;
     run.queries = i + 1;
     run.solution_time += elapsed;
     run.max_overrun = std::max(run.max_overrun, q.overrun);
+    if (is_preempted(elapsed, cpu, options.budget)) ++run.preempted;
 
     bool crashed = false;
     if (result.solved()) {

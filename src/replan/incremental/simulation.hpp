@@ -38,6 +38,9 @@ struct QueryRecord {
   double uncounted_time = 0.0;  // planner time the budget does not count (RRT^X change detection)
   double setup_time = 0.0;      // the part of planning_time spent on set-up (OMPL bridge; else 0)
   double overrun = 0.0;         // planning_time - budget when positive
+  // The calling thread's CPU time during the same call, less uncounted_time: far below
+  // planning_time when the thread waited for a core rather than computed (see is_preempted).
+  double cpu_time = 0.0;
   PlanStatus status = PlanStatus::timeout;
   std::uint64_t iterations = 0;
   Path<2> planned;   // empty unless solved
@@ -60,6 +63,13 @@ constexpr std::string_view to_string(RunOutcome o) {
   return "unknown";
 }
 
+// A query is preempted when its wall time exceeds its CPU time by more than half the budget:
+// the machine took the core away, so its timing measures the load, not the planner.
+constexpr double kPreemptedFraction = 0.5;
+constexpr bool is_preempted(double planning_time, double cpu_time, double budget) {
+  return planning_time - cpu_time > kPreemptedFraction * budget;
+}
+
 struct RunRecord {
   std::uint64_t seed = 0;
   RunOutcome outcome = RunOutcome::planning_failed;
@@ -68,6 +78,7 @@ struct RunRecord {
   double solution_time = 0.0;  // global solution time: sum of the planning times
   int queries = 0;
   double max_overrun = 0.0;
+  int preempted = 0;  // queries that were preempted (is_preempted)
   double sensor_range = 0.0;
   Path<2> global_path;  // concatenation of the followed parts
   std::vector<QueryRecord> query_records;

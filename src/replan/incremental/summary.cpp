@@ -15,6 +15,7 @@ void SummaryBuilder::add(const RunRecord& r) {
   queries_.push_back(r.success ? r.queries : inf);
   s_.total_queries += r.queries;
   s_.max_overrun = std::max(s_.max_overrun, r.max_overrun);
+  s_.preempted_queries += r.preempted;
   for (const auto& q : r.query_records) {
     query_times_.push_back(q.planning_time);
     overruns_.push_back(q.overrun);
@@ -24,6 +25,7 @@ void SummaryBuilder::add(const RunRecord& r) {
 Summary SummaryBuilder::finish() const {
   Summary s = s_;
   if (s.runs > 0) s.success_rate = static_cast<double>(s.successes) / s.runs;
+  if (s.total_queries > 0) s.preempted_fraction = static_cast<double>(s.preempted_queries) / s.total_queries;
   s.median_path_length = median(lengths_);
   s.median_solution_time = median(times_);
   s.median_queries = median(queries_);

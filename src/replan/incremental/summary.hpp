@@ -20,6 +20,8 @@ struct Summary {
   double median_query_time = 0.0;  // over every query of every run
   double max_overrun = 0.0;        // worst planning_time - budget over every query
   double p99_overrun = 0.0;
+  int preempted_queries = 0;        // queries whose wall time exceeded CPU time by > budget / 2
+  double preempted_fraction = 0.0;  // of total_queries
 };
 
 // summarize() one run at a time: add() keeps only the numbers the medians need (three per run
