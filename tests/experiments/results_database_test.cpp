@@ -166,7 +166,8 @@ TEST(ResultsDatabase, RowsNamingDeletedRowsAreInconsistencyNotInternalErrors) {
   };
   const std::vector<Case> cases{
       // Was "internal error: map::at".
-      {"DELETE FROM runs WHERE id < 3",
+      {"DELETE FROM query_cpu WHERE run_id < 3; DELETE FROM run_timing WHERE run_id < 3; DELETE FROM runs "
+       "WHERE id < 3",
        "inconsistent: table 'queries', row run_id 0, idx 0, column run_id: 0 is not the id of any row of "
        "table 'runs'"},
       // Was "vector::_M_range_check".
@@ -265,7 +266,7 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
   const Results r = load_results(db);
   EXPECT_EQ(r.runs.size(), 24u);
   EXPECT_NO_THROW(figure_data(r));
-  EXPECT_EQ(export_csv(db, dir + "/good").size(), 9u);
+  EXPECT_EQ(export_csv(db, dir + "/good").size(), 12u);
 }
 
 // Runs a shell command as another user when this one is root (root ignores file modes):

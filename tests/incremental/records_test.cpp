@@ -145,9 +145,11 @@ nlohmann::json without_timings(nlohmann::json trace) {
   for (auto& run : trace.at("runs")) {
     run.erase("solution_time");
     run.erase("max_overrun");
+    run.erase("preempted");
     for (auto& q : run.at("query_records")) {
       q.erase("planning_time");
       q.erase("overrun");
+      q.erase("cpu_time");
     }
   }
   return trace;
