@@ -166,7 +166,8 @@ TEST(ResultsDatabase, RowsNamingDeletedRowsAreInconsistencyNotInternalErrors) {
   };
   const std::vector<Case> cases{
       // Was "internal error: map::at".
-      {"DELETE FROM runs WHERE id < 3",
+      {"DELETE FROM query_cpu WHERE run_id < 3; DELETE FROM run_timing WHERE run_id < 3; DELETE FROM runs "
+       "WHERE id < 3",
        "inconsistent: table 'queries', row run_id 0, idx 0, column run_id: 0 is not the id of any row of "
        "table 'runs'"},
       // Was "vector::_M_range_check".
@@ -222,7 +223,8 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
       {"DELETE FROM queries WHERE run_id = 3 AND idx = 1", "table 'runs', row id 3, column queries"},
       {"UPDATE worlds SET world_toml = 'not = [toml' WHERE id = 1",
        "table 'worlds', row id 1, column world_toml: not a valid world file: line 1"},
-      {"DELETE FROM query_setup; DELETE FROM queries; DELETE FROM runs; DELETE FROM planner_params; DELETE "
+      {"DELETE FROM query_setup; DELETE FROM query_cpu; DELETE FROM run_timing; DELETE FROM queries; "
+       "DELETE FROM runs; DELETE FROM planner_params; DELETE "
        "FROM "
        "planners",
        "table 'planners' is empty"},
@@ -264,7 +266,7 @@ TEST(ResultsDatabase, EveryValueReadBackIsChecked) {
   const Results r = load_results(db);
   EXPECT_EQ(r.runs.size(), 24u);
   EXPECT_NO_THROW(figure_data(r));
-  EXPECT_EQ(export_csv(db, dir + "/good").size(), 9u);
+  EXPECT_EQ(export_csv(db, dir + "/good").size(), 12u);
 }
 
 // Runs a shell command as another user when this one is root (root ignores file modes):
