@@ -26,17 +26,20 @@ namespace {
 
 double seconds_to_us(double s) { return s * 1e6; }
 
-// One problem in dimension D (the robot's joint count). `planner` keeps the planner between
-// problems (its buffers warm, as a robot's planner is), unless every solve gets a fresh one.
+// The planner kept between problems (its buffers warm, as a robot's planner is), with the
+// dimension it was made for: problems of another group get a planner of their own.
+struct PlannerSlot {
+  int dim = 0;
+  std::shared_ptr<void> planner;
+};
+
+// One problem in dimension D (the robot's joint count), with the slot's planner unless every
+// solve gets a fresh one.
 template <int D>
 void run_problem(const RobotModel& robot, const MotionRequest& request, const Scene& truth,
-                 const MbmOptions& o, std::size_t k, std::shared_ptr<void>& planner_slot,
-                 MbmProblemResult& r) {
-  auto planner = std::static_pointer_cast<ArmPlanner<D>>(planner_slot);
-  if (!planner) {
-    planner = make_arm_planner<D>(o.planner, o.params);
-    planner_slot = planner;
-  }
+                 const MbmOptions& o, std::size_t k, PlannerSlot& slot, MbmProblemResult& r) {
+  if (slot.dim != D) slot = {D, std::shared_ptr<ArmPlanner<D>>(make_arm_planner<D>(o.planner, o.params))};
+  auto planner = std::static_pointer_cast<ArmPlanner<D>>(slot.planner);
   ArmCheckerParams fine_params = o.checker;
   fine_params.resolution = o.checker.resolution * o.fine_factor;
   fine_params.padding = 0.0;
@@ -139,7 +142,7 @@ MbmReport run_mbm(const RobotDescription& robot, const std::string& group, const
   std::set<std::string> seen_warnings;
   int requests_warned = 0;
   constexpr int kRequestWarningsShown = 3;
-  std::shared_ptr<void> planner;
+  PlannerSlot planner;
   for (std::size_t k = 0; k < files.size(); ++k) {
     const MbmProblemFiles& f = files[k];
     MbmProblemResult r;
