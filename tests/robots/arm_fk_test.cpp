@@ -9,6 +9,7 @@
 #include "replan/core/random.hpp"
 #include "replan/robots/robot_model.hpp"
 #include "replan/robots/sphere_robot_simd.hpp"
+#include "simd_centres.hpp"
 
 namespace replan {
 namespace {
@@ -36,32 +37,16 @@ using test::model_order;
 template <int W>
 double simd_error(const RobotModel& m, const test::ReferenceRobot& ref,
                   const std::vector<std::vector<double>>& qs) {
-  const SphereRobot robot(m, 0.0);
   const std::vector<int> order = model_order(m, ref);
   double worst = 0.0;
-  for (std::size_t start = 0; start < qs.size(); start += W) {
-    ConfigBlock<W> block;
-    for (int lane = 0; lane < W; ++lane)
-      for (int j = 0; j < m.dof(); ++j)
-        block.q[j][lane] =
-            static_cast<float>(qs[std::min(start + lane, qs.size() - 1)][static_cast<std::size_t>(j)]);
-    BodyFrames<W> frames;
-    forward_kinematics<W>(robot, block, frames);
-    std::vector<simd::F<W>> x(robot.spheres.size()), y(x.size()), z(x.size());
-    sphere_centres<W>(robot, frames, x.data(), y.data(), z.data());
-    for (int lane = 0; lane < W && start + lane < qs.size(); ++lane) {
-      // The reference sees the float-rounded angles the block holds.
-      std::vector<double> qf;
-      for (int j = 0; j < m.dof(); ++j) qf.push_back(block.q[j][lane]);
-      const auto c = ref.centres(by_name(m, qf));
-      for (std::size_t i = 0; i < c.size(); ++i) {
-        const int k = order[i];
-        const Eigen::Vector3d got(x[static_cast<std::size_t>(k)][lane], y[static_cast<std::size_t>(k)][lane],
-                                  z[static_cast<std::size_t>(k)][lane]);
-        worst = std::max(worst, (got - c[i]).norm());
-      }
+  // The reference sees the float-rounded angles the block holds.
+  test::for_simd_centres<W>(m, qs, [&](const std::vector<double>& qf, const std::vector<Vec3>& got) {
+    const auto c = ref.centres(by_name(m, qf));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Vec3& g = got[static_cast<std::size_t>(order[i])];
+      worst = std::max(worst, (Eigen::Vector3d(g[0], g[1], g[2]) - c[i]).norm());
     }
-  }
+  });
   return worst;
 }
 

@@ -20,6 +20,7 @@
 #include "replan/robots/robot_model.hpp"
 #include "replan/robots/sphere_robot_simd.hpp"
 #include "replan/robots/state_diagnosis.hpp"
+#include "simd_centres.hpp"
 #include "two_arm_robot.hpp"
 #include "vamp_resources.hpp"
 
@@ -77,29 +78,12 @@ std::vector<double> random_state(const RobotModel& m, Rng& rng) {
 // Largest distance between the SIMD sphere centres (W lanes) and the double-precision model's.
 template <int W>
 double simd_error(const RobotModel& m, const std::vector<std::vector<double>>& qs) {
-  const SphereRobot robot(m, 0.0);
   double worst = 0.0;
   std::vector<Vec3> want(m.spheres.size());
-  for (std::size_t start = 0; start < qs.size(); start += W) {
-    ConfigBlock<W> block;
-    for (int lane = 0; lane < W; ++lane)
-      for (int j = 0; j < m.dof(); ++j)
-        block.q[j][lane] =
-            static_cast<float>(qs[std::min(start + lane, qs.size() - 1)][static_cast<std::size_t>(j)]);
-    BodyFrames<W> frames;
-    forward_kinematics<W>(robot, block, frames);
-    std::vector<simd::F<W>> x(robot.spheres.size()), y(x.size()), z(x.size());
-    sphere_centres<W>(robot, frames, x.data(), y.data(), z.data());
-    for (int lane = 0; lane < W && start + lane < qs.size(); ++lane) {
-      std::vector<double> qf;
-      for (int j = 0; j < m.dof(); ++j) qf.push_back(block.q[j][lane]);
-      m.sphere_centres(qf.data(), want.data());
-      for (std::size_t k = 0; k < want.size(); ++k) {
-        const Vec3 got{{x[k][lane], y[k][lane], z[k][lane]}};
-        worst = std::max(worst, distance(got, want[k]));
-      }
-    }
-  }
+  test::for_simd_centres<W>(m, qs, [&](const std::vector<double>& qf, const std::vector<Vec3>& got) {
+    m.sphere_centres(qf.data(), want.data());
+    for (std::size_t k = 0; k < want.size(); ++k) worst = std::max(worst, distance(got[k], want[k]));
+  });
   return worst;
 }
 
